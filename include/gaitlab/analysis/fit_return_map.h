@@ -1,0 +1,72 @@
+#pragma once
+/// The experimental return-map analysis of thesis 4.5: from many noisy trials, estimate each
+/// trial's equilibrium x*_j, fit A in (x^{i+1}_j − x*_j) = A (x^i_j − x*_j) by least squares,
+/// A = Y Xᵀ (X Xᵀ)⁻¹, and report A's eigenvalues; beyond the thesis, bootstrap confidence
+/// intervals on them (resampling whole trials, since crossings within a trial are correlated).
+#include <complex>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace gaitlab::analysis {
+
+/// One trial: its successive section crossings x^1, x^2, ... (all of one dimension).
+using Trial = std::vector<Eigen::VectorXd>;
+
+/// How each trial's equilibrium x*_j is estimated.
+enum class EquilibriumEstimate {
+  kTrialMean,     // the mean of the trial's crossings (the thesis's reading of "estimated")
+  kTailMean,      // the mean of the trial's last `tail` crossings
+  kFixedEffects,  // jointly with A: x^{i+1} = A x^i + b_j, x*_j = (I − A)⁻¹ b_j (unbiased
+                  // for trials that are still converging)
+  kGiven,         // supplied by the caller
+};
+
+/// Settings of the fit.
+struct ReturnMapFitOptions {
+  EquilibriumEstimate equilibrium = EquilibriumEstimate::kFixedEffects;
+  int tail = 10;  // crossings used by kTailMean, >= 1
+  int skip = 0;   // initial crossings of each trial left out (transients), >= 0
+};
+
+/// The fitted linear return map.
+struct ReturnMapFit {
+  Eigen::MatrixXd a;                     // n × n
+  Eigen::VectorXcd eigenvalues;          // of a, by decreasing modulus
+  std::vector<Eigen::VectorXd> equilibria;  // x*_j per trial used
+  int pairs = 0;                         // (x^i, x^{i+1}) pairs in the fit
+  int trials_used = 0;                   // trials with at least one pair
+  double residual_rms = 0;               // RMS of Y − A X over all components
+};
+
+/// Fits A from `trials` (each with >= skip + 2 crossings to contribute). Throws
+/// std::invalid_argument on mixed dimensions, too few pairs (< n), a singular X Xᵀ, or a
+/// missing/mis-sized `given` list for kGiven.
+ReturnMapFit fit_linear_return_map(const std::vector<Trial>& trials,
+                                   const ReturnMapFitOptions& options = {},
+                                   const std::vector<Eigen::VectorXd>& given = {});
+
+/// Percentile bootstrap interval for the k-th eigenvalue by decreasing modulus.
+struct EigenvalueInterval {
+  std::complex<double> estimate;  // from the fit on all trials
+  double modulus_low = 0, modulus_high = 0;
+  double real_low = 0, real_high = 0;
+};
+
+/// Bootstrap of the fit's eigenvalues.
+struct BootstrapEigenvalues {
+  ReturnMapFit fit;                           // on all trials
+  std::vector<EigenvalueInterval> intervals;  // one per eigenvalue rank
+  int resamples = 0;                          // resamples that could be fitted
+  double level = 0.95;
+};
+
+/// Resamples whole trials with replacement `resamples` times (stream i of `seed` for resample
+/// i, so the result is the same at any thread count), refits, and takes the percentile
+/// interval of each eigenvalue rank at confidence `level` in (0, 1).
+BootstrapEigenvalues bootstrap_eigenvalues(const std::vector<Trial>& trials,
+                                           const ReturnMapFitOptions& options, int resamples,
+                                           double level, std::uint64_t seed, int threads = 1);
+
+}  // namespace gaitlab::analysis

@@ -1,0 +1,43 @@
+#pragma once
+/// The experiment registry: each thesis figure or table gaitlab reproduces is one Experiment,
+/// configured by a TOML file under experiments/ and run by `gaitlab run` / `gaitlab reproduce`.
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "gaitlab/io/config.h"
+#include "gaitlab/io/results.h"
+
+namespace gaitlab::experiments {
+
+/// What a running experiment is given: the run's seed, thread budget and mode, and the writer
+/// of its outputs. Randomness must come from `seed` (and a counter), so results are identical
+/// for the same seed at any thread count.
+struct RunContext {
+  std::uint64_t seed = 1;
+  int threads = 1;     // >= 1
+  bool quick = false;  // a short form of the experiment, for CI
+  io::RunWriter* writer = nullptr;
+  io::Metrics* metrics = nullptr;
+};
+
+/// One registered experiment. `run` reads and validates its keys from `config` (the caller
+/// calls config.finish() afterwards), writes CSV series through ctx.writer and its numbers into
+/// ctx.metrics. The program then writes metrics.json, draws the figures with `plot_script`
+/// (a file under scripts/plot/, run with /usr/bin/python3 on the staging folder), and commits.
+struct Experiment {
+  std::string_view name;         // "fig3-2": also the TOML file's stem and `experiment` key
+  std::string_view thesis_ref;   // "Fig. 3-2"
+  std::string_view title;        // one line
+  std::string_view plot_script;  // "fig3-2.py", or empty for none
+  void (*run)(io::Config& config, RunContext& ctx);
+};
+
+/// Every registered experiment, in thesis order.
+std::span<const Experiment> registry();
+/// The experiment with this name, or nullptr.
+const Experiment* find_experiment(std::string_view name);
+
+}  // namespace gaitlab::experiments

@@ -1,0 +1,428 @@
+#pragma once
+/// The hybrid simulator: integrates a model's continuous dynamics, locates guard crossings on
+/// the dense output to a set time tolerance, applies resets, and reports (never crashes on)
+/// Zeno chatter, step-size underflow, non-finite states and exhausted budgets.
+///
+/// simulate() is a template over the model, so the model's derivative inlines into the
+/// stepper; the loop is allocation-free unless a trajectory or the event log is recorded.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "gaitlab/sim/dopri5.h"
+#include "gaitlab/sim/hybrid_model.h"
+#include "gaitlab/sim/rk4.h"
+#include "gaitlab/sim/root_find.h"
+
+namespace gaitlab::sim {
+
+/// The integration method.
+enum class Method {
+  kDormandPrince45,  // adaptive (or fixed-step) 5th order with 4th-order dense output
+  kRungeKutta4,      // fixed-step 4th order with cubic Hermite dense output
+};
+
+/// How a run ended.
+enum class Status {
+  kReachedFinalTime,       // t reached options.t_final
+  kStopConditionMet,       // the requested section crossing / guard occurrence happened
+  kTerminatedByModel,      // a reset returned ResetAction::kTerminate (e.g. a fall)
+  kZenoChatter,            // too many events in a vanishing time interval
+  kStepSizeUnderflow,      // the adaptive step fell below the minimum step
+  kNonFiniteState,         // the state or its derivative became NaN or infinite
+  kEventBudgetExhausted,   // options.events.max_events events happened
+  kStepBudgetExhausted,    // options.max_steps steps were taken
+};
+
+/// A short name for a status, e.g. "zeno-chatter".
+std::string_view to_string(Status s);
+
+/// True for the statuses that mean the run ended as asked (final time, stop, model's end).
+constexpr bool is_normal_end(Status s) {
+  return s == Status::kReachedFinalTime || s == Status::kStopConditionMet ||
+         s == Status::kTerminatedByModel;
+}
+
+/// Integrator settings. Tolerances apply per component: |err_i| <= atol + rtol·|x_i|.
+struct IntegratorOptions {
+  Method method = Method::kDormandPrince45;
+  bool adaptive = true;        // only kDormandPrince45 can adapt
+  double rtol = 1e-10;         // relative tolerance, > 0
+  double atol = 1e-10;         // absolute tolerance, > 0
+  double initial_step = 0;     // first step [time]; 0 picks one from the dynamics
+  double max_step = std::numeric_limits<double>::infinity();  // [time]
+  double min_step = 1e-14;     // adaptive steps below max(min_step, 16·eps·|t|) underflow
+  double fixed_step = 1e-3;    // step of the fixed-step mode [time]
+};
+
+/// Event location and chatter detection.
+struct EventOptions {
+  double time_tolerance = 1e-10;  // width of the final bracket around each crossing [time]
+  int zeno_events = 10;           // this many events within zeno_window is Zeno, in [2, 256]
+  double zeno_window = 1e-6;      // [time]
+  std::int64_t max_events = 10'000'000;
+};
+
+/// What a run records of its trajectory.
+enum class Sampling {
+  kNone,       // nothing: the fastest, for return maps and sweeps
+  kEveryStep,  // each accepted step's end, plus both sides of every event
+  kInterval,   // every sample_interval via dense output, plus both sides of every event
+};
+
+/// All settings of one run.
+struct SimulationOptions {
+  double t_final = 10;  // [time]
+  IntegratorOptions integrator;
+  EventOptions events;
+  std::int64_t max_steps = 100'000'000;
+  Sampling sampling = Sampling::kNone;
+  double sample_interval = 1e-2;  // [time], for Sampling::kInterval
+  bool record_events = true;      // keep the event log (cheap unless events are many)
+};
+
+/// Index used in the event log for a crossing of the stop surface rather than a model guard.
+inline constexpr int kStopSurface = -1;
+
+/// One located event: its time, which guard (or kStopSurface), the state just before and just
+/// after (equal for a surface crossing, which has no reset).
+template <class State>
+struct EventRecord {
+  double t;
+  int guard;
+  State before;
+  State after;
+};
+
+/// A sampled trajectory: times and states, in order (times may repeat at an event).
+template <class State>
+struct Trajectory {
+  std::vector<double> t;
+  std::vector<State> x;
+};
+
+/// The outcome of a run: how it ended, where (t, x), the samples, the events, and counters.
+template <class State>
+struct SimulationResult {
+  Status status = Status::kReachedFinalTime;
+  double t = 0;
+  State x;
+  Trajectory<State> trajectory;
+  std::vector<EventRecord<State>> events;
+  std::int64_t event_count = 0;  // all events, also when the log is not recorded
+  std::int64_t steps = 0;        // accepted steps
+  std::int64_t rejected_steps = 0;
+  std::int64_t derivative_evaluations = 0;
+};
+
+/// Run until options.t_final (or a model termination / failure).
+struct NoStop {};
+
+/// Stop at the `count`-th crossing of a surface s(t, x) = 0 in `direction`; the run ends on
+/// the surface (within the event time tolerance). Used for Poincaré sections.
+template <class Surface>
+struct SurfaceStop {
+  Surface surface;  // callable: double(double t, const State& x)
+  Crossing direction = Crossing::kRising;
+  int count = 1;
+};
+template <class Surface>
+SurfaceStop(Surface, Crossing, int) -> SurfaceStop<Surface>;
+
+/// Stop right after the reset of the `count`-th event of model guard `guard` (e.g. the
+/// post-impact section of a walker).
+struct GuardStop {
+  int guard = 0;
+  int count = 1;
+};
+
+namespace detail {
+
+template <class T>
+struct IsSurfaceStop : std::false_type {};
+template <class S>
+struct IsSurfaceStop<SurfaceStop<S>> : std::true_type {};
+
+template <class Stop>
+int stop_count(const Stop& stop) {
+  if constexpr (IsSurfaceStop<Stop>::value) {
+    return stop.count;
+  } else {
+    return 1;
+  }
+}
+
+template <ContinuousModel M, class Stepper, class Stop>
+SimulationResult<typename M::State> run(const M& model, const typename M::State& x0, double t0,
+                                        const SimulationOptions& opt, const Stop& stop) {
+  using State = typename M::State;
+  constexpr std::size_t K = guard_count<M>();
+  constexpr bool kSurface = IsSurfaceStop<Stop>::value;
+  constexpr bool kGuardStop = std::is_same_v<Stop, GuardStop>;
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+  SimulationResult<State> r;
+  const IntegratorOptions& io = opt.integrator;
+  const bool adaptive = Stepper::kHasErrorEstimate && io.adaptive;
+  Stepper stepper;
+
+  double t = t0;
+  State x = x0;
+  State f = model.derivative(t, x);
+  r.derivative_evaluations = 1;
+  auto eval_guards = [&](double tt, const State& xx) {
+    if constexpr (K > 0) {
+      return model.guards(tt, xx);
+    } else {
+      return std::array<double, 0>{};
+    }
+  };
+  auto eval_surface = [&](double tt, const State& xx) {
+    if constexpr (kSurface) {
+      return static_cast<double>(stop.surface(tt, xx));
+    } else {
+      return 0.0;
+    }
+  };
+  std::array<double, K> g = eval_guards(t, x);
+  double s = eval_surface(t, x);
+  int stop_hits = 0;
+
+  // Ring buffer of recent event times for Zeno detection.
+  std::array<double, 256> recent{};
+  const int zeno_n = std::clamp(opt.events.zeno_events, 2, 256);
+  std::int64_t ring_pos = 0;
+
+  auto record = [&](double tt, const State& xx) {
+    r.trajectory.t.push_back(tt);
+    r.trajectory.x.push_back(xx);
+  };
+  double next_sample = t0;
+  const bool interval_sampling = opt.sampling == Sampling::kInterval && opt.sample_interval > 0;
+  if (opt.sampling != Sampling::kNone) {
+    record(t, x);
+    next_sample = t0 + opt.sample_interval;
+  }
+  // Samples on (t_begin, t_end] from the dense output of the current step.
+  auto sample_dense = [&](double t_end) {
+    if (!interval_sampling) return;
+    while (next_sample <= t_end) {
+      record(next_sample, stepper.dense(next_sample));
+      next_sample += opt.sample_interval;
+    }
+  };
+  auto finish = [&](Status status) {
+    r.status = status;
+    r.t = t;
+    r.x = x;
+    return r;
+  };
+  if (!x.allFinite() || !f.allFinite()) return finish(Status::kNonFiniteState);
+
+  double h;
+  if (!adaptive) {
+    h = io.fixed_step;
+  } else if (io.initial_step > 0) {
+    h = io.initial_step;
+  } else {
+    // Hairer's starting step: h such that an explicit Euler step changes x by ~tol.
+    const State scale = (io.atol + io.rtol * x.cwiseAbs().array()).matrix();
+    const double d0 = std::sqrt((x.array() / scale.array()).square().mean());
+    const double d1 = std::sqrt((f.array() / scale.array()).square().mean());
+    double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    h0 = std::min(h0, io.max_step);
+    const State f1 = model.derivative(t + h0, State(x + h0 * f));
+    ++r.derivative_evaluations;
+    const double d2 = std::sqrt((((f1 - f).array() / scale.array()).square().mean())) / h0;
+    const double dmax = std::max(d1, d2);
+    const double h1 = dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3)
+                                    : std::pow(0.01 / dmax, 1.0 / Stepper::kOrder);
+    h = std::min({100 * h0, h1, io.max_step});
+  }
+  double err_old = 1e-4;  // PI controller memory (Hairer's facold)
+  bool last_rejected = false;
+  int nonfinite_attempts = 0;
+
+  while (true) {
+    const double remaining = opt.t_final - t;
+    if (remaining <= 16 * kEps * std::max(1.0, std::abs(t))) return finish(Status::kReachedFinalTime);
+    if (r.steps >= opt.max_steps) return finish(Status::kStepBudgetExhausted);
+    bool clipped = false;
+    double h_try = std::min(h, io.max_step);
+    if (h_try >= remaining) {
+      h_try = remaining;
+      clipped = true;
+    }
+    if (adaptive && h_try < std::max(io.min_step, 16 * kEps * std::abs(t)) && !clipped) {
+      return finish(Status::kStepSizeUnderflow);
+    }
+
+    const double err = stepper.attempt(model, t, x, f, h_try, io.rtol, io.atol);
+    r.derivative_evaluations += Stepper::kHasErrorEstimate ? 6 : 4;
+    const State& x1 = stepper.state();
+    if (!x1.allFinite() || !stepper.derivative().allFinite() || !std::isfinite(err)) {
+      // A non-finite trial step may only mean the step was too large; shrink a few times
+      // before concluding that the solution itself is non-finite.
+      ++r.rejected_steps;
+      if (!adaptive || ++nonfinite_attempts > 30) return finish(Status::kNonFiniteState);
+      h = h_try * 0.1;
+      last_rejected = true;
+      continue;
+    }
+    nonfinite_attempts = 0;
+    if (adaptive) {
+      // PI step-size control (Hairer's DOPRI5 with beta = 0.04, safety 0.9, factors [0.2, 10]).
+      constexpr double kBeta = 0.04, kSafe = 0.9, kExpo = 0.2 - kBeta * 0.75;
+      const double fac11 = std::pow(std::max(err, 1e-300), kExpo);
+      if (err > 1) {
+        ++r.rejected_steps;
+        h = h_try / std::min(5.0, fac11 / kSafe);
+        last_rejected = true;
+        continue;
+      }
+      double fac = fac11 / std::pow(err_old, kBeta);
+      fac = std::clamp(fac / kSafe, 0.1, 5.0);
+      double h_new = h_try / fac;
+      if (last_rejected) h_new = std::min(h_new, h_try);
+      err_old = std::max(err, 1e-4);
+      last_rejected = false;
+      h = clipped ? std::max(h, h_new) : h_new;
+    }
+    ++r.steps;
+    const double t1 = t + h_try;
+
+    // Event detection at the step's end: the earliest crossing wins.
+    const std::array<double, K> g1 = eval_guards(t1, x1);
+    const double s1 = eval_surface(t1, x1);
+    int fired = -2;  // -2: none; kStopSurface: the stop surface; >= 0: a model guard
+    double t_event = t1;
+    // A guard that starts the step exactly at zero (left there by a reset, or the stop
+    // surface after a logged crossing) takes its starting sign from a probe one time
+    // tolerance into the step, so a departure and return within one step (a ball's whole
+    // flight) is still found. A model guard already past its crossing at the probe fires
+    // again there: a reset that leaves the state on its own guard is chatter, and the Zeno
+    // detector reports it instead of letting the state fall through the guard.
+    const double probe_dt = std::min(0.5 * h_try, std::max(opt.events.time_tolerance, 1e-15));
+    auto try_candidate = [&](int id, double before, double after, Crossing dir,
+                             auto&& value_at) {
+      double lo = t;
+      if (before == 0) {
+        lo = t + probe_dt;
+        before = value_at(lo, stepper.dense(lo));
+        if (id != kStopSurface && crosses(-before, before, dir)) {
+          if (fired == -2 || lo < t_event) {
+            fired = id;
+            t_event = lo;
+          }
+          return;
+        }
+      }
+      if (!crosses(before, after, dir)) return;
+      const RootBracket rb = locate_root(
+          [&](double tt) { return value_at(tt, stepper.dense(tt)); }, lo, t1, before, after,
+          opt.events.time_tolerance);
+      if (fired == -2 || rb.t < t_event) {
+        fired = id;
+        t_event = rb.t;
+      }
+    };
+    if constexpr (K > 0) {
+      for (std::size_t i = 0; i < K; ++i) {
+        try_candidate(static_cast<int>(i), g[i], g1[i], M::kGuardDirections[i],
+                      [&](double tt, const State& xx) { return model.guards(tt, xx)[i]; });
+      }
+    }
+    if constexpr (kSurface) {
+      try_candidate(kStopSurface, s, s1, stop.direction,
+                    [&](double tt, const State& xx) { return eval_surface(tt, xx); });
+    }
+
+    if (fired == -2) {
+      sample_dense(t1);
+      t = t1;
+      x = x1;
+      f = stepper.derivative();
+      g = g1;
+      s = s1;
+      if (opt.sampling == Sampling::kEveryStep) record(t, x);
+      continue;
+    }
+
+    // An event at t_event in (t, t1]: re-step exactly to it for a full-order state there.
+    sample_dense(std::nextafter(t_event, t));
+    State x_event = x1;
+    if (t_event < t1) {
+      Stepper exact;
+      exact.attempt(model, t, x, f, t_event - t, io.rtol, io.atol);
+      r.derivative_evaluations += Stepper::kHasErrorEstimate ? 6 : 4;
+      x_event = exact.state();
+    }
+    ++r.event_count;
+    recent[ring_pos % zeno_n] = t_event;
+    ++ring_pos;
+    const bool zeno = ring_pos >= zeno_n &&
+                      t_event - recent[(ring_pos - zeno_n) % zeno_n] < opt.events.zeno_window;
+
+    if (fired == kStopSurface) {
+      if (opt.record_events) r.events.push_back({t_event, kStopSurface, x_event, x_event});
+      if (++stop_hits >= stop_count(stop)) {
+        t = t_event;
+        x = x_event;
+        if (opt.sampling != Sampling::kNone) record(t, x);
+        return finish(Status::kStopConditionMet);
+      }
+      // Not yet the requested crossing: go on from the event, on the surface.
+      t = t_event;
+      x = x_event;
+      f = model.derivative(t, x);
+      ++r.derivative_evaluations;
+      g = eval_guards(t, x);
+      s = 0;  // on the surface: the crossing just logged must not fire again
+      if (opt.sampling != Sampling::kNone) record(t, x);
+    } else if constexpr (K > 0) {
+      const Reset<State> reset = model.reset(fired, t_event, x_event);
+      if (opt.record_events) r.events.push_back({t_event, fired, x_event, reset.state});
+      if (opt.sampling != Sampling::kNone) {
+        record(t_event, x_event);
+        record(t_event, reset.state);
+      }
+      t = t_event;
+      x = reset.state;
+      if (reset.action == ResetAction::kTerminate) return finish(Status::kTerminatedByModel);
+      if (!x.allFinite()) return finish(Status::kNonFiniteState);
+      f = model.derivative(t, x);
+      ++r.derivative_evaluations;
+      g = eval_guards(t, x);
+      s = eval_surface(t, x);
+      if constexpr (kGuardStop) {
+        if (fired == stop.guard && ++stop_hits >= stop.count) {
+          return finish(Status::kStopConditionMet);
+        }
+      }
+    }
+    if (interval_sampling) next_sample = std::max(next_sample, t);
+    if (zeno) return finish(Status::kZenoChatter);
+    if (r.event_count >= opt.events.max_events) return finish(Status::kEventBudgetExhausted);
+  }
+}
+
+}  // namespace detail
+
+/// Simulates `model` from state x0 at time t0 under `options`, until the final time, the stop
+/// condition (NoStop, SurfaceStop or GuardStop), a terminating reset, or a failure; see Status.
+template <ContinuousModel M, class Stop = NoStop>
+SimulationResult<typename M::State> simulate(const M& model, const typename M::State& x0,
+                                             double t0, const SimulationOptions& options,
+                                             const Stop& stop = {}) {
+  if (options.integrator.method == Method::kRungeKutta4) {
+    return detail::run<M, Rk4<M>, Stop>(model, x0, t0, options, stop);
+  }
+  return detail::run<M, Dopri5<M>, Stop>(model, x0, t0, options, stop);
+}
+
+}  // namespace gaitlab::sim

@@ -1,0 +1,170 @@
+#include "gaitlab/analysis/fit_return_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/util/random.h"
+
+namespace gaitlab::analysis {
+namespace {
+
+Eigen::VectorXd mean_of(const Trial& t, std::size_t begin, std::size_t end) {
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(t[begin].size());
+  for (std::size_t i = begin; i < end; ++i) m += t[i];
+  return m / static_cast<double>(end - begin);
+}
+
+// Linear interpolation quantile of sorted values, q in [0, 1].
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
+ReturnMapFit fit_linear_return_map(const std::vector<Trial>& trials,
+                                   const ReturnMapFitOptions& options,
+                                   const std::vector<Eigen::VectorXd>& given) {
+  if (options.skip < 0) throw std::invalid_argument("fit: skip must be >= 0");
+  if (options.tail < 1) throw std::invalid_argument("fit: tail must be >= 1");
+  if (options.equilibrium == EquilibriumEstimate::kGiven && given.size() != trials.size()) {
+    throw std::invalid_argument("fit: kGiven needs one equilibrium per trial (" +
+                                std::to_string(given.size()) + " for " +
+                                std::to_string(trials.size()) + " trials)");
+  }
+  Eigen::Index n = -1;
+  for (const Trial& t : trials) {
+    for (const auto& x : t) {
+      if (n < 0) n = x.size();
+      if (x.size() != n) throw std::invalid_argument("fit: crossings of different dimensions");
+    }
+  }
+  if (n <= 0) throw std::invalid_argument("fit: no crossings");
+  const auto skip = static_cast<std::size_t>(options.skip);
+
+  // Pass 1: per-trial offsets for predecessors (X) and successors (Y).
+  struct Used {
+    std::size_t index;
+    Eigen::VectorXd x_offset, y_offset;
+  };
+  std::vector<Used> used;
+  for (std::size_t j = 0; j < trials.size(); ++j) {
+    const Trial& t = trials[j];
+    if (t.size() < skip + 2) continue;
+    Used u{j, {}, {}};
+    switch (options.equilibrium) {
+      case EquilibriumEstimate::kTrialMean:
+        u.x_offset = mean_of(t, skip, t.size());
+        u.y_offset = u.x_offset;
+        break;
+      case EquilibriumEstimate::kTailMean: {
+        const std::size_t k = std::min<std::size_t>(options.tail, t.size() - skip);
+        u.x_offset = mean_of(t, t.size() - k, t.size());
+        u.y_offset = u.x_offset;
+        break;
+      }
+      case EquilibriumEstimate::kFixedEffects:
+        u.x_offset = mean_of(t, skip, t.size() - 1);
+        u.y_offset = mean_of(t, skip + 1, t.size());
+        break;
+      case EquilibriumEstimate::kGiven:
+        if (given[j].size() != n) throw std::invalid_argument("fit: given equilibrium size");
+        u.x_offset = given[j];
+        u.y_offset = given[j];
+        break;
+    }
+    used.push_back(std::move(u));
+  }
+  // Pass 2: the normal equations X Xᵀ and Y Xᵀ, accumulated without forming X and Y.
+  Eigen::MatrixXd xxt = Eigen::MatrixXd::Zero(n, n), yxt = Eigen::MatrixXd::Zero(n, n);
+  int pairs = 0;
+  for (const Used& u : used) {
+    const Trial& t = trials[u.index];
+    for (std::size_t i = skip; i + 1 < t.size(); ++i) {
+      const Eigen::VectorXd dx = t[i] - u.x_offset, dy = t[i + 1] - u.y_offset;
+      xxt.noalias() += dx * dx.transpose();
+      yxt.noalias() += dy * dx.transpose();
+      ++pairs;
+    }
+  }
+  if (pairs < n) {
+    throw std::invalid_argument("fit: " + std::to_string(pairs) + " crossing pairs for a " +
+                                std::to_string(n) + "-dimensional map");
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(xxt);
+  if (lu.rank() < n) {
+    throw std::invalid_argument("fit: the deviations do not span the section (X Xᵀ is singular)");
+  }
+  ReturnMapFit fit;
+  fit.a = lu.solve(yxt.transpose()).transpose();  // A = Y Xᵀ (X Xᵀ)⁻¹, X Xᵀ symmetric
+  fit.eigenvalues = sorted_eigenvalues(fit.a);
+  fit.pairs = pairs;
+  fit.trials_used = static_cast<int>(used.size());
+  const Eigen::MatrixXd i_minus_a = Eigen::MatrixXd::Identity(n, n) - fit.a;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu_eq(i_minus_a);
+  double sq = 0;
+  for (const Used& u : used) {
+    const Trial& t = trials[u.index];
+    Eigen::VectorXd eq = u.x_offset;
+    if (options.equilibrium == EquilibriumEstimate::kFixedEffects) {
+      eq = lu_eq.solve(Eigen::VectorXd(u.y_offset - fit.a * u.x_offset));
+    }
+    fit.equilibria.push_back(eq);
+    for (std::size_t i = skip; i + 1 < t.size(); ++i) {
+      sq += (t[i + 1] - u.y_offset - fit.a * (t[i] - u.x_offset)).squaredNorm();
+    }
+  }
+  fit.residual_rms = std::sqrt(sq / (static_cast<double>(pairs) * static_cast<double>(n)));
+  return fit;
+}
+
+BootstrapEigenvalues bootstrap_eigenvalues(const std::vector<Trial>& trials,
+                                           const ReturnMapFitOptions& options, int resamples,
+                                           double level, std::uint64_t seed, int threads) {
+  if (resamples < 1) throw std::invalid_argument("bootstrap: resamples must be >= 1");
+  if (!(level > 0 && level < 1)) throw std::invalid_argument("bootstrap: level in (0, 1)");
+  BootstrapEigenvalues out;
+  out.fit = fit_linear_return_map(trials, options);
+  out.level = level;
+  const auto n_eig = out.fit.eigenvalues.size();
+  const auto samples = parallel::parallel_map(
+      static_cast<std::size_t>(resamples), threads,
+      [&](std::size_t r) -> std::optional<Eigen::VectorXcd> {
+        Rng rng(seed, r);
+        std::vector<Trial> sample;
+        sample.reserve(trials.size());
+        for (std::size_t k = 0; k < trials.size(); ++k) sample.push_back(trials[rng.below(trials.size())]);
+        try {
+          return fit_linear_return_map(sample, options).eigenvalues;
+        } catch (const std::invalid_argument&) {
+          return std::nullopt;  // a degenerate resample (too few distinct trials)
+        }
+      });
+  std::vector<std::vector<double>> moduli(n_eig), reals(n_eig);
+  for (const auto& s : samples) {
+    if (!s) continue;
+    ++out.resamples;
+    for (Eigen::Index k = 0; k < n_eig; ++k) {
+      moduli[k].push_back(std::abs((*s)[k]));
+      reals[k].push_back((*s)[k].real());
+    }
+  }
+  if (out.resamples == 0) throw std::invalid_argument("bootstrap: no resample could be fitted");
+  const double lo = (1 - level) / 2, hi = 1 - lo;
+  for (Eigen::Index k = 0; k < n_eig; ++k) {
+    out.intervals.push_back({out.fit.eigenvalues[k], quantile(moduli[k], lo),
+                             quantile(moduli[k], hi), quantile(reals[k], lo),
+                             quantile(reals[k], hi)});
+  }
+  return out;
+}
+
+}  // namespace gaitlab::analysis

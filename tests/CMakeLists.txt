@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable for the whole suite; tests/ mirrors src/.
+file(GLOB_RECURSE GAITLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES})
+target_link_libraries(gaitlab_tests PRIVATE gaitlab_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>")
+add_dependencies(gaitlab_tests gaitlab)
+gtest_discover_tests(gaitlab_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600)
