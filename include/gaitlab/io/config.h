@@ -42,7 +42,9 @@ struct Range {
   /// Named constructors: any() is (-inf, inf); at_least(lo) [lo, inf); greater_than(lo)
   /// (lo, inf); closed [lo, hi]; open (lo, hi); half_open [lo, hi).
   static Range any() { return {}; }
-  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range at_least(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), true, true};
+  }
   static Range greater_than(double lo) {
     return {lo, std::numeric_limits<double>::infinity(), false, true};
   }
@@ -58,6 +60,7 @@ struct Range {
 
 /// One TOML table of a configuration file, with the file name and dotted key path kept for
 /// error messages. Reads mark keys as used; finish() rejects any key that was never read.
+/// Not thread-safe: read the configuration on one thread, before starting workers.
 class Config {
  public:
   /// Parses a file. With `quick`, a top-level `[quick]` table, if present, is merged over the
@@ -102,7 +105,7 @@ class Config {
   void finish() const;
 
   /// Sets (or replaces) an integer, e.g. to record a command-line override (`--seed`) in the
-  /// effective configuration. Setting does not count as a read.
+  /// effective configuration. A key set by the program is never reported by finish().
   void set_integer(std::string_view key, std::int64_t value);
 
   /// The effective configuration (after the quick merge) as TOML text, for the run's record.

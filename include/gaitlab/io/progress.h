@@ -14,14 +14,20 @@ namespace gaitlab::io {
 /// advance() may be called from any worker thread.
 class Progress {
  public:
+  /// kAuto follows set_default_mode(), and when that is kAuto too, whether stderr is a
+  /// terminal; kAlways and kNever override both.
   enum class Mode { kAuto, kAlways, kNever };
+  /// Starts counting `total` units (0 is allowed and shows as complete) and draws the first line.
   Progress(std::string label, std::size_t total, Mode mode = Mode::kAuto);
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
   ~Progress();  // finishes the line
 
+  /// Records `n` more completed units; redraws if 0.1 s passed since the last redraw.
   void advance(std::size_t n = 1);
+  /// Units completed so far.
   std::size_t done() const { return done_.load(std::memory_order_relaxed); }
+  /// Units expected in all.
   std::size_t total() const { return total_; }
 
   /// Global switch used by the program (`--quiet`, or not a terminal).

@@ -30,11 +30,11 @@ struct CsvTable {
 /// tolerance for agreement, or an independent reference (e.g. a closed form).
 struct Metric {
   double value = 0;
-  std::string unit;                  // "" for dimensionless
-  std::optional<double> thesis;      // the thesis's number, when it prints one
-  std::optional<double> reference;   // an independent reference value (closed form, series)
-  std::string reference_source;      // what `reference` is, e.g. "small-mu series"
-  std::optional<double> tolerance;   // |value - (thesis or reference)| <= tolerance agrees
+  std::string unit;                 // "" for dimensionless
+  std::optional<double> thesis;     // the thesis's number, when it prints one
+  std::optional<double> reference;  // an independent reference value (closed form, series)
+  std::string reference_source;     // what `reference` is, e.g. "small-mu series"
+  std::optional<double> tolerance;  // |value - (thesis or reference)| <= tolerance agrees
   std::string note;
 
   /// True/false when a comparison value and a tolerance exist; nullopt otherwise.
@@ -64,8 +64,9 @@ class Metrics {
 /// The staging folder of one run. Not thread-safe: one writer per run.
 class RunWriter {
  public:
-  /// Creates the staging folder `destination.partial-PID` (and missing parents), replacing a
-  /// stale one of the same name. Throws std::runtime_error naming the path on failure.
+  /// Creates the staging folder `destination.partial-PID` (and missing parents). Staging
+  /// folders of `destination` left by killed processes (whose pid is gone) are removed first.
+  /// Throws std::runtime_error naming the path on failure.
   explicit RunWriter(std::filesystem::path destination);
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;

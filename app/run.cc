@@ -1,0 +1,64 @@
+/// `gaitlab run FILE.toml`: one experiment into one folder (default out/<experiment>).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "gaitlab/experiments/runner.h"
+
+namespace gaitlab::app {
+namespace {
+
+struct RunArgs {
+  std::string file;
+  std::string out;
+  RunFlags flags;
+};
+
+int execute_run(const RunArgs& args) {
+  io::Config config = io::Config::load_file(args.file, args.flags.quick);
+  const experiments::Experiment& experiment = experiments::experiment_from_config(config);
+  const std::string name(experiment.name);
+
+  experiments::RunOptions options;
+  options.out_dir =
+      args.out.empty() ? std::filesystem::path("out") / name : std::filesystem::path(args.out);
+  if (args.flags.seed_given) options.seed = args.flags.seed;
+  options.threads = args.flags.threads;
+  options.quick = args.flags.quick;
+
+  experiments::RunOutcome outcome;
+  try {
+    outcome = experiments::run_experiment(experiment, config, options);
+  } catch (const io::ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("experiment " + name + " failed: " + e.what());
+  }
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.3g", outcome.wall_time_s);
+  std::cout << name << " (" << experiment.thesis_ref << "): " << seconds << " s, results in "
+            << outcome.dir.string() << "\n";
+  for (const auto& [metric_name, metric] : outcome.metrics.items()) {
+    std::cout << "  " << experiments::format_metric_line(metric_name, metric) << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& parent) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd =
+      parent.add_subcommand("run", "Run one experiment from its TOML file into a folder");
+  cmd->footer(
+      "Writes metrics.json, config.toml (the effective configuration), CSV series and PNG "
+      "figures.\nThe output folder is replaced only when the run succeeds; a failed run leaves "
+      "it untouched.");
+  cmd->add_option("FILE", args->file, "Experiment file, e.g. experiments/fig3-2.toml")->required();
+  cmd->add_option("-o,--out", args->out, "Output folder (default out/<experiment>)");
+  add_run_flags(*cmd, args->flags);
+  return {cmd, [args] { return execute_run(*args); }};
+}
+
+}  // namespace gaitlab::app

@@ -1,0 +1,40 @@
+"""Fig. 3-2: a Van der Pol trajectory in state space with the Poincaré section x = 0 (left),
+and the return map through that section with the line of slope one and the staircase of the
+trajectory's crossings (right)."""
+import math
+
+from common import plt, read_csv, run_dir, save
+
+folder = run_dir()
+traj = read_csv(folder, "trajectory.csv")
+rmap = read_csv(folder, "return_map.csv")
+stairs = read_csv(folder, "staircase.csv")
+
+fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.5))
+left.plot(traj["x"], traj["xdot"], lw=1.0, color="k")
+left.axvline(0.0, color="tab:red", lw=1.0, label="section x = 0, ẋ > 0")
+left.set_xlabel("x")
+left.set_ylabel("ẋ")
+left.set_title("Van der Pol trajectory")
+left.legend(loc="lower right", fontsize=8)
+
+pairs = [(a, b) for a, b in zip(rmap["xdot_n"], rmap["xdot_next"]) if not math.isnan(b)]
+right.plot([p[0] for p in pairs], [p[1] for p in pairs], color="tab:blue", lw=1.2,
+           label="return map r(ẋ)")
+hi = max(rmap["xdot_n"])
+right.plot([0, hi], [0, hi], color="0.5", lw=0.8, ls="--", label="slope one")
+# The staircase (cobweb) of the sample trajectory's successive crossings.
+xs, ys = [], []
+for a, b in zip(stairs["xdot_n"], stairs["xdot_next"]):
+    xs += [a, a]
+    ys += [a, b]
+right.plot(xs, ys, color="k", lw=0.8)
+right.plot(stairs["xdot_n"], stairs["xdot_next"], "o", color="k", ms=3,
+           label="simulated crossings")
+right.set_xlabel("ẋ_n")
+right.set_ylabel("ẋ_{n+1}")
+right.set_title("Return map through x = 0")
+right.set_xlim(0, hi)
+right.set_ylim(0, hi)
+right.legend(loc="lower right", fontsize=8)
+save(fig, folder, "fig3-2.png")

@@ -1,0 +1,107 @@
+// The least-squares return-map fit of thesis 4.5 recovers a known linear map from noisy trials,
+// each with its own equilibrium; the bootstrap intervals cover the true eigenvalues.
+#include "gaitlab/analysis/fit_return_map.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "gaitlab/util/random.h"
+
+namespace gaitlab::analysis {
+namespace {
+
+// A 3 × 3 map with eigenvalues 0.8, 0.5 and 0.3, in a non-orthogonal basis.
+Eigen::Matrix3d known_map() {
+  Eigen::Matrix3d v;
+  v << 1, 0.3, 0, 0.2, 1, 0.4, 0, -0.3, 1;
+  return v * Eigen::Vector3d(0.8, 0.5, 0.3).asDiagonal() * v.inverse();
+}
+
+// Trials of x^{i+1} − x* = A (x^i − x*) + noise, each from its own equilibrium and start.
+std::vector<Trial> make_trials(int trials, int crossings, double noise, std::uint64_t seed) {
+  const Eigen::Matrix3d a = known_map();
+  std::vector<Trial> out;
+  for (int j = 0; j < trials; ++j) {
+    Rng rng(seed, static_cast<std::uint64_t>(j));
+    const Eigen::Vector3d eq(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    Eigen::Vector3d x = eq + Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+    Trial t;
+    for (int i = 0; i < crossings; ++i) {
+      t.emplace_back(x);
+      x = eq + a * (x - eq) + noise * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+TEST(FitReturnMap, RecoversExactMapWithoutNoise) {
+  const auto trials = make_trials(10, 8, 0.0, 1);
+  const auto fit = fit_linear_return_map(trials, {EquilibriumEstimate::kFixedEffects});
+  EXPECT_LT((fit.a - known_map()).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_NEAR(std::abs(fit.eigenvalues[0]), 0.8, 1e-10);
+  EXPECT_NEAR(std::abs(fit.eigenvalues[2]), 0.3, 1e-10);
+  EXPECT_LT(fit.residual_rms, 1e-12);
+}
+
+TEST(FitReturnMap, FixedEffectsRecoverMapAndEquilibriaFromNoisyTrials) {
+  const auto trials = make_trials(60, 15, 0.02, 2);
+  const auto fit = fit_linear_return_map(trials, {EquilibriumEstimate::kFixedEffects});
+  EXPECT_EQ(fit.trials_used, 60);
+  EXPECT_EQ(fit.pairs, 60 * 14);
+  EXPECT_NEAR(std::abs(fit.eigenvalues[0]), 0.8, 0.03);
+  EXPECT_NEAR(std::abs(fit.eigenvalues[1]), 0.5, 0.05);
+  EXPECT_NEAR(std::abs(fit.eigenvalues[2]), 0.3, 0.05);
+  // The recovered equilibrium of trial 0 against the one it was generated from.
+  Rng rng(2, 0);
+  const Eigen::Vector3d eq0(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+  EXPECT_LT((fit.equilibria[0] - eq0).norm(), 0.1);
+}
+
+TEST(FitReturnMap, GivenEquilibriaGiveTheThesisEstimator) {
+  // With the true x*_j supplied, A = Y Xᵀ (X Xᵀ)⁻¹ is the thesis's estimator exactly.
+  const auto trials = make_trials(20, 10, 0.0, 3);
+  std::vector<Eigen::VectorXd> given;
+  for (int j = 0; j < 20; ++j) {
+    Rng rng(3, static_cast<std::uint64_t>(j));
+    given.emplace_back(Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)));
+  }
+  const auto fit = fit_linear_return_map(trials, {EquilibriumEstimate::kGiven}, given);
+  EXPECT_LT((fit.a - known_map()).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+TEST(FitReturnMap, TrialMeanIsBiasedForConvergingTrials) {
+  // The per-trial mean includes the transient, so it misplaces x* and biases A: the reason
+  // the fixed-effects estimate is the default.
+  const auto trials = make_trials(40, 6, 0.0, 4);
+  const auto mean_fit = fit_linear_return_map(trials, {EquilibriumEstimate::kTrialMean});
+  const auto fe_fit = fit_linear_return_map(trials, {EquilibriumEstimate::kFixedEffects});
+  EXPECT_GT((mean_fit.a - known_map()).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((fe_fit.a - known_map()).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+TEST(FitReturnMap, BootstrapIntervalsCoverTrueEigenvaluesAndAreThreadIndependent) {
+  const auto trials = make_trials(60, 15, 0.02, 5);
+  const auto one = bootstrap_eigenvalues(trials, {}, 200, 0.95, 42, 1);
+  const auto two = bootstrap_eigenvalues(trials, {}, 200, 0.95, 42, 2);
+  ASSERT_EQ(one.intervals.size(), 3u);
+  const double truth[3] = {0.8, 0.5, 0.3};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LE(one.intervals[k].modulus_low, truth[k]) << k;
+    EXPECT_GE(one.intervals[k].modulus_high, truth[k]) << k;
+    EXPECT_LT(one.intervals[k].modulus_high - one.intervals[k].modulus_low, 0.2) << k;
+    EXPECT_EQ(one.intervals[k].modulus_low, two.intervals[k].modulus_low) << k;
+    EXPECT_EQ(one.intervals[k].modulus_high, two.intervals[k].modulus_high) << k;
+  }
+  EXPECT_EQ(one.resamples, 200);
+}
+
+TEST(FitReturnMap, RejectsTooLittleData) {
+  std::vector<Trial> trials{{Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()}};
+  EXPECT_THROW(fit_linear_return_map(trials), std::invalid_argument);
+  EXPECT_THROW(fit_linear_return_map({}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitlab::analysis

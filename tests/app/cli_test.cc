@@ -1,0 +1,235 @@
+// End-to-end checks of the `gaitlab` program: exit codes and the messages users see.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gaitlab/experiments/experiment.h"
+#include "gaitlab/version.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+/// Runs the gaitlab binary with `args` (already shell-quoted where needed).
+Result gaitlab(const std::string& args) {
+  const std::string command = std::string("'") + GAITLAB_BINARY + "' " + args + " 2>&1";
+  Result r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+/// `s` in single quotes, as the shell and the error messages write names. (Built by appending:
+/// GCC 12 gives a false -Wrestrict warning for "'" + std::string.)
+std::string single_quoted(std::string_view s) {
+  std::string out = "'";
+  out += s;
+  out += '\'';
+  return out;
+}
+
+/// A fresh empty folder for one test, removed at the end.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("gaitlab-cli-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  /// Writes `text` to a file in this folder and returns its quoted path.
+  std::string file(const std::string& name, const std::string& text) const {
+    std::ofstream(path_ / name) << text;
+    return single_quoted((path_ / name).string());
+  }
+  std::string quoted(const std::string& name) const {
+    return single_quoted((path_ / name).string());
+  }
+
+ private:
+  fs::path path_;
+};
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+TEST(Cli, HelpExitsZeroAndNamesTheSubcommands) {
+  const auto r = gaitlab("--help");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* sub : {"list", "run", "reproduce", "--quiet", "--version"}) {
+    EXPECT_TRUE(contains(r.output, sub)) << sub << "\n" << r.output;
+  }
+  const auto run_help = gaitlab("run --help");
+  EXPECT_EQ(run_help.exit_code, 0);
+  for (const char* opt : {"--out", "--seed", "--threads", "--quick"}) {
+    EXPECT_TRUE(contains(run_help.output, opt)) << opt << "\n" << run_help.output;
+  }
+}
+
+TEST(Cli, VersionPrintsTheVersion) {
+  const auto r = gaitlab("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.output, gaitlab::kVersion)) << r.output;
+}
+
+TEST(Cli, NoSubcommandOrBadOptionIsAUsageError) {
+  EXPECT_EQ(gaitlab("").exit_code, 2);
+  EXPECT_EQ(gaitlab("run").exit_code, 2);  // FILE is required
+  EXPECT_EQ(gaitlab("frobnicate").exit_code, 2);
+}
+
+TEST(Cli, ListShowsEveryRegisteredExperiment) {
+  const auto r = gaitlab("list");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const auto& e : gaitlab::experiments::registry()) {
+    EXPECT_TRUE(contains(r.output, std::string(e.name))) << r.output;
+    EXPECT_TRUE(contains(r.output, std::string(e.thesis_ref))) << r.output;
+  }
+}
+
+TEST(Cli, MissingExperimentNameListsTheValidNames) {
+  TempDir tmp;
+  const auto file = tmp.file("x.toml", "seed = 3\n");
+  const auto r = gaitlab("run " + file + " --out " + tmp.quoted("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "error: ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "key 'experiment' is required")) << r.output;
+  for (const auto& e : gaitlab::experiments::registry()) {
+    EXPECT_TRUE(contains(r.output, single_quoted(e.name))) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
+}
+
+TEST(Cli, UnknownExperimentNameListsTheValidNames) {
+  TempDir tmp;
+  const auto file = tmp.file("x.toml", "experiment = \"fig9-9-nonexistent\"\n");
+  const auto r = gaitlab("run " + file);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "fig9-9-nonexistent")) << r.output;
+  for (const auto& e : gaitlab::experiments::registry()) {
+    EXPECT_TRUE(contains(r.output, single_quoted(e.name))) << r.output;
+  }
+}
+
+TEST(Cli, MissingFileAndParseErrorsAreUsageErrors) {
+  TempDir tmp;
+  const auto missing = gaitlab("run " + tmp.quoted("missing.toml"));
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_TRUE(contains(missing.output, "missing.toml")) << missing.output;
+  const auto bad = gaitlab("run " + tmp.file("bad.toml", "experiment = \n"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "bad.toml:1:")) << bad.output;
+}
+
+TEST(Cli, OutOfRangeValueNamesTheKeyAndTheRange) {
+  if (gaitlab::experiments::registry().empty()) GTEST_SKIP() << "no experiments registered";
+  TempDir tmp;
+  const std::string name(gaitlab::experiments::registry().front().name);
+  const auto file = tmp.file("x.toml", "experiment = \"" + name + "\"\nseed = -5\n");
+  const auto r = gaitlab("run " + file + " --out " + tmp.quoted("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "key 'seed' = -5 is out of range")) << r.output;
+  EXPECT_TRUE(contains(r.output, "[0, inf)")) << r.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
+}
+
+TEST(Cli, OutOfRangeCommandLineOptionsAreUsageErrors) {
+  TempDir tmp;
+  const auto file = tmp.file("x.toml", "seed = 3\n");
+  const auto threads = gaitlab("run " + file + " --threads 0");
+  EXPECT_EQ(threads.exit_code, 2) << threads.output;
+  EXPECT_TRUE(contains(threads.output, "--threads")) << threads.output;
+  EXPECT_EQ(gaitlab("run " + file + " --threads 1025").exit_code, 2);
+  EXPECT_EQ(gaitlab("run " + file + " --seed -1").exit_code, 2);
+  EXPECT_EQ(gaitlab("run " + file + " --seed 9223372036854775808").exit_code, 2);
+  EXPECT_EQ(gaitlab("run " + file + " --seed abc").exit_code, 2);
+}
+
+TEST(Cli, UnknownKeyExitsTwoNamesTheKeyAndWritesNothing) {
+  if (gaitlab::experiments::registry().empty()) GTEST_SKIP() << "no experiments registered";
+  const std::string name(gaitlab::experiments::registry().front().name);
+  const fs::path shipped = fs::path(GAITLAB_SOURCE_DIR) / "experiments" / (name + ".toml");
+  if (!fs::exists(shipped)) GTEST_SKIP() << shipped << " does not exist yet";
+  std::ifstream in(shipped);
+  std::stringstream text;
+  text << in.rdbuf();
+  TempDir tmp;
+  // Root-table keys must come before the first [table] header, so the typo goes first.
+  const auto file = tmp.file("typo.toml", "bogus_parameter_xyz = 1\n" + text.str());
+  const auto r = gaitlab("--quiet run " + file + " --quick --threads 2 --out " + tmp.quoted("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "unknown key 'bogus_parameter_xyz'")) << r.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out" / "metrics.json"));
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
+  for (const auto& entry : fs::directory_iterator(tmp.path())) {
+    EXPECT_FALSE(contains(entry.path().filename().string(), ".partial-")) << entry.path();
+  }
+}
+
+TEST(Cli, ReproduceRejectsAnUnknownOnlyName) {
+  TempDir tmp;
+  const auto r = gaitlab("reproduce --only no-such-experiment --out " + tmp.quoted("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "no-such-experiment")) << r.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out" / "summary.json"));
+}
+
+TEST(Cli, ReproduceReportsAFailureWithExitOneAndASummary) {
+  if (gaitlab::experiments::registry().empty()) GTEST_SKIP() << "no experiments registered";
+  const std::string name(gaitlab::experiments::registry().front().name);
+  TempDir tmp;
+  fs::create_directories(tmp.path() / "exps");
+  // An experiment file with a typo: the run fails, the others are not selected.
+  tmp.file("exps/" + name + ".toml", "experiment = \"" + name + "\"\nseed = -1\n");
+  const auto r = gaitlab("--quiet reproduce --only " + name + " --experiments-dir " +
+                         tmp.quoted("exps") + " --out " + tmp.quoted("out"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "error: experiment " + name + " failed")) << r.output;
+  std::ifstream in(tmp.path() / "out" / "summary.json");
+  std::stringstream summary;
+  summary << in.rdbuf();
+  EXPECT_TRUE(contains(summary.str(), "\"status\": \"failed\"")) << summary.str();
+  EXPECT_TRUE(contains(summary.str(), "\"name\": \"" + name + "\"")) << summary.str();
+  EXPECT_FALSE(fs::exists(tmp.path() / "out" / name));
+}
+
+TEST(Cli, RunOfAShippedExperimentCommitsAMetricsRecord) {
+  if (gaitlab::experiments::registry().empty()) GTEST_SKIP() << "no experiments registered";
+  const std::string name(gaitlab::experiments::registry().front().name);
+  const fs::path shipped = fs::path(GAITLAB_SOURCE_DIR) / "experiments" / (name + ".toml");
+  if (!fs::exists(shipped)) GTEST_SKIP() << shipped << " does not exist yet";
+  TempDir tmp;
+  const auto r = gaitlab("--quiet run " + single_quoted(shipped.string()) +
+                         " --quick --seed 5 --threads 2 --out " + tmp.quoted("out"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "results in ")) << r.output;
+  std::ifstream in(tmp.path() / "out" / "metrics.json");
+  std::stringstream record;
+  record << in.rdbuf();
+  EXPECT_TRUE(contains(record.str(), "\"experiment\": \"" + name + "\"")) << record.str();
+  EXPECT_TRUE(contains(record.str(), "\"seed\": 5")) << record.str();
+  EXPECT_TRUE(fs::exists(tmp.path() / "out" / "config.toml"));
+}
+
+}  // namespace
