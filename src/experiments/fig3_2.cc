@@ -68,6 +68,7 @@ struct VanDerPolWithDivergence {
 
 void run_fig3_2(io::Config& config, RunContext& ctx) {
   const Fig32Params p = read_params(config);
+  ctx.parameters_read();
   const VanDerPol vdp({p.mu});
 
   sim::SimulationOptions options;

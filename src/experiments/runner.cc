@@ -188,6 +188,7 @@ RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
   ctx.quick = options.quick;
   ctx.writer = &writer;
   ctx.metrics = &outcome.metrics;
+  ctx.config = &config;
 
   const auto started_at = std::chrono::system_clock::now();
   const auto t0 = std::chrono::steady_clock::now();

@@ -21,12 +21,20 @@ struct RunContext {
   bool quick = false;  // a short form of the experiment, for CI
   io::RunWriter* writer = nullptr;
   io::Metrics* metrics = nullptr;
+  io::Config* config = nullptr;  // the run's configuration, for parameters_read()
+
+  /// Called by an experiment once it has read all its keys and before any heavy work: rejects
+  /// unknown keys at once, so a typo does not cost a whole run.
+  void parameters_read() const {
+    if (config) config->finish();
+  }
 };
 
-/// One registered experiment. `run` reads and validates its keys from `config` (the caller
-/// calls config.finish() afterwards), writes CSV series through ctx.writer and its numbers into
-/// ctx.metrics. The program then writes metrics.json, draws the figures with `plot_script`
-/// (a file under scripts/plot/, run with /usr/bin/python3 on the staging folder), and commits.
+/// One registered experiment. `run` reads and validates its keys from `config`, calls
+/// ctx.parameters_read(), then writes CSV series through ctx.writer and its numbers into
+/// ctx.metrics. The runner then checks for unknown keys again, writes config.toml, draws the
+/// figures with `plot_script` (a file under scripts/plot/, run with /usr/bin/python3 on the
+/// staging folder), writes metrics.json last, and commits.
 struct Experiment {
   std::string_view name;         // "fig3-2": also the TOML file's stem and `experiment` key
   std::string_view thesis_ref;   // "Fig. 3-2"
