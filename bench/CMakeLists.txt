@@ -1,10 +1,12 @@
 find_package(benchmark REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 
-# Our simulator and analyses against the strong C++ peer (Boost.Odeint) in one binary.
+# Our simulator and analyses against the strong C++ peer (Boost.Odeint) in one binary; the
+# scipy peer (peers/scipy_vdp.py) runs beside it from bench/run.
 file(GLOB GAITLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/peers/*.cc)
 if(GAITLAB_BENCH_SOURCES)
   add_executable(gaitlab_bench ${GAITLAB_BENCH_SOURCES})
+  target_include_directories(gaitlab_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(gaitlab_bench PRIVATE gaitlab_lib benchmark::benchmark Boost::boost)
 endif()
