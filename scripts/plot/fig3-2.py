@@ -11,7 +11,19 @@ rmap = read_csv(folder, "return_map.csv")
 stairs = read_csv(folder, "staircase.csv")
 
 fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.5))
-left.plot(traj["x"], traj["xdot"], lw=1.0, color="k")
+COLORS = ("k", "tab:green")
+
+
+def select(table, k):
+    """The rows of one trajectory (column `trajectory` == k) of a table."""
+    keep = [i for i, v in enumerate(table["trajectory"]) if int(v) == k]
+    return {c: [vals[i] for i in keep] for c, vals in table.items()}
+
+
+for k in (0, 1):
+    part = select(traj, k)
+    left.plot(part["x"], part["xdot"], lw=0.9, color=COLORS[k],
+              label=("from inside" if k == 0 else "from outside"))
 left.axvline(0.0, color="tab:red", lw=1.0, label="section x = 0, ẋ > 0")
 left.set_xlabel("x")
 left.set_ylabel("ẋ")
@@ -23,14 +35,16 @@ right.plot([p[0] for p in pairs], [p[1] for p in pairs], color="tab:blue", lw=1.
            label="return map r(ẋ)")
 hi = max(rmap["xdot_n"])
 right.plot([0, hi], [0, hi], color="0.5", lw=0.8, ls="--", label="slope one")
-# The staircase (cobweb) of the sample trajectory's successive crossings.
-xs, ys = [], []
-for a, b in zip(stairs["xdot_n"], stairs["xdot_next"]):
-    xs += [a, a]
-    ys += [a, b]
-right.plot(xs, ys, color="k", lw=0.8)
-right.plot(stairs["xdot_n"], stairs["xdot_next"], "o", color="k", ms=3,
-           label="simulated crossings")
+# The staircases (cobwebs) of the sample trajectories' successive crossings.
+for k in (0, 1):
+    part = select(stairs, k)
+    xs, ys = [], []
+    for a, b in zip(part["xdot_n"], part["xdot_next"]):
+        xs += [a, a]
+        ys += [a, b]
+    right.plot(xs, ys, color=COLORS[k], lw=0.8)
+    right.plot(part["xdot_n"], part["xdot_next"], "o", color=COLORS[k], ms=3,
+               label="simulated crossings" if k == 0 else None)
 right.set_xlabel("ẋ_n")
 right.set_ylabel("ẋ_{n+1}")
 right.set_title("Return map through x = 0")

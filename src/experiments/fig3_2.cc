@@ -1,8 +1,11 @@
 #include "gaitlab/experiments/fig3_2.h"
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/analysis/return_map.h"
@@ -18,14 +21,14 @@ using Coords = Eigen::Matrix<double, 1, 1>;
 
 /// The typed parameters of fig3-2, read and validated once from the TOML file.
 struct Fig32Params {
-  double mu;                    // Van der Pol μ, >= 0
-  double initial_position;      // x(0) of the sample trajectory
-  double initial_velocity;      // ẋ(0) of the sample trajectory
-  double trajectory_duration;   // [time] of the sample trajectory
-  double sample_interval;       // [time] between trajectory samples
-  double map_min, map_max;      // range of ẋ_n drawn for the return map curve, 0 < min < max
-  int map_points;               // points on the return map curve, >= 2
-  double tolerance;             // integrator rtol = atol, and event time tolerance
+  double mu;                     // Van der Pol μ, >= 0
+  VanDerPol::State inner_start;  // (x, ẋ)(0) of the trajectory spiralling out onto the cycle
+  VanDerPol::State outer_start;  // (x, ẋ)(0) of the trajectory spiralling in onto it
+  double trajectory_duration;    // [time] of the sample trajectory
+  double sample_interval;        // [time] between trajectory samples
+  double map_min, map_max;       // range of ẋ_n drawn for the return map curve, 0 < min < max
+  int map_points;                // points on the return map curve, >= 2
+  double tolerance;              // integrator rtol = atol, and event time tolerance
 };
 
 Fig32Params read_params(io::Config& c) {
@@ -33,18 +36,19 @@ Fig32Params read_params(io::Config& c) {
   io::Config& model = c.table("model");
   p.mu = model.number("mu", 0.2, io::Range::at_least(0));
   io::Config& traj = c.table("trajectory");
-  p.initial_position = traj.number("initial_position", 0.1, io::Range::closed(-10, 10));
-  p.initial_velocity = traj.number("initial_velocity", 0.0, io::Range::closed(-10, 10));
+  const auto inner = traj.numbers("inner_start", {0.1, 0.0}, io::Range::closed(-10, 10), 2, 2);
+  const auto outer = traj.numbers("outer_start", {0.0, 3.5}, io::Range::closed(-10, 10), 2, 2);
+  p.inner_start = VanDerPol::State(inner[0], inner[1]);
+  p.outer_start = VanDerPol::State(outer[0], outer[1]);
   p.trajectory_duration = traj.number("duration", 40.0, io::Range::open(0, 1e4));
   p.sample_interval = traj.number("sample_interval", 0.02, io::Range::open(0, 1));
   io::Config& map = c.table("return_map");
   p.map_min = map.number("min_velocity", 0.05, io::Range::greater_than(0));
   p.map_max = map.number("max_velocity", 4.0, io::Range::greater_than(0));
   if (p.map_max <= p.map_min) {
-    throw io::ConfigError(c.source() + ": key 'return_map.max_velocity' = " +
-                          std::to_string(p.map_max) +
-                          " must be greater than 'return_map.min_velocity' = " +
-                          std::to_string(p.map_min));
+    throw io::ConfigError(
+        c.source() + ": key 'return_map.max_velocity' = " + std::to_string(p.map_max) +
+        " must be greater than 'return_map.min_velocity' = " + std::to_string(p.map_min));
   }
   p.map_points = static_cast<int>(map.integer("points", 80, 2, 100000));
   io::Config& integ = c.table("integrator");
@@ -78,39 +82,49 @@ void run_fig3_2(io::Config& config, RunContext& ctx) {
   const analysis::HyperplaneSection<VanDerPol::State> section{0, 0.0, sim::Crossing::kRising};
   const analysis::ReturnMap map(vdp, section, options);
 
-  // The sample trajectory (left panel) and its crossings of the section (the staircase).
+  // Two sample trajectories (left panel), from inside and outside the limit cycle, and their
+  // crossings of the section (the staircases of the right panel).
   sim::SimulationOptions traj_options = options;
   traj_options.t_final = p.trajectory_duration;
   traj_options.sampling = sim::Sampling::kInterval;
   traj_options.sample_interval = p.sample_interval;
   auto on_section = [](double, const VanDerPol::State& x) { return x[0]; };
-  // A SurfaceStop that is never reached logs every crossing of the section on the way.
-  const auto traj = sim::simulate(vdp, VanDerPol::State(p.initial_position, p.initial_velocity),
-                                  0.0, traj_options,
-                                  sim::SurfaceStop{on_section, sim::Crossing::kRising,
-                                                   std::numeric_limits<int>::max()});
-  if (!sim::is_normal_end(traj.status)) {
-    throw std::runtime_error("fig3-2: the sample trajectory failed: " +
-                             std::string(sim::to_string(traj.status)));
-  }
-  io::CsvTable trajectory{{"t", "x", "xdot"}, {}};
-  for (std::size_t i = 0; i < traj.trajectory.t.size(); ++i) {
-    trajectory.add_row({traj.trajectory.t[i], traj.trajectory.x[i][0], traj.trajectory.x[i][1]});
+  io::CsvTable trajectory{{"trajectory", "t", "x", "xdot"}, {}};
+  io::CsvTable staircase{{"trajectory", "n", "t", "xdot_n", "xdot_next"}, {}};
+  std::size_t crossings = 0;
+  for (int k = 0; k < 2; ++k) {
+    // A SurfaceStop that is never reached logs every crossing of the section on the way.
+    const auto traj = sim::simulate(
+        vdp, k == 0 ? p.inner_start : p.outer_start, 0.0, traj_options,
+        sim::SurfaceStop{on_section, sim::Crossing::kRising, std::numeric_limits<int>::max()});
+    if (!sim::is_normal_end(traj.status)) {
+      throw std::runtime_error("fig3-2: a sample trajectory failed: " +
+                               std::string(sim::to_string(traj.status)));
+    }
+    for (std::size_t i = 0; i < traj.trajectory.t.size(); ++i) {
+      trajectory.add_row({static_cast<double>(k), traj.trajectory.t[i], traj.trajectory.x[i][0],
+                          traj.trajectory.x[i][1]});
+    }
+    // The section crossings (t, ẋ), the start included when it lies on the section.
+    const VanDerPol::State& start = k == 0 ? p.inner_start : p.outer_start;
+    std::vector<std::array<double, 2>> hits;
+    if (start.position() == 0 && start.velocity() > 0) hits.push_back({0.0, start.velocity()});
+    for (const auto& e : traj.events) hits.push_back({e.t, e.before.velocity()});
+    for (std::size_t n = 0; n + 1 < hits.size(); ++n) {
+      staircase.add_row(
+          {static_cast<double>(k), static_cast<double>(n), hits[n][0], hits[n][1], hits[n + 1][1]});
+    }
+    crossings += hits.size();
   }
   ctx.writer->write_csv("trajectory.csv", trajectory);
-  io::CsvTable staircase{{"n", "t", "xdot_n", "xdot_next"}, {}};
-  for (std::size_t k = 0; k + 1 < traj.events.size(); ++k) {
-    staircase.add_row({static_cast<double>(k), traj.events[k].t, traj.events[k].before[1],
-                       traj.events[k + 1].before[1]});
-  }
   ctx.writer->write_csv("staircase.csv", staircase);
 
   // The return map curve ẋ_n -> ẋ_{n+1} (right panel), evaluated in parallel.
   io::Progress progress("fig3-2 return map", static_cast<std::size_t>(p.map_points));
   const auto curve = parallel::parallel_map(
       static_cast<std::size_t>(p.map_points), ctx.threads, [&](std::size_t i) {
-        const double v = p.map_min + (p.map_max - p.map_min) * static_cast<double>(i) /
-                                         (p.map_points - 1);
+        const double v =
+            p.map_min + (p.map_max - p.map_min) * static_cast<double>(i) / (p.map_points - 1);
         const auto r = map(Coords(v));
         progress.advance();
         return std::array<double, 3>{v, r.returned ? r.next[0] : std::nan(""), r.period};
@@ -123,10 +137,10 @@ void run_fig3_2(io::Config& config, RunContext& ctx) {
   const auto fp = analysis::find_fixed_point(map, Coords(1.0), {.tolerance = 10 * p.tolerance});
   if (!fp.converged) throw std::runtime_error("fig3-2: no fixed point found: " + fp.message);
   const VanDerPolWithDivergence augmented{vdp};
-  const auto loop = sim::simulate(
-      augmented, Eigen::Vector3d(0.0, fp.x[0], 0.0), 0.0, options,
-      sim::SurfaceStop{[](double, const Eigen::Vector3d& s) { return s[0]; },
-                       sim::Crossing::kRising, 1});
+  const auto loop =
+      sim::simulate(augmented, Eigen::Vector3d(0.0, fp.x[0], 0.0), 0.0, options,
+                    sim::SurfaceStop{[](double, const Eigen::Vector3d& s) { return s[0]; },
+                                     sim::Crossing::kRising, 1});
   const double slope_reference = std::exp(loop.x[2]);
   const double slope = fp.eigenvalues[0].real();
 
@@ -147,7 +161,7 @@ void run_fig3_2(io::Config& config, RunContext& ctx) {
   m.add("fixed_point_residual", fp.residual);
   m.add("newton_iterations", fp.iterations);
   m.add("map_evaluations", fp.map_evaluations);
-  m.add("trajectory_crossings", static_cast<double>(traj.events.size()));
+  m.add("trajectory_crossings", static_cast<double>(crossings));
   m.add("small_mu_slope_estimate", std::exp(-2 * std::numbers::pi * p.mu)).note =
       "exp(−2πμ), the first-order estimate of the slope";
 }

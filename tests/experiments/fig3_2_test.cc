@@ -4,6 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -17,13 +22,15 @@ struct Fig32Run {
   fs::path dir;
 };
 
-Fig32Run run_quick(const std::string& toml) {
+Fig32Run run_quick(const std::string& toml, int threads = 2) {
   Fig32Run out;
-  out.dir = fs::temp_directory_path() / ("gaitlab-fig3-2-test-" + std::to_string(::getpid()));
+  static int counter = 0;
+  out.dir = fs::temp_directory_path() /
+            ("gaitlab-fig3-2-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::remove_all(out.dir);
   io::Config config = io::Config::from_string(toml, "test.toml", /*quick=*/true);
   io::RunWriter writer(out.dir);
-  RunContext ctx{1, 2, true, &writer, &out.metrics};
+  RunContext ctx{1, threads, true, &writer, &out.metrics};
   run_fig3_2(config, ctx);
   config.finish();
   writer.commit();
@@ -47,21 +54,46 @@ TEST(Fig32, ReportsFixedPointSlopeAndPeriodAgainstReferences) {
   for (const char* f : {"trajectory.csv", "return_map.csv", "staircase.csv"}) {
     EXPECT_TRUE(fs::exists(run.dir / f)) << f;
   }
-  // The staircase climbs monotonically toward the fixed point from a start inside the cycle.
+  // The staircases approach the fixed point monotonically: from below for the trajectory
+  // started inside the cycle, from above for the one started outside.
   std::ifstream stairs(run.dir / "staircase.csv");
   std::string line;
   std::getline(stairs, line);
-  double previous = 0;
-  int rows = 0;
+  ASSERT_EQ(line, "trajectory,n,t,xdot_n,xdot_next");
+  int rows[2] = {0, 0};
   while (std::getline(stairs, line)) {
-    const double v = std::stod(line.substr(line.find(',', line.find(',') + 1) + 1));
-    EXPECT_GT(v, previous);
-    EXPECT_LT(v, fixed->value + 1e-6);
-    previous = v;
-    ++rows;
+    std::vector<double> v;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+    ASSERT_EQ(v.size(), 5u);
+    const int k = static_cast<int>(v[0]);
+    const double now = v[3], next = v[4];
+    if (k == 0) {
+      EXPECT_GT(next, now);
+      EXPECT_LT(next, fixed->value + 1e-6);
+    } else {
+      EXPECT_LT(next, now);
+      EXPECT_GT(next, fixed->value - 1e-6);
+    }
+    ++rows[k];
   }
-  EXPECT_GE(rows, 2);
+  EXPECT_GE(rows[0], 2);
+  EXPECT_GE(rows[1], 2);
   fs::remove_all(run.dir);
+}
+
+TEST(Fig32, SameNumbersAtAnyThreadCount) {
+  const std::string toml = "[return_map]\npoints = 9\n[trajectory]\nduration = 15.0\n";
+  const auto one = run_quick(toml, 1);
+  const auto two = run_quick(toml, 2);
+  EXPECT_EQ(one.metrics.to_json().dump(), two.metrics.to_json().dump());
+  std::ifstream a(one.dir / "return_map.csv"), b(two.dir / "return_map.csv");
+  const std::string sa((std::istreambuf_iterator<char>(a)), {});
+  const std::string sb((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_FALSE(sa.empty());
+  EXPECT_EQ(sa, sb);
+  fs::remove_all(one.dir);
+  fs::remove_all(two.dir);
 }
 
 TEST(Fig32, RejectsOutOfRangeMu) {
