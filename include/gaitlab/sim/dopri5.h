@@ -22,38 +22,76 @@ class Dopri5 {
   static constexpr int kOrder = 5;
   static constexpr bool kHasErrorEstimate = true;
 
-  /// Takes one step of size h; returns the RMS scaled error norm (<= 1 means acceptable).
+  /// Takes one step of size h; returns the mean square of the scaled error (<= 1 means
+  /// acceptable; the square root is left to the caller, which needs only its logarithm).
+  ///
+  /// The stage sums are written component by component, x_i + (h a_i1) k1_i + ... with the
+  /// newest stage last, as scalar code: for the small states of our models this keeps each
+  /// stage's dependency chain short and avoids the store-to-packet-load stalls that Eigen's
+  /// 2-wide packets cost when a model writes its derivative one component at a time
+  /// (bench/README.md measures the difference).
   double attempt(const M& m, double t, const State& x, const State& f0, double h, double rtol,
                  double atol) {
+    constexpr int N = State::RowsAtCompileTime;
     constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
     constexpr double a21 = 1.0 / 5;
     constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
     constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
     constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
                      a54 = -212.0 / 729;
-    constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                     a64 = 49.0 / 176, a65 = -5103.0 / 18656;
-    constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192,
-                     a75 = -2187.0 / 6784, a76 = 11.0 / 84;
+    constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                     a65 = -5103.0 / 18656;
+    constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                     a76 = 11.0 / 84;
     constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
                      e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+    // The stages live in locals (registers) and are stored for the dense output only at the
+    // end: reading a stage back from memory as a packet right after the model stored it one
+    // component at a time stalls the pipeline on every stage.
+    const State& k1 = f0;
+    State y;
+    for (int i = 0; i < N; ++i) y[i] = x[i] + (h * a21) * k1[i];
+    const State k2 = m.derivative(t + c2 * h, y);
+    for (int i = 0; i < N; ++i) y[i] = x[i] + (h * a31) * k1[i] + (h * a32) * k2[i];
+    const State k3 = m.derivative(t + c3 * h, y);
+    for (int i = 0; i < N; ++i) {
+      y[i] = x[i] + (h * a41) * k1[i] + (h * a42) * k2[i] + (h * a43) * k3[i];
+    }
+    const State k4 = m.derivative(t + c4 * h, y);
+    for (int i = 0; i < N; ++i) {
+      y[i] = x[i] + (h * a51) * k1[i] + (h * a52) * k2[i] + (h * a53) * k3[i] + (h * a54) * k4[i];
+    }
+    const State k5 = m.derivative(t + c5 * h, y);
+    for (int i = 0; i < N; ++i) {
+      y[i] = x[i] + (h * a61) * k1[i] + (h * a62) * k2[i] + (h * a63) * k3[i] + (h * a64) * k4[i] +
+             (h * a65) * k5[i];
+    }
+    const State k6 = m.derivative(t + h, y);
+    State x1;
+    for (int i = 0; i < N; ++i) {
+      x1[i] = x[i] + (h * a71) * k1[i] + (h * a73) * k3[i] + (h * a74) * k4[i] + (h * a75) * k5[i] +
+              (h * a76) * k6[i];
+    }
+    const State k7 = m.derivative(t + h, x1);
+    double sum = 0;
+    for (int i = 0; i < N; ++i) {
+      const double err = (h * e1) * k1[i] + (h * e3) * k3[i] + (h * e4) * k4[i] + (h * e5) * k5[i] +
+                         (h * e6) * k6[i] + (h * e7) * k7[i];
+      const double scale = atol + rtol * std::max(std::abs(x[i]), std::abs(x1[i]));
+      sum += (err / scale) * (err / scale);
+    }
     t0_ = t;
     h_ = h;
     x0_ = x;
-    k1_ = f0;
-    k2_ = m.derivative(t + c2 * h, State(x + h * (a21 * k1_)));
-    k3_ = m.derivative(t + c3 * h, State(x + h * (a31 * k1_ + a32 * k2_)));
-    k4_ = m.derivative(t + c4 * h, State(x + h * (a41 * k1_ + a42 * k2_ + a43 * k3_)));
-    k5_ = m.derivative(t + c5 * h,
-                       State(x + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_)));
-    k6_ = m.derivative(t + h,
-                       State(x + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_)));
-    x1_ = x + h * (a71 * k1_ + a73 * k3_ + a74 * k4_ + a75 * k5_ + a76 * k6_);
-    k7_ = m.derivative(t + h, x1_);
-    const State err = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
-    const State scale = (atol + rtol * x0_.cwiseAbs().cwiseMax(x1_.cwiseAbs()).array()).matrix();
+    k1_ = k1;
+    k3_ = k3;
+    k4_ = k4;
+    k5_ = k5;
+    k6_ = k6;
+    k7_ = k7;
+    x1_ = x1;
     dense_ready_ = false;
-    return std::sqrt((err.array() / scale.array()).square().mean());
+    return sum / N;
   }
 
   /// The state and derivative at the end of the last attempted step.
@@ -82,7 +120,7 @@ class Dopri5 {
   }
 
   double t0_ = 0, h_ = 0;
-  State x0_, x1_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
+  State x0_, x1_, k1_, k3_, k4_, k5_, k6_, k7_;
   State r1_, r2_, r3_, r4_, r5_;
   bool dense_ready_ = false;
 };

@@ -46,18 +46,19 @@ template <class M>
 concept ContinuousModel = requires(const M& m, double t, const typename M::State& x) {
   typename M::State;
   requires M::State::ColsAtCompileTime == 1;
-  requires M::State::RowsAtCompileTime > 0;
+  requires M::State::RowsAtCompileTime >
+  0;
   { m.derivative(t, x) } -> std::convertible_to<typename M::State>;
 };
 
 /// A continuous model with guards and resets (see the file comment).
 template <class M>
-concept HybridModel =
-    ContinuousModel<M> && requires(const M& m, double t, const typename M::State& x, int i) {
-      { M::kGuardDirections.size() } -> std::convertible_to<std::size_t>;
-      { m.guards(t, x) } -> std::same_as<std::array<double, M::kGuardDirections.size()>>;
-      { m.reset(i, t, x) } -> std::convertible_to<Reset<typename M::State>>;
-    };
+concept HybridModel = ContinuousModel<M> &&
+    requires(const M& m, double t, const typename M::State& x, int i) {
+  { M::kGuardDirections.size() } -> std::convertible_to<std::size_t>;
+  { m.guards(t, x) } -> std::same_as<std::array<double, M::kGuardDirections.size()>>;
+  { m.reset(i, t, x) } -> std::convertible_to<Reset<typename M::State>>;
+};
 
 /// Number of guards of a model: zero for a purely continuous one.
 template <class M>

@@ -14,7 +14,8 @@ class Rk4 {
   static constexpr int kOrder = 4;
   static constexpr bool kHasErrorEstimate = false;
 
-  /// Takes one step of size h from (t, x) with f0 = f(t, x); always "acceptable".
+  /// Takes one step of size h from (t, x) with f0 = f(t, x); always "acceptable" (returns a
+  /// zero error, in the same mean-square units as Dopri5::attempt).
   double attempt(const M& m, double t, const State& x, const State& f0, double h, double /*rtol*/,
                  double /*atol*/) {
     t0_ = t;

@@ -19,8 +19,7 @@ struct RootBracket {
 /// phi over [lo, hi], given phi(lo) and phi(hi) of opposite sign (or phi(hi) == 0). Shrinks the
 /// bracket to width <= tol (a few evaluations past a bisection count of log2((hi-lo)/tol)).
 template <class Phi>
-RootBracket locate_root(Phi&& phi, double lo, double hi, double phi_lo, double phi_hi,
-                        double tol) {
+RootBracket locate_root(Phi&& phi, double lo, double hi, double phi_lo, double phi_hi, double tol) {
   const bool after_positive = phi_hi > 0 || (phi_hi == 0 && phi_lo < 0);
   double a = lo, b = hi, c = hi, fa = phi_lo, fb = phi_hi, fc = phi_hi;
   double d = b - a, e = d;

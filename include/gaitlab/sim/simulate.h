@@ -18,6 +18,7 @@
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/rk4.h"
 #include "gaitlab/sim/root_find.h"
+#include "gaitlab/sim/step_control.h"
 
 namespace gaitlab::sim {
 
@@ -29,14 +30,14 @@ enum class Method {
 
 /// How a run ended.
 enum class Status {
-  kReachedFinalTime,       // t reached options.t_final
-  kStopConditionMet,       // the requested section crossing / guard occurrence happened
-  kTerminatedByModel,      // a reset returned ResetAction::kTerminate (e.g. a fall)
-  kZenoChatter,            // too many events in a vanishing time interval
-  kStepSizeUnderflow,      // the adaptive step fell below the minimum step
-  kNonFiniteState,         // the state or its derivative became NaN or infinite
-  kEventBudgetExhausted,   // options.events.max_events events happened
-  kStepBudgetExhausted,    // options.max_steps steps were taken
+  kReachedFinalTime,      // t reached options.t_final
+  kStopConditionMet,      // the requested section crossing / guard occurrence happened
+  kTerminatedByModel,     // a reset returned ResetAction::kTerminate (e.g. a fall)
+  kZenoChatter,           // too many events in a vanishing time interval
+  kStepSizeUnderflow,     // the adaptive step fell below the minimum step
+  kNonFiniteState,        // the state or its derivative became NaN or infinite
+  kEventBudgetExhausted,  // options.events.max_events events happened
+  kStepBudgetExhausted,   // options.max_steps steps were taken
 };
 
 /// A short name for a status, e.g. "zeno-chatter".
@@ -51,13 +52,13 @@ constexpr bool is_normal_end(Status s) {
 /// Integrator settings. Tolerances apply per component: |err_i| <= atol + rtol·|x_i|.
 struct IntegratorOptions {
   Method method = Method::kDormandPrince45;
-  bool adaptive = true;        // only kDormandPrince45 can adapt
-  double rtol = 1e-10;         // relative tolerance, > 0
-  double atol = 1e-10;         // absolute tolerance, > 0
-  double initial_step = 0;     // first step [time]; 0 picks one from the dynamics
+  bool adaptive = true;     // only kDormandPrince45 can adapt
+  double rtol = 1e-10;      // relative tolerance, > 0
+  double atol = 1e-10;      // absolute tolerance, > 0
+  double initial_step = 0;  // first step [time]; 0 picks one from the dynamics
   double max_step = std::numeric_limits<double>::infinity();  // [time]
-  double min_step = 1e-14;     // adaptive steps below max(min_step, 16·eps·|t|) underflow
-  double fixed_step = 1e-3;    // step of the fixed-step mode [time]
+  double min_step = 1e-14;   // adaptive steps below max(min_step, 16·eps·|t|) underflow
+  double fixed_step = 1e-3;  // step of the fixed-step mode [time]
 };
 
 /// Event location and chatter detection.
@@ -240,17 +241,19 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     ++r.derivative_evaluations;
     const double d2 = std::sqrt((((f1 - f).array() / scale.array()).square().mean())) / h0;
     const double dmax = std::max(d1, d2);
-    const double h1 = dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3)
-                                    : std::pow(0.01 / dmax, 1.0 / Stepper::kOrder);
+    const double h1 =
+        dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dmax, 1.0 / Stepper::kOrder);
     h = std::min({100 * h0, h1, io.max_step});
   }
-  double err_old = 1e-4;  // PI controller memory (Hairer's facold)
+  constexpr double kLogErrFloor = -13.287712379549449;  // log2(1e-4), Hairer's floor of facold
+  double log_err_old = kLogErrFloor;                    // PI controller memory: log2(facold)
   bool last_rejected = false;
   int nonfinite_attempts = 0;
 
   while (true) {
     const double remaining = opt.t_final - t;
-    if (remaining <= 16 * kEps * std::max(1.0, std::abs(t))) return finish(Status::kReachedFinalTime);
+    if (remaining <= 16 * kEps * std::max(1.0, std::abs(t)))
+      return finish(Status::kReachedFinalTime);
     if (r.steps >= opt.max_steps) return finish(Status::kStepBudgetExhausted);
     bool clipped = false;
     double h_try = std::min(h, io.max_step);
@@ -262,10 +265,10 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
       return finish(Status::kStepSizeUnderflow);
     }
 
-    const double err = stepper.attempt(model, t, x, f, h_try, io.rtol, io.atol);
+    const double err_sq = stepper.attempt(model, t, x, f, h_try, io.rtol, io.atol);
     r.derivative_evaluations += Stepper::kHasErrorEstimate ? 6 : 4;
     const State& x1 = stepper.state();
-    if (!x1.allFinite() || !stepper.derivative().allFinite() || !std::isfinite(err)) {
+    if (!std::isfinite(err_sq) || !x1.allFinite() || !stepper.derivative().allFinite()) {
       // A non-finite trial step may only mean the step was too large; shrink a few times
       // before concluding that the solution itself is non-finite.
       ++r.rejected_steps;
@@ -276,20 +279,30 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     }
     nonfinite_attempts = 0;
     if (adaptive) {
-      // PI step-size control (Hairer's DOPRI5 with beta = 0.04, safety 0.9, factors [0.2, 10]).
+      // PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, factors [0.2, 10])
+      // with a dead band: a step accepted with 0.5 <= err <= 1 keeps h, as Boost.Odeint's
+      // controller does, so the common case puts no arithmetic between one step's error and
+      // the next step's start. Elsewhere err^0.17 / err_old^0.04 is formed in base-2
+      // logarithms with the libm-free approximations of step_control.h.
       constexpr double kBeta = 0.04, kSafe = 0.9, kExpo = 0.2 - kBeta * 0.75;
-      const double fac11 = std::pow(std::max(err, 1e-300), kExpo);
-      if (err > 1) {
+      if (err_sq > 1) {
+        const double log_err = 0.5 * approx_log2(err_sq);
         ++r.rejected_steps;
-        h = h_try / std::min(5.0, fac11 / kSafe);
+        h = h_try / std::min(5.0, approx_exp2(kExpo * log_err) / kSafe);
         last_rejected = true;
         continue;
       }
-      double fac = fac11 / std::pow(err_old, kBeta);
-      fac = std::clamp(fac / kSafe, 0.1, 5.0);
-      double h_new = h_try / fac;
+      double h_new = h_try;
+      if (err_sq < 0.25) {
+        const double log_err = 0.5 * approx_log2(std::max(err_sq, 1e-300));
+        const double fac =
+            std::clamp(approx_exp2(kExpo * log_err - kBeta * log_err_old) / kSafe, 0.1, 5.0);
+        h_new = h_try / fac;
+        log_err_old = std::max(log_err, kLogErrFloor);
+      } else {
+        log_err_old = -0.5;  // log2 of the dead band's middle, err ≈ 0.7
+      }
       if (last_rejected) h_new = std::min(h_new, h_try);
-      err_old = std::max(err, 1e-4);
       last_rejected = false;
       h = clipped ? std::max(h, h_new) : h_new;
     }
@@ -308,8 +321,7 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     // again there: a reset that leaves the state on its own guard is chatter, and the Zeno
     // detector reports it instead of letting the state fall through the guard.
     const double probe_dt = std::min(0.5 * h_try, std::max(opt.events.time_tolerance, 1e-15));
-    auto try_candidate = [&](int id, double before, double after, Crossing dir,
-                             auto&& value_at) {
+    auto try_candidate = [&](int id, double before, double after, Crossing dir, auto&& value_at) {
       double lo = t;
       if (before == 0) {
         lo = t + probe_dt;
@@ -323,9 +335,8 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
         }
       }
       if (!crosses(before, after, dir)) return;
-      const RootBracket rb = locate_root(
-          [&](double tt) { return value_at(tt, stepper.dense(tt)); }, lo, t1, before, after,
-          opt.events.time_tolerance);
+      const RootBracket rb = locate_root([&](double tt) { return value_at(tt, stepper.dense(tt)); },
+                                         lo, t1, before, after, opt.events.time_tolerance);
       if (fired == -2 || rb.t < t_event) {
         fired = id;
         t_event = rb.t;
@@ -416,8 +427,8 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
 /// Simulates `model` from state x0 at time t0 under `options`, until the final time, the stop
 /// condition (NoStop, SurfaceStop or GuardStop), a terminating reset, or a failure; see Status.
 template <ContinuousModel M, class Stop = NoStop>
-SimulationResult<typename M::State> simulate(const M& model, const typename M::State& x0,
-                                             double t0, const SimulationOptions& options,
+SimulationResult<typename M::State> simulate(const M& model, const typename M::State& x0, double t0,
+                                             const SimulationOptions& options,
                                              const Stop& stop = {}) {
   if (options.integrator.method == Method::kRungeKutta4) {
     return detail::run<M, Rk4<M>, Stop>(model, x0, t0, options, stop);

@@ -29,8 +29,8 @@ struct StateVector : Eigen::Matrix<double, N, 1> {
     return *this;
   }
   template <class... Scalars>
-    requires(sizeof...(Scalars) == N && N > 1)
-  explicit StateVector(Scalars... values) : Base{static_cast<double>(values)...} {}
+  requires(sizeof...(Scalars) == N && N > 1) explicit StateVector(Scalars... values)
+      : Base{static_cast<double>(values)...} {}
 };
 
 /// Compile-time dimension of a state type.
