@@ -3,6 +3,8 @@
 
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/experiments/fig3_2.h"
+#include "gaitlab/experiments/fig4_3.h"
+#include "gaitlab/experiments/fig4_4.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -11,6 +13,11 @@ namespace {
 constexpr std::array kRegistry{
     Experiment{"fig3-2", "Fig. 3-2", "Return map analysis of the Van der Pol oscillator",
                "fig3-2.py", &run_fig3_2},
+    Experiment{"fig4-3", "Fig. 4-3", "Limit cycle trajectory of the rimless wheel", "fig4-3.py",
+               &run_fig4_3},
+    Experiment{"fig4-4", "Fig. 4-4",
+               "Return map, fixed points, basins and bifurcation of the rimless wheel", "fig4-4.py",
+               &run_fig4_4},
 };
 
 }  // namespace

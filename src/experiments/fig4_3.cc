@@ -1,0 +1,116 @@
+#include "gaitlab/experiments/fig4_3.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/models/rimless_wheel.h"
+#include "rimless_wheel_params.h"
+
+namespace gaitlab::experiments {
+namespace {
+
+using models::RimlessWheel;
+using Coords = models::RimlessWheelMap::Coords;
+
+/// Stance time from θ = −α to α starting at rate ω0 > ω1, by composite Simpson quadrature of
+/// dt = dθ / θ̇(θ) with θ̇² = ω0² + 2(g/l)(cos(α − γ) − cos(θ + γ)) (energy conservation):
+/// an independent check of the simulated period.
+double stance_time_quadrature(const RimlessWheel& w, double omega0) {
+  const double a = w.p.half_angle, g = w.p.slope, gl = w.g_over_l();
+  auto inv_rate = [&](double th) {
+    return 1 / std::sqrt(omega0 * omega0 + 2 * gl * (std::cos(a - g) - std::cos(th + g)));
+  };
+  constexpr int kN = 20000;  // even
+  const double h = 2 * a / kN;
+  double s = inv_rate(-a) + inv_rate(a);
+  for (int i = 1; i < kN; ++i) s += (i % 2 ? 4 : 2) * inv_rate(-a + i * h);
+  return s * h / 3;
+}
+
+}  // namespace
+
+void run_fig4_3(io::Config& config, RunContext& ctx) {
+  const RimlessWheel wheel(detail::read_rimless_wheel(config));
+  const sim::SimulationOptions options = detail::read_integrator(config);
+  io::Config& traj = config.table("trajectory");
+  const double rate0 = traj.number("initial_rate", 2.5, io::Range::closed(-50, 50));
+  const double duration = traj.number("duration", 8.0, io::Range::open(0, 1e4));
+  const double interval = traj.number("sample_interval", 0.005, io::Range::open(0, 1));
+  ctx.parameters_read();
+
+  // The trajectory from θ = −α (the thesis's red dot), in the thesis's section convention.
+  const models::RimlessWheelSection section(wheel);
+  sim::SimulationOptions o = options;
+  o.t_final = duration;
+  o.sampling = sim::Sampling::kInterval;
+  o.sample_interval = interval;
+  const auto run = sim::simulate(wheel, section.lift(Coords(rate0)), 0.0, o);
+  if (!sim::is_normal_end(run.status)) {
+    throw std::runtime_error("fig4-3: the trajectory failed: " +
+                             std::string(sim::to_string(run.status)));
+  }
+  io::CsvTable table{{"t", "theta", "theta_dot", "energy"}, {}};
+  for (std::size_t i = 0; i < run.trajectory.t.size(); ++i) {
+    const auto& x = run.trajectory.x[i];
+    table.add_row({run.trajectory.t[i], wheel.angle(x), x.rate(), wheel.energy(x)});
+  }
+  ctx.writer->write_csv("trajectory.csv", table);
+  io::CsvTable impacts{{"t", "theta", "rate_before", "rate_after"}, {}};
+  for (const auto& e : run.events) {
+    impacts.add_row({e.t, wheel.angle(e.before), e.before.rate(), e.after.rate()});
+  }
+  ctx.writer->write_csv("impacts.csv", impacts);
+
+  // The limit cycle: the rolling fixed point of the simulated map.
+  const models::RimlessWheelMap analytic(wheel);
+  if (!analytic.rolling_exists()) {
+    throw std::runtime_error("fig4-3: no rolling fixed point at this slope (ω*_roll <= ω1)");
+  }
+  const models::RimlessWheelSimulatedMap map(wheel, section, options);
+  const auto fp = analysis::find_fixed_point(map, Coords(analytic.rolling_fixed_point() * 1.1),
+                                             {.tolerance = 20 * options.integrator.rtol});
+  if (!fp.converged) throw std::runtime_error("fig4-3: no fixed point found: " + fp.message);
+  const auto cycle = map.trajectory(fp.x, interval / 5);
+  io::CsvTable cycle_table{{"t", "theta", "theta_dot"}, {}};
+  for (std::size_t i = 0; i < cycle.trajectory.t.size(); ++i) {
+    cycle_table.add_row(
+        {cycle.trajectory.t[i], wheel.angle(cycle.trajectory.x[i]), cycle.trajectory.x[i].rate()});
+  }
+  ctx.writer->write_csv("limit_cycle.csv", cycle_table);
+
+  io::Metrics& m = *ctx.metrics;
+  auto& roll = m.add("rolling_fixed_point", fp.x[0], "rad/s");
+  roll.reference = analytic.rolling_fixed_point();
+  roll.reference_source = "cot(2α)·sqrt(4(g/l) sin α sin γ) (thesis 4.1.4, derived)";
+  roll.tolerance = 1e-8;
+  roll.note = "θ̇ just after transfer of support on the limit cycle (simulated map)";
+  auto& mult = m.add("rolling_multiplier", fp.eigenvalues[0].real());
+  mult.reference = analytic.rolling_multiplier();
+  mult.reference_source = "f'(ω*) = cos²2α of the analytic map";
+  mult.tolerance = 1e-5;
+  auto& period = m.add("step_period", fp.period, "s");
+  period.reference = stance_time_quadrature(wheel, fp.x[0]);
+  period.reference_source = "Simpson quadrature of dθ/θ̇ from energy conservation";
+  period.tolerance = 1e-8;
+  m.add("step_length", 2 * wheel.p.leg_length * std::sin(wheel.p.half_angle), "m");
+  m.add("forward_speed", 2 * wheel.p.leg_length * std::sin(wheel.p.half_angle) / fp.period, "m/s");
+  m.add("omega1", analytic.omega1(), "rad/s").note = "least θ̇_n that vaults the stance spoke";
+  m.add("trajectory_impacts", static_cast<double>(run.events.size()));
+  double drift = 0;  // largest relative energy change between impacts along the trajectory
+  for (std::size_t i = 1; i < run.trajectory.t.size(); ++i) {
+    if (run.trajectory.t[i] == run.trajectory.t[i - 1]) continue;  // an impact
+    bool impact_between = false;
+    for (const auto& e : run.events) {
+      impact_between |= e.t > run.trajectory.t[i - 1] && e.t <= run.trajectory.t[i];
+    }
+    if (impact_between) continue;
+    const double e0 = wheel.energy(run.trajectory.x[i - 1]);
+    drift = std::max(drift, std::abs(wheel.energy(run.trajectory.x[i]) - e0) / std::abs(e0));
+  }
+  m.add("stance_energy_drift", drift).note =
+      "largest relative energy change between consecutive samples within a stance phase";
+}
+
+}  // namespace gaitlab::experiments
