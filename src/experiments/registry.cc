@@ -5,6 +5,7 @@
 #include "gaitlab/experiments/fig3_2.h"
 #include "gaitlab/experiments/fig4_3.h"
 #include "gaitlab/experiments/fig4_4.h"
+#include "gaitlab/experiments/fig4_6.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -18,6 +19,9 @@ constexpr std::array kRegistry{
     Experiment{"fig4-4", "Fig. 4-4",
                "Return map, fixed points, basins and bifurcation of the rimless wheel", "fig4-4.py",
                &run_fig4_4},
+    Experiment{"fig4-6", "Fig. 4-6",
+               "Compass gait limit cycle, fixed point, basin slice and period-doubling diagram",
+               "fig4-6.py", &run_fig4_6},
 };
 
 }  // namespace

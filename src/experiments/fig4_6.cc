@@ -1,0 +1,396 @@
+#include "gaitlab/experiments/fig4_6.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gaitlab/analysis/basin.h"
+#include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/io/progress.h"
+#include "gaitlab/models/compass_gait.h"
+#include "gaitlab/parallel/parallel_for.h"
+
+namespace gaitlab::experiments {
+namespace {
+
+using models::CompassGait;
+using models::CompassGaitMap;
+using models::CompassGaitSection;
+using Coords = Eigen::Vector3d;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDeg = std::numbers::pi / 180;
+
+/// The typed parameters of fig4-6.
+struct Fig46Params {
+  CompassGait::Params model;
+  double tolerance;          // integrator rtol = atol = event time tolerance
+  std::array<double, 4> q0;  // thesis order (θsw, θst, θ̇sw, θ̇st), thesis sign convention
+  int trajectory_steps;      // steps simulated from q0, >= 1
+  double sample_interval;    // [s]
+  int basin_points;          // per axis of the basin slice, >= 2
+  double basin_half_width;   // slice half-widths in θ̇st and θ̇sw around the fixed point
+  int basin_max_steps;       // iterations before undecided
+  double basin_tolerance;    // max-norm distance to the fixed point counted as converged
+  double bif_min_deg, bif_max_deg;  // slope range of the bifurcation diagram [deg]
+  int bif_points;                   // slopes, >= 2
+  int brute_points;                 // slopes of the brute-force diagram, >= 2
+  int transient_steps;              // steps discarded before recording, >= 0
+  int recorded_steps;               // step periods recorded per slope, >= 1
+};
+
+Fig46Params read_params(io::Config& c) {
+  Fig46Params p;
+  io::Config& m = c.table("model");
+  p.model.hip_mass = m.number("hip_mass", 10.0, io::Range::greater_than(0));
+  p.model.leg_mass = m.number("leg_mass", 5.0, io::Range::greater_than(0));
+  p.model.a = m.number("a", 0.5, io::Range::greater_than(0));
+  p.model.b = m.number("b", 0.5, io::Range::greater_than(0));
+  p.model.leg_length = p.model.a + p.model.b;
+  p.model.gravity = m.number("gravity", 9.81, io::Range::greater_than(0));
+  p.model.slope = m.number("slope_deg", 3.0, io::Range::closed(0, 30)) * kDeg;
+  p.model.scuff_margin = m.number("scuff_margin", 0.05, io::Range::open(0, 0.5));
+  io::Config& i = c.table("integrator");
+  p.tolerance = i.number("tolerance", 1e-10, io::Range::closed(1e-14, 1e-4));
+  io::Config& t = c.table("trajectory");
+  const auto q0 =
+      t.numbers("initial_state", {0.0, 0.0, 2.0, -0.4}, io::Range::closed(-20, 20), 4, 4);
+  std::copy(q0.begin(), q0.end(), p.q0.begin());
+  p.trajectory_steps = static_cast<int>(t.integer("steps", 30, 1, 100000));
+  p.sample_interval = t.number("sample_interval", 0.005, io::Range::open(0, 1));
+  io::Config& b = c.table("basin");
+  p.basin_points = static_cast<int>(b.integer("points", 200, 2, 4000));
+  p.basin_half_width = b.number("half_width", 1.0, io::Range::open(0, 10));
+  p.basin_max_steps = static_cast<int>(b.integer("max_steps", 60, 1, 10000));
+  p.basin_tolerance = b.number("tolerance", 1e-4, io::Range::open(0, 1));
+  io::Config& f = c.table("bifurcation");
+  p.bif_min_deg = f.number("min_slope_deg", 2.0, io::Range::closed(0, 30));
+  p.bif_max_deg = f.number("max_slope_deg", 5.4, io::Range::closed(0, 30));
+  if (p.bif_max_deg <= p.bif_min_deg) {
+    throw io::ConfigError(c.source() +
+                          ": key 'bifurcation.max_slope_deg' must exceed 'min_slope_deg'");
+  }
+  p.bif_points = static_cast<int>(f.integer("points", 200, 2, 100000));
+  p.brute_points = static_cast<int>(f.integer("brute_force_points", 200, 2, 100000));
+  p.transient_steps = static_cast<int>(f.integer("transient_steps", 300, 0, 1000000));
+  p.recorded_steps = static_cast<int>(f.integer("recorded_steps", 32, 1, 100000));
+  return p;
+}
+
+sim::SimulationOptions options_for(double tol) {
+  sim::SimulationOptions o;
+  o.t_final = 5;  // longest step [s]
+  o.integrator.rtol = o.integrator.atol = tol;
+  o.events.time_tolerance = tol;
+  return o;
+}
+
+CompassGait at_slope(const CompassGait::Params& base, double slope) {
+  CompassGait::Params q = base;
+  q.slope = slope;
+  return CompassGait(q);
+}
+
+/// Two steps of a step map as one map: its fixed points are the period-two gaits.
+template <class Map>
+struct TwoSteps {
+  using Coords = typename Map::Coords;
+  Map map;
+  analysis::MapResult<Coords::RowsAtCompileTime> operator()(const Coords& c) const {
+    const auto first = map(c);
+    if (!first.returned) return first;
+    auto second = map(first.next);
+    second.period += first.period;
+    return second;
+  }
+};
+
+double max_real_eigen_below(const Eigen::VectorXcd& e) {
+  double v = 0;
+  for (int k = 0; k < e.size(); ++k) {
+    if (std::abs(e[k].imag()) < 1e-9) v = std::min(v, e[k].real());
+  }
+  return v;
+}
+
+}  // namespace
+
+void run_fig4_6(io::Config& config, RunContext& ctx) {
+  const Fig46Params p = read_params(config);
+  ctx.parameters_read();
+  const CompassGait walker(p.model);
+  const sim::SimulationOptions options = options_for(p.tolerance);
+  const CompassGaitSection section(walker);
+  const CompassGaitMap map(walker, section, options);
+  io::Metrics& m = *ctx.metrics;
+
+  // The fixed point on the post-impact section. Guess: the thesis's q(0) run for a few steps.
+  // The thesis's q = (θsw, θst) has the opposite sign convention to ours.
+  const CompassGait::State x0(-p.q0[1], -p.q0[0], -p.q0[3], -p.q0[2], 0.0);
+  sim::SimulationOptions traj_options = options;
+  traj_options.t_final = 5.0 * p.trajectory_steps;
+  traj_options.sampling = sim::Sampling::kInterval;
+  traj_options.sample_interval = p.sample_interval;
+  const auto traj = sim::simulate(walker, x0, 0.0, traj_options,
+                                  sim::GuardStop{CompassGait::kHeelStrike, p.trajectory_steps});
+  const bool walked = traj.status == sim::Status::kStopConditionMet;
+  m.add("thesis_initial_condition_walks", walked ? 1 : 0).note =
+      "1 when the thesis's q(0) = [0, 0, 2, −0.4] walks all the requested steps";
+  Coords guess(-0.22, 1.09, 0.38);
+  if (walked) guess = section.project(traj.x);
+  const auto fp = analysis::find_fixed_point(map, guess, {.tolerance = 10 * p.tolerance});
+  if (!fp.converged) throw std::runtime_error("fig4-6: no fixed point found: " + fp.message);
+
+  // The trajectory with the left leg's pitch recovered by book-keeping (the thesis's θ_lPitch):
+  // the left leg starts as the stance leg and the legs swap at every heel strike.
+  io::CsvTable trajectory{{"t", "stance", "swing", "stance_rate", "swing_rate", "left_pitch",
+                           "left_rate", "hip_x", "hip_y"},
+                          {}};
+  {
+    std::size_t next_event = 0;
+    bool left_stance = true;
+    for (std::size_t k = 0; k < traj.trajectory.t.size(); ++k) {
+      const double t = traj.trajectory.t[k];
+      const auto& x = traj.trajectory.x[k];
+      // An impact appears as two samples at its time; the second is after the swap.
+      if (next_event < traj.events.size() && t == traj.events[next_event].t && k > 0 &&
+          traj.trajectory.t[k - 1] == t) {
+        left_stance = !left_stance;
+        ++next_event;
+      }
+      const auto hip = walker.mass_positions(x)[1];
+      trajectory.add_row({t, x.stance(), x.swing(), x.stance_rate(), x.swing_rate(),
+                          left_stance ? x.stance() : x.swing(),
+                          left_stance ? x.stance_rate() : x.swing_rate(), hip[0], hip[1]});
+    }
+  }
+  ctx.writer->write_csv("trajectory.csv", trajectory);
+  // One stride (two steps) on the limit cycle.
+  {
+    sim::SimulationOptions o = options;
+    o.sampling = sim::Sampling::kInterval;
+    o.sample_interval = p.sample_interval / 2;
+    const auto cycle = sim::simulate(walker, section.lift(fp.x), 0.0, o,
+                                     sim::GuardStop{CompassGait::kHeelStrike, 2});
+    io::CsvTable table{{"t", "left_pitch", "left_rate"}, {}};
+    bool left_stance = true;
+    for (std::size_t k = 0; k < cycle.trajectory.t.size(); ++k) {
+      const double t = cycle.trajectory.t[k];
+      if (k > 0 && cycle.trajectory.t[k - 1] == t) left_stance = !left_stance;
+      const auto& x = cycle.trajectory.x[k];
+      table.add_row({t, left_stance ? x.stance() : x.swing(),
+                     left_stance ? x.stance_rate() : x.swing_rate()});
+    }
+    ctx.writer->write_csv("limit_cycle.csv", table);
+  }
+
+  // Fixed point, period, eigenvalues; a check that it is a fixed point of the simulated map.
+  const char* names[] = {"fixed_point_stance_angle", "fixed_point_stance_rate",
+                         "fixed_point_swing_rate"};
+  const char* units[] = {"rad", "rad/s", "rad/s"};
+  // Goswami et al. 1996 give (θs, θns, θ̇s, θ̇ns) = (0.2187, −0.3234, −1.0918, −0.3772) at 3°
+  // for these parameters, in the opposite sign convention.
+  const bool goswami_case = std::abs(p.model.slope - 3 * kDeg) < 1e-12 && p.model.hip_mass == 10 &&
+                            p.model.leg_mass == 5 && p.model.a == 0.5 && p.model.b == 0.5 &&
+                            p.model.gravity == 9.81;
+  const double goswami[] = {-0.2187, 1.0918, 0.3772};
+  for (int k = 0; k < 3; ++k) {
+    auto& metric = m.add(names[k], fp.x[k], units[k]);
+    if (goswami_case) {
+      metric.reference = goswami[k];
+      metric.reference_source = "Goswami, Thuilot & Espiau 1996 (sign-flipped)";
+      metric.tolerance = 1e-3;
+    }
+  }
+  m.add("fixed_point_swing_angle", 2 * p.model.slope - fp.x[0], "rad");
+  const auto check = map(fp.x);
+  auto& res = m.add("fixed_point_map_residual",
+                    check.returned ? (check.next - fp.x).cwiseAbs().maxCoeff() : kNaN, "rad");
+  res.reference = 0;
+  res.reference_source = "a fixed point of the simulated map";
+  res.tolerance = 1e-9;
+  m.add("step_period", fp.period, "s");
+  const auto after = section.lift(fp.x);
+  const double step_length = 2 * walker.p.leg_length * std::sin(after.swing() - walker.p.slope);
+  m.add("step_length", step_length, "m").note = "along the slope, foot to foot";
+  m.add("forward_speed", step_length / fp.period, "m/s");
+  for (int k = 0; k < fp.eigenvalues.size(); ++k) {
+    m.add("eigenvalue_" + std::to_string(k) + "_real", fp.eigenvalues[k].real());
+    m.add("eigenvalue_" + std::to_string(k) + "_imag", fp.eigenvalues[k].imag());
+    m.add("eigenvalue_" + std::to_string(k) + "_modulus", std::abs(fp.eigenvalues[k]));
+  }
+  m.add("spectral_radius", fp.spectral_radius()).note = "< 1: the gait is locally stable";
+
+  // A basin slice: post-impact states at θst = θst*, over (θ̇st, θ̇sw) around the fixed point.
+  analysis::Grid grid{{analysis::GridAxis{fp.x[1] - p.basin_half_width,
+                                          fp.x[1] + p.basin_half_width, p.basin_points},
+                       analysis::GridAxis{fp.x[2] - p.basin_half_width,
+                                          fp.x[2] + p.basin_half_width, p.basin_points}}};
+  const std::vector<Coords> fixed{fp.x};
+  io::Progress progress("fig4-6 basin slice", grid.size());
+  const auto basin = analysis::basin_sweep(
+      grid,
+      [&](const Eigen::VectorXd& v) {
+        return analysis::classify_by_iteration(map, Coords(fp.x[0], v[0], v[1]), fixed,
+                                               p.basin_max_steps, p.basin_tolerance);
+      },
+      ctx.threads, [&](std::size_t k) { progress.advance(k); });
+  io::CsvTable basin_table{{"stance_rate", "swing_rate", "label"}, {}};
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const auto v = grid.point(k);
+    basin_table.add_row({v[0], v[1], static_cast<double>(basin.labels[k])});
+  }
+  ctx.writer->write_csv("basin.csv", basin_table);
+  m.add("basin_slice_walking_fraction", basin.fraction(0)).note =
+      "fraction of the slice that converges to the gait";
+  io::CsvTable fixed_table{{"stance_angle", "stance_rate", "swing_rate"}, {}};
+  fixed_table.add_row({fp.x[0], fp.x[1], fp.x[2]});
+  ctx.writer->write_csv("fixed_point.csv", fixed_table);
+
+  // Beyond the thesis: continuation of the period-one gait in slope, from the nominal slope
+  // outward, with a secant predictor; then of the period-two gait born at the flip.
+  const auto slope_at = [&](int k) {
+    return (p.bif_min_deg + (p.bif_max_deg - p.bif_min_deg) * k / (p.bif_points - 1)) * kDeg;
+  };
+  std::vector<std::array<double, 6>> branch1(static_cast<std::size_t>(p.bif_points),
+                                             {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN});
+  int start = 0;
+  for (int k = 0; k < p.bif_points; ++k) {
+    if (std::abs(slope_at(k) - p.model.slope) < std::abs(slope_at(start) - p.model.slope)) {
+      start = k;
+    }
+  }
+  std::vector<Coords> branch_x(static_cast<std::size_t>(p.bif_points), Coords::Constant(kNaN));
+  for (int dir : {+1, -1}) {
+    Coords prev = fp.x, prev2 = fp.x;
+    int solved = 0;
+    for (int k = start; k >= 0 && k < p.bif_points; k += dir) {
+      const CompassGait w = at_slope(p.model, slope_at(k));
+      const CompassGaitMap mk(w, CompassGaitSection(w), options);
+      const Coords predict = solved >= 2 ? Coords(2 * prev - prev2) : prev;
+      const auto f = analysis::find_fixed_point(mk, predict, {.tolerance = 10 * p.tolerance});
+      if (!f.converged) break;
+      branch_x[static_cast<std::size_t>(k)] = f.x;
+      branch1[static_cast<std::size_t>(k)] = {
+          slope_at(k) / kDeg,     f.period,
+          f.spectral_radius(),    max_real_eigen_below(f.eigenvalues),
+          f.stable() ? 1.0 : 0.0, f.x[0]};
+      prev2 = prev;
+      prev = f.x;
+      ++solved;
+    }
+  }
+  io::CsvTable cont{{"slope_deg", "period", "spectral_radius", "most_negative_real_eigenvalue",
+                     "stable", "stance_angle"},
+                    {}};
+  double flip = kNaN;
+  int flip_k = -1;
+  for (int k = 0; k < p.bif_points; ++k) {
+    const auto& r = branch1[static_cast<std::size_t>(k)];
+    cont.add_row({slope_at(k) / kDeg, r[1], r[2], r[3], r[4], r[5]});
+    if (flip_k < 0 && k > 0 && r[3] < -1 && branch1[static_cast<std::size_t>(k - 1)][3] >= -1) {
+      const double a = branch1[static_cast<std::size_t>(k - 1)][3];
+      // Linear interpolation of the slope where the multiplier crosses −1.
+      flip =
+          slope_at(k - 1) / kDeg + (slope_at(k) - slope_at(k - 1)) / kDeg * (-1 - a) / (r[3] - a);
+      flip_k = k;
+    }
+  }
+  ctx.writer->write_csv("continuation.csv", cont);
+  m.add("period_doubling_slope", flip, "deg").note =
+      "slope where a multiplier of the period-one gait crosses −1 (continuation)";
+
+  // Period-two branch from the flip onward: start beside the (now unstable) period-one point.
+  io::CsvTable cont2{{"slope_deg", "period_a", "period_b", "spectral_radius", "stable"}, {}};
+  if (flip_k > 0) {
+    Coords prev = Coords::Constant(kNaN), prev2 = prev;
+    int solved = 0;
+    for (int k = flip_k; k < p.bif_points; ++k) {
+      const CompassGait w = at_slope(p.model, slope_at(k));
+      const CompassGaitMap mk(w, CompassGaitSection(w), options);
+      const TwoSteps<CompassGaitMap> two{mk};
+      Coords predict = solved >= 2 ? Coords(2 * prev - prev2) : prev;
+      if (solved == 0) {
+        // Iterate the one-step map from a nudge off the unstable period-one point: the orbit
+        // settles on the period-two gait just past the flip.
+        Coords c = branch_x[static_cast<std::size_t>(k)] + Coords(0, 1e-3, 0);
+        for (int n = 0; n < 400; ++n) {
+          const auto r = mk(c);
+          if (!r.returned) break;
+          c = r.next;
+        }
+        predict = c;
+      }
+      if (!predict.allFinite()) break;
+      const auto f = analysis::find_fixed_point(two, predict, {.tolerance = 10 * p.tolerance});
+      if (!f.converged) break;
+      const auto first = mk(f.x);
+      const double pa = first.period, pb = f.period - first.period;
+      if (std::abs(pa - pb) < 1e-7) {  // fell back onto the period-one gait
+        if (solved == 0) continue;
+        break;
+      }
+      cont2.add_row({slope_at(k) / kDeg, pa, pb, f.spectral_radius(), f.stable() ? 1.0 : 0.0});
+      prev2 = prev;
+      prev = f.x;
+      ++solved;
+    }
+  }
+  ctx.writer->write_csv("continuation_period2.csv", cont2);
+
+  // Brute force: from the period-one gait (or the nominal one), walk transient_steps, then
+  // record the next recorded_steps step periods, at each slope in parallel.
+  io::Progress brute_progress("fig4-6 brute-force bifurcation",
+                              static_cast<std::size_t>(p.brute_points));
+  const auto brute = parallel::parallel_map(
+      static_cast<std::size_t>(p.brute_points), ctx.threads, [&](std::size_t k) {
+        const double slope = (p.bif_min_deg + (p.bif_max_deg - p.bif_min_deg) *
+                                                  static_cast<double>(k) / (p.brute_points - 1)) *
+                             kDeg;
+        const CompassGait w = at_slope(p.model, slope);
+        const CompassGaitMap mk(w, CompassGaitSection(w), options);
+        std::vector<double> periods;
+        // Start from the nearest continuation point (its slope may differ slightly).
+        Coords c = fp.x;
+        double best = 1e300;
+        for (int j = 0; j < p.bif_points; ++j) {
+          const Coords& bx = branch_x[static_cast<std::size_t>(j)];
+          if (bx.allFinite() && std::abs(slope_at(j) - slope) < best) {
+            best = std::abs(slope_at(j) - slope);
+            c = bx;
+          }
+        }
+        c[1] += 1e-4;  // off the period-one point, so an unstable one is left
+        bool fell = false;
+        for (int n = 0; n < p.transient_steps + p.recorded_steps; ++n) {
+          const auto r = mk(c);
+          if (!r.returned) {
+            fell = true;
+            break;
+          }
+          if (n >= p.transient_steps) periods.push_back(r.period);
+          c = r.next;
+        }
+        brute_progress.advance();
+        return std::make_pair(fell, periods);
+      });
+  io::CsvTable brute_table{{"slope_deg", "step", "period"}, {}};
+  double fall_slope = kNaN;
+  for (int k = 0; k < p.brute_points; ++k) {
+    const double slope_deg =
+        p.bif_min_deg + (p.bif_max_deg - p.bif_min_deg) * k / (p.brute_points - 1);
+    const auto& [fell, periods] = brute[static_cast<std::size_t>(k)];
+    if (fell && std::isnan(fall_slope)) fall_slope = slope_deg;
+    for (std::size_t n = 0; n < periods.size(); ++n) {
+      brute_table.add_row({slope_deg, static_cast<double>(n), periods[n]});
+    }
+  }
+  ctx.writer->write_csv("brute_force.csv", brute_table);
+  m.add("first_falling_slope", fall_slope, "deg").note =
+      "least slope of the brute-force sweep where the walker fell within its steps";
+}
+
+}  // namespace gaitlab::experiments
