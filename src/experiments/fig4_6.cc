@@ -118,6 +118,42 @@ double max_real_eigen_below(const Eigen::VectorXcd& e) {
 
 }  // namespace
 
+std::vector<GaitBranchPoint> continue_period_one(const CompassGait::Params& base,
+                                                 const std::vector<double>& slopes, int start,
+                                                 const Coords& x0,
+                                                 const sim::SimulationOptions& options,
+                                                 double tolerance) {
+  const int n = static_cast<int>(slopes.size());
+  std::vector<GaitBranchPoint> out(slopes.size());
+  for (int k = 0; k < n; ++k)
+    out[static_cast<std::size_t>(k)].slope = slopes[static_cast<std::size_t>(k)];
+  for (int dir : {+1, -1}) {
+    Coords prev = x0, prev2 = x0;
+    int solved = 0;
+    for (int k = dir > 0 ? start : start - 1; k >= 0 && k < n; k += dir) {
+      if (dir < 0 && solved == 0 && out[static_cast<std::size_t>(start)].converged) {
+        prev = prev2 = out[static_cast<std::size_t>(start)].x;
+      }
+      const CompassGait w = at_slope(base, slopes[static_cast<std::size_t>(k)]);
+      const CompassGaitMap mk(w, CompassGaitSection(w), options);
+      const Coords predict = solved >= 2 ? Coords(2 * prev - prev2) : prev;
+      const auto f = analysis::find_fixed_point(mk, predict, {.tolerance = tolerance});
+      if (!f.converged) break;
+      auto& o = out[static_cast<std::size_t>(k)];
+      o.converged = true;
+      o.x = f.x;
+      o.period = f.period;
+      o.spectral_radius = f.spectral_radius();
+      o.most_negative_real = max_real_eigen_below(f.eigenvalues);
+      o.stable = f.stable();
+      prev2 = prev;
+      prev = f.x;
+      ++solved;
+    }
+  }
+  return out;
+}
+
 void run_fig4_6(io::Config& config, RunContext& ctx) {
   const Fig46Params p = read_params(config);
   ctx.parameters_read();
@@ -255,33 +291,23 @@ void run_fig4_6(io::Config& config, RunContext& ctx) {
   const auto slope_at = [&](int k) {
     return (p.bif_min_deg + (p.bif_max_deg - p.bif_min_deg) * k / (p.bif_points - 1)) * kDeg;
   };
-  std::vector<std::array<double, 6>> branch1(static_cast<std::size_t>(p.bif_points),
-                                             {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN});
+  std::vector<double> slopes(static_cast<std::size_t>(p.bif_points));
   int start = 0;
   for (int k = 0; k < p.bif_points; ++k) {
+    slopes[static_cast<std::size_t>(k)] = slope_at(k);
     if (std::abs(slope_at(k) - p.model.slope) < std::abs(slope_at(start) - p.model.slope)) {
       start = k;
     }
   }
-  std::vector<Coords> branch_x(static_cast<std::size_t>(p.bif_points), Coords::Constant(kNaN));
-  for (int dir : {+1, -1}) {
-    Coords prev = fp.x, prev2 = fp.x;
-    int solved = 0;
-    for (int k = start; k >= 0 && k < p.bif_points; k += dir) {
-      const CompassGait w = at_slope(p.model, slope_at(k));
-      const CompassGaitMap mk(w, CompassGaitSection(w), options);
-      const Coords predict = solved >= 2 ? Coords(2 * prev - prev2) : prev;
-      const auto f = analysis::find_fixed_point(mk, predict, {.tolerance = 10 * p.tolerance});
-      if (!f.converged) break;
-      branch_x[static_cast<std::size_t>(k)] = f.x;
-      branch1[static_cast<std::size_t>(k)] = {
-          slope_at(k) / kDeg,     f.period,
-          f.spectral_radius(),    max_real_eigen_below(f.eigenvalues),
-          f.stable() ? 1.0 : 0.0, f.x[0]};
-      prev2 = prev;
-      prev = f.x;
-      ++solved;
-    }
+  const auto branch = continue_period_one(p.model, slopes, start, fp.x, options, 10 * p.tolerance);
+  std::vector<std::array<double, 6>> branch1;
+  std::vector<Coords> branch_x;
+  for (const auto& b : branch) {
+    branch_x.push_back(b.converged ? b.x : Coords::Constant(kNaN));
+    branch1.push_back(b.converged ? std::array<double, 6>{b.slope / kDeg, b.period,
+                                                          b.spectral_radius, b.most_negative_real,
+                                                          b.stable ? 1.0 : 0.0, b.x[0]}
+                                  : std::array<double, 6>{kNaN, kNaN, kNaN, kNaN, kNaN, kNaN});
   }
   io::CsvTable cont{{"slope_deg", "period", "spectral_radius", "most_negative_real_eigenvalue",
                      "stable", "stance_angle"},

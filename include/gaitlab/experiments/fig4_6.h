@@ -5,9 +5,38 @@
 /// basin slice; beyond the thesis, the bifurcation diagram of step period against slope
 /// (period doubling on the way to chaos) by continuation of the period-one and period-two
 /// fixed points and by brute-force simulation.
+#include <vector>
+
+#include <Eigen/Core>
+
 #include "gaitlab/experiments/experiment.h"
+#include "gaitlab/models/compass_gait.h"
+#include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::experiments {
+
+/// One point of the compass gait's period-one branch: the post-impact fixed point
+/// (θst, θ̇st, θ̇sw) at a slope, its step period, spectral radius, most negative real
+/// multiplier (−1 marks the period-doubling flip) and stability.
+struct GaitBranchPoint {
+  double slope = 0;  // γ [rad]
+  bool converged = false;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  double period = 0;  // [s]
+  double spectral_radius = 0;
+  double most_negative_real = 0;  // the most negative real eigenvalue (0 if none is < 0)
+  bool stable = false;
+};
+
+/// Natural-parameter continuation, with a secant predictor, of the period-one gait over
+/// `slopes` [rad] (increasing), from index `start` (where x0 is a good guess) outward in both
+/// directions; each direction stops at its first failure to converge. Points not reached have
+/// converged = false.
+std::vector<GaitBranchPoint> continue_period_one(const models::CompassGait::Params& base,
+                                                 const std::vector<double>& slopes, int start,
+                                                 const Eigen::Vector3d& x0,
+                                                 const sim::SimulationOptions& options,
+                                                 double tolerance);
 
 /// Runs fig4-6 from its TOML keys (see experiments/fig4-6.toml).
 void run_fig4_6(io::Config& config, RunContext& ctx);

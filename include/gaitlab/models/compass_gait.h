@@ -95,15 +95,19 @@ struct CompassGait {
     mb2_ = m * p.b * p.b;
     g_stance_ = (p.hip_mass * l + m * p.a + m * l) * p.gravity;
     g_swing_ = m * p.b * p.gravity;
+    fall_angle_ = std::acos(p.fall_height);
   }
 
   State derivative(double /*t*/, const State& x) const {
-    const double d = x.stance() - x.swing();
-    const double c = std::cos(d), s = std::sin(d);
+    // Two sin/cos pairs instead of four separate calls: cos and sin of θst − θsw by the
+    // angle-difference identities (the right-hand side is most of the cost of a step).
+    const double ss = std::sin(x.stance()), cs = std::cos(x.stance());
+    const double sw = std::sin(x.swing()), cw = std::cos(x.swing());
+    const double c = cs * cw + ss * sw, s = ss * cw - cs * sw;
     const double ws = x.stance_rate(), ww = x.swing_rate();
     const double h12 = -mlb_ * c;
-    const double r1 = mlb_ * s * ww * ww + g_stance_ * std::sin(x.stance());
-    const double r2 = -mlb_ * s * ws * ws - g_swing_ * std::sin(x.swing());
+    const double r1 = mlb_ * s * ww * ww + g_stance_ * ss;
+    const double r2 = -mlb_ * s * ws * ws - g_swing_ * sw;
     const double inv_det = 1.0 / (h11_ * mb2_ - h12 * h12);
     State dx;
     dx << ws, ww, (mb2_ * r1 - h12 * r2) * inv_det, (h11_ * r2 - h12 * r1) * inv_det, 0.0;
@@ -112,8 +116,10 @@ struct CompassGait {
 
   std::array<double, 2> guards(double /*t*/, const State& x) const {
     const double ahead = x.stance() - x.swing() - p.scuff_margin;
+    // The fall guard in angle form, acos(fall_height) − |θst − γ|: the same zero set as
+    // cos(θst − γ) − fall_height with no trigonometry in the per-step guard evaluation.
     return {std::min(x.stance() + x.swing() - 2 * p.slope, ahead),
-            std::cos(x.stance() - p.slope) - p.fall_height};
+            fall_angle_ - std::abs(x.stance() - p.slope)};
   }
 
   sim::Reset<State> reset(int guard, double /*t*/, const State& x) const {
@@ -189,7 +195,7 @@ struct CompassGait {
                                   " is out of range; allowed " + range);
     }
   }
-  double h11_ = 0, mlb_ = 0, mb2_ = 0, g_stance_ = 0, g_swing_ = 0;
+  double h11_ = 0, mlb_ = 0, mb2_ = 0, g_stance_ = 0, g_swing_ = 0, fall_angle_ = 0;
 };
 
 /// The post-impact section of the compass gait (Goswami et al. 1996): just after heel strike,
