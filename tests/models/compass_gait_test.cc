@@ -65,6 +65,34 @@ TEST(CompassGait, EnergyConservedInSwing) {
   EXPECT_LT(g.energy(run.x), g.energy(run.events.back().before) - 1e-3);
 }
 
+/// The compass gait with the thesis's printed Coriolis sign (+mlb s θ̇sw² in the stance row).
+struct ThesisCoriolisSign {
+  using State = CompassGait::State;
+  CompassGait g;
+  State derivative(double t, const State& x) const {
+    State d = g.derivative(t, x);
+    const double m = g.p.leg_mass, l = g.p.leg_length, b = g.p.b;
+    const double s = std::sin(x.stance() - x.swing()), c = std::cos(x.stance() - x.swing());
+    const double h11 = (g.p.hip_mass + m) * l * l + m * g.p.a * g.p.a, h12 = -m * l * b * c;
+    const double h22 = m * b * b, det = h11 * h22 - h12 * h12;
+    const double flip = -2 * m * l * b * s * x.swing_rate() * x.swing_rate();  // in the rhs
+    d[2] += h22 * flip / det;
+    d[3] += -h12 * flip / det;
+    return d;
+  }
+};
+
+TEST(CompassGait, ThesisCoriolisSignWouldNotConserveEnergy) {
+  const CompassGait g;
+  sim::SimulationOptions o = tight();
+  o.t_final = 0.5;  // within one swing phase from the post-impact state
+  const State x0 = CompassGaitSection(g).lift(kGuess);
+  const auto derived = sim::simulate(g, x0, 0.0, o);
+  const auto printed = sim::simulate(ThesisCoriolisSign{g}, x0, 0.0, o);
+  EXPECT_LT(std::abs(g.energy(derived.x) - g.energy(x0)), 1e-9);
+  EXPECT_GT(std::abs(g.energy(printed.x) - g.energy(x0)), 1e-2);
+}
+
 TEST(CompassGait, AngularMomentaConservedThroughHeelStrike) {
   const CompassGait g;
   const auto run = sim::simulate(g, CompassGaitSection(g).lift(kGuess), 0.0, tight(),

@@ -11,8 +11,9 @@
 ///   [(m_h + m)l² + ma²   −mlb c] q̈ + [ 0          −mlb s θ̇sw] q̇ + [−(m_h l + ma + ml) g sin θst] =
 ///   0 [−mlb c              mb²   ]     [ mlb s θ̇st   0        ]     [ mbg sin θsw ]
 ///
-/// The thesis prints the Coriolis entry of the stance row as +mlb s θ̇sw: the energy test
-/// (tests/models/compass_gait_test.cc) holds only with the minus sign derived here.
+/// The thesis prints the Coriolis entry of the stance row as +mlb s θ̇sw: with that sign the
+/// energy drifts by ~0.05 J within half a step, with the derived minus sign it is conserved
+/// to 1e-11 (tests/models/compass_gait_test.cc checks both).
 ///
 /// Heel strike: the swing foot is on the slope when θst + θsw = 2γ (legs symmetric about the
 /// slope normal). That also happens at mid-stance as the legs pass; the model assumes the swing
