@@ -182,6 +182,20 @@ TEST(CompassGait, ScuffingAtMidStanceIsNotAHeelStrike) {
   EXPECT_NEAR(b.stance() + b.swing(), 2 * g.p.slope, 1e-9);
 }
 
+TEST(CompassGait, SwingFootComingAheadBelowTheSlopeIsAStumble) {
+  const CompassGait g;
+  // Legs nearly together (unarmed), swing foot below the slope (θst + θsw > 2γ), swinging
+  // forward: arming happens with the foot underground, which ends the run instead of being
+  // taken for a heel strike.
+  const State x(0.10, 0.08, 0.0, -2.0, 0.0);
+  const auto run = sim::simulate(g, x, 0.0, tight());
+  EXPECT_EQ(run.status, sim::Status::kTerminatedByModel);
+  ASSERT_EQ(run.events.size(), 1u);
+  const State& b = run.events[0].before;
+  EXPECT_NEAR(b.stance() - b.swing(), g.p.scuff_margin, 1e-9);
+  EXPECT_GT(b.stance() + b.swing(), 2 * g.p.slope);
+}
+
 TEST(CompassGait, TooSlowAStartFallsBackward) {
   const CompassGait g;
   const auto map = make_map(g);

@@ -152,6 +152,24 @@ TEST(RimlessWheel, ExactJacobianMatchesFiniteDifferencesAndContracts) {
   }
 }
 
+TEST(RimlessWheel, OneStepMapExpandsJustBelowOmega2ButTwoStepsContract) {
+  // The thesis (4.1.4) states A = f'² − 1 < 0 for θ̇_n < ω2. From f = −sqrt(θ̇²c² − K),
+  // A < 0 only when θ̇² > K/(c²(1 − c²)); at α = π/8, γ = 0.08 that is |θ̇| > 2.19 > |ω2| =
+  // 2.07, so just below ω2 the one-step map expands. The next step lands in ω2 < θ̇ < 0, where
+  // f' = −cos²2α, and the two-step map contracts.
+  const RimlessWheelMap m{RimlessWheel()};
+  const double c2 = std::pow(std::cos(2 * kPi / 8), 2);
+  const double edge = -std::sqrt(m.step_gain() / (c2 * (1 - c2)));
+  EXPECT_LT(edge, m.omega2());
+  const double v = 0.5 * (edge + m.omega2());
+  EXPECT_GT(m.contraction(v), 0.0);
+  const auto next = m(Coords(v)).next;
+  EXPECT_EQ(m.region(next[0]), RimlessWheelRegion::kRockBackward);
+  const double j2 = m.jacobian(next)[0] * m.jacobian(Coords(v))[0];
+  EXPECT_LT(j2 * j2, 1.0);
+  EXPECT_LT(m.contraction(edge - 0.01), 0.0);
+}
+
 TEST(RimlessWheel, ReachesStandingWithoutZenoChatter) {
   const RimlessWheel w;
   sim::SimulationOptions o = tight();
