@@ -8,15 +8,16 @@
 #include <vector>
 
 #include "gaitlab/analysis/basin.h"
+#include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/models/compass_gait.h"
 
 namespace {
 
+using gaitlab::analysis::CompassGaitMap;
+using gaitlab::analysis::CompassGaitSection;
 using gaitlab::models::CompassGait;
-using gaitlab::models::CompassGaitMap;
-using gaitlab::models::CompassGaitSection;
 
 // The period-one gait at 3° (fixed point of the post-impact map, tests/models).
 const Eigen::Vector3d kFixedPoint(-0.218669, 1.092384, 0.377374);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/analysis/rimless_wheel_map.h"
 #include "gaitlab/models/rimless_wheel.h"
 #include "rimless_wheel_params.h"
 
@@ -12,7 +13,7 @@ namespace gaitlab::experiments {
 namespace {
 
 using models::RimlessWheel;
-using Coords = models::RimlessWheelMap::Coords;
+using Coords = analysis::RimlessWheelMap::Coords;
 
 /// Stance time from θ = −α to α starting at rate ω0 > ω1, by composite Simpson quadrature of
 /// dt = dθ / θ̇(θ) with θ̇² = ω0² + 2(g/l)(cos(α − γ) − cos(θ + γ)) (energy conservation):
@@ -41,7 +42,7 @@ void run_fig4_3(io::Config& config, RunContext& ctx) {
   ctx.parameters_read();
 
   // The trajectory from θ = −α (the thesis's red dot), in the thesis's section convention.
-  const models::RimlessWheelSection section(wheel);
+  const analysis::RimlessWheelSection section(wheel);
   sim::SimulationOptions o = options;
   o.t_final = duration;
   o.sampling = sim::Sampling::kInterval;
@@ -64,11 +65,11 @@ void run_fig4_3(io::Config& config, RunContext& ctx) {
   ctx.writer->write_csv("impacts.csv", impacts);
 
   // The limit cycle: the rolling fixed point of the simulated map.
-  const models::RimlessWheelMap analytic(wheel);
+  const analysis::RimlessWheelMap analytic(wheel);
   if (!analytic.rolling_exists()) {
     throw std::runtime_error("fig4-3: no rolling fixed point at this slope (ω*_roll <= ω1)");
   }
-  const models::RimlessWheelSimulatedMap map(wheel, section, options);
+  const analysis::RimlessWheelSimulatedMap map(wheel, section, options);
   const auto fp = analysis::find_fixed_point(map, Coords(analytic.rolling_fixed_point() * 1.1),
                                              {.tolerance = 20 * options.integrator.rtol});
   if (!fp.converged) throw std::runtime_error("fig4-3: no fixed point found: " + fp.message);

@@ -9,6 +9,7 @@
 
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/analysis/rimless_wheel_map.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/models/rimless_wheel.h"
 #include "gaitlab/parallel/parallel_for.h"
@@ -17,9 +18,9 @@
 namespace gaitlab::experiments {
 namespace {
 
+using analysis::RimlessWheelMap;
 using models::RimlessWheel;
-using models::RimlessWheelMap;
-using Coords = RimlessWheelMap::Coords;
+using Coords = analysis::RimlessWheelMap::Coords;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Basin labels written to the CSV files.
@@ -69,7 +70,7 @@ int classify_analytic(const RimlessWheelMap& m, double v, int max_steps) {
 
 /// Basin label under the simulated map: a run that ends standing (the model's terminating
 /// reset) is kStand; reaching the rolling fixed point within 1e-6 is kRoll.
-int classify_simulated(const models::RimlessWheelSimulatedMap& map, const RimlessWheelMap& m,
+int classify_simulated(const analysis::RimlessWheelSimulatedMap& map, const RimlessWheelMap& m,
                        double v, int max_steps) {
   Coords c(v);
   const double roll = m.rolling_exists() ? m.rolling_fixed_point() : kNaN;
@@ -94,8 +95,8 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
   ctx.parameters_read();
 
   const RimlessWheelMap analytic(wheel);
-  const models::RimlessWheelSimulatedMap simulated(wheel, models::RimlessWheelSection(wheel),
-                                                   options);
+  const analysis::RimlessWheelSimulatedMap simulated(wheel, analysis::RimlessWheelSection(wheel),
+                                                     options);
 
   // The analytic map, by region, with its contraction measure.
   io::CsvTable curve{{"rate_n", "rate_next", "region", "contraction", "two_step_contraction"}, {}};
@@ -113,10 +114,10 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
       a2 = j * j - 1;
       worst_two_step = std::max(worst_two_step, a2);
     }
-    if (r.returned && region != models::RimlessWheelRegion::kRockForward) {
+    if (r.returned && region != analysis::RimlessWheelRegion::kRockForward) {
       worst_contraction = std::max(worst_contraction, a);
     }
-    if (region == models::RimlessWheelRegion::kRollBackward && a > 0) {
+    if (region == analysis::RimlessWheelRegion::kRollBackward && a > 0) {
       expanding_lo = std::isnan(expanding_lo) ? v : std::min(expanding_lo, v);
       expanding_hi = std::isnan(expanding_hi) ? v : std::max(expanding_hi, v);
     }
@@ -235,7 +236,7 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
         const double roll = am.rolling_exists() ? am.rolling_fixed_point() : kNaN;
         double roll_sim = kNaN;
         if (am.rolling_exists() && static_cast<int>(i) % every == 0) {
-          const models::RimlessWheelSimulatedMap sm(w, models::RimlessWheelSection(w), options);
+          const analysis::RimlessWheelSimulatedMap sm(w, analysis::RimlessWheelSection(w), options);
           const auto fs = analysis::find_fixed_point(sm, Coords(roll),
                                                      {.tolerance = 20 * options.integrator.rtol});
           if (fs.converged) roll_sim = fs.x[0];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gaitlab/analysis/basin.h"
+#include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/models/compass_gait.h"
@@ -17,9 +18,9 @@
 namespace gaitlab::experiments {
 namespace {
 
+using analysis::CompassGaitMap;
+using analysis::CompassGaitSection;
 using models::CompassGait;
-using models::CompassGaitMap;
-using models::CompassGaitSection;
 using Coords = Eigen::Vector3d;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDeg = std::numbers::pi / 180;

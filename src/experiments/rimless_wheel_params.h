@@ -3,6 +3,7 @@
 /// tables shared by their TOML files, read into typed parameters.
 #include <numbers>
 
+#include "gaitlab/analysis/rimless_wheel_map.h"
 #include "gaitlab/io/config.h"
 #include "gaitlab/models/rimless_wheel.h"
 #include "gaitlab/sim/simulate.h"

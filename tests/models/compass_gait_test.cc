@@ -9,11 +9,15 @@
 
 #include <gtest/gtest.h>
 
+#include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::models {
 namespace {
+
+using analysis::CompassGaitMap;
+using analysis::CompassGaitSection;
 
 using State = CompassGait::State;
 

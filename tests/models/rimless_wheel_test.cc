@@ -12,10 +12,16 @@
 
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/analysis/rimless_wheel_map.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::models {
 namespace {
+
+using analysis::RimlessWheelMap;
+using analysis::RimlessWheelRegion;
+using analysis::RimlessWheelSection;
+using analysis::RimlessWheelSimulatedMap;
 
 using Coords = RimlessWheelMap::Coords;
 constexpr double kPi = std::numbers::pi;

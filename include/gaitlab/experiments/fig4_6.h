@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/models/compass_gait.h"
 #include "gaitlab/sim/simulate.h"

@@ -32,6 +32,7 @@
 /// The stance foot's distance along the slope is state component 4 (constant in the flow,
 /// advanced by the step length at impact), so the hip's world position is tracked exactly.
 /// A fall ends the run: the hip's height above the slope normal reaching fall_height·l.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -40,8 +41,6 @@
 
 #include <Eigen/Core>
 
-#include "gaitlab/analysis/poincare_section.h"
-#include "gaitlab/analysis/return_map.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/state.h"
 
@@ -198,26 +197,5 @@ struct CompassGait {
   }
   double h11_ = 0, mlb_ = 0, mb2_ = 0, g_stance_ = 0, g_swing_ = 0, fall_angle_ = 0;
 };
-
-/// The post-impact section of the compass gait (Goswami et al. 1996): just after heel strike,
-/// where θsw = 2γ − θst, with coordinates (θst, θ̇st, θ̇sw); lift puts the stance foot at 0.
-struct CompassGaitSection {
-  static constexpr analysis::SectionKind kKind = analysis::SectionKind::kAfterGuard;
-  using Coords = Eigen::Vector3d;
-  int guard = CompassGait::kHeelStrike;
-  double slope = 0;  // γ [rad]
-
-  explicit CompassGaitSection(const CompassGait& g) : slope(g.p.slope) {}
-
-  Coords project(const CompassGait::State& x) const {
-    return {x.stance(), x.stance_rate(), x.swing_rate()};
-  }
-  CompassGait::State lift(const Coords& c) const {
-    return CompassGait::State(c[0], 2 * slope - c[0], c[1], c[2], 0.0);
-  }
-};
-
-/// The simulated step-to-step map of the compass gait.
-using CompassGaitMap = analysis::ReturnMap<CompassGait, CompassGaitSection>;
 
 }  // namespace gaitlab::models
