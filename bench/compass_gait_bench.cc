@@ -4,6 +4,7 @@
 // threads, and the 200-slope continuation of the period-one gait.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -31,13 +32,35 @@ gaitlab::sim::SimulationOptions options_1e10() {
   return o;
 }
 
-// Walks `steps` heel strikes in one run from the gait: steps per second is the figure.
+}  // namespace
+
+/// Time of the `steps`-th heel strike from the 3° gait, simulated at tolerance 1e-13: the
+/// reference for the accuracy counter of the step benchmarks (also the Odeint peer's).
+double compass_gait_reference_strike_time(int steps) {
+  const CompassGait walker;
+  auto o = options_1e10();
+  o.integrator.rtol = o.integrator.atol = 1e-13;
+  o.events.time_tolerance = 1e-13;
+  const auto run =
+      gaitlab::sim::simulate(walker, CompassGaitSection(walker).lift(kFixedPoint), 0.0, o,
+                             gaitlab::sim::GuardStop{CompassGait::kHeelStrike, steps});
+  return run.t;
+}
+
+namespace {
+
+// Walks range(0) heel strikes in one run from the gait at tolerance 10^−range(1) (rtol, atol
+// and event time): steps per second is the figure; the counters give the integrator steps per
+// walking step and the error of the last strike time against a 1e-13 reference.
 void BM_CompassGaitSteps(benchmark::State& state) {
   const CompassGait walker;
   const CompassGaitSection section(walker);
   const int steps = static_cast<int>(state.range(0));
-  const auto o = options_1e10();
-  std::int64_t done = 0;
+  auto o = options_1e10();
+  const double tol = std::pow(10.0, -static_cast<double>(state.range(1)));
+  o.integrator.rtol = o.integrator.atol = o.events.time_tolerance = tol;
+  std::int64_t done = 0, integrator_steps = 0;
+  double last_time = 0;
   for (auto _ : state) {
     const auto run =
         gaitlab::sim::simulate(walker, section.lift(kFixedPoint), 0.0, o,
@@ -45,11 +68,16 @@ void BM_CompassGaitSteps(benchmark::State& state) {
     if (run.status != gaitlab::sim::Status::kStopConditionMet) state.SkipWithError("fell");
     benchmark::DoNotOptimize(run.x);
     done += run.event_count;
+    integrator_steps += run.steps;
+    last_time = run.t;
   }
   state.counters["steps_per_s"] =
       benchmark::Counter(static_cast<double>(done), benchmark::Counter::kIsRate);
+  state.counters["accepted_steps_per_step"] = static_cast<double>(integrator_steps) / done;
+  state.counters["strike_time_error"] =
+      std::abs(last_time - compass_gait_reference_strike_time(steps));
 }
-BENCHMARK(BM_CompassGaitSteps)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompassGaitSteps)->Args({100, 10})->Args({100, 11})->Unit(benchmark::kMillisecond);
 
 // The 400 × 400 basin slice of fig4-6 (θst = θst*, θ̇st and θ̇sw ± 1.2 rad/s, 60 steps at
 // most, converged within 1e-4), on 1 and 2 threads.

@@ -11,6 +11,9 @@
 
 #include "gaitlab/models/compass_gait.h"
 
+/// Defined in bench/compass_gait_bench.cc: the 1e-13 reference time of the n-th heel strike.
+double compass_gait_reference_strike_time(int steps);
+
 namespace {
 
 using gaitlab::models::CompassGait;
@@ -21,8 +24,14 @@ CompassGait::State to_model(const OdeState& s) {
   return CompassGait::State(s[0], s[1], s[2], s[3], s[4]);
 }
 
-// Walks `steps` heel strikes; returns the number taken.
-int walk_odeint(const CompassGait& walker, OdeState x, int steps) {
+struct Walk {
+  int taken = 0;
+  std::int64_t integrator_steps = 0;  // accepted steps (Odeint retries rejected ones inside)
+  double t = 0;                       // time of the last heel strike [s]
+};
+
+// Walks `steps` heel strikes.
+Walk walk_odeint(const CompassGait& walker, OdeState x, int steps) {
   auto rhs = [&](const OdeState& s, OdeState& ds, double t) {
     const auto d = walker.derivative(t, to_model(s));
     for (int i = 0; i < 5; ++i) ds[i] = d[i];
@@ -33,11 +42,13 @@ int walk_odeint(const CompassGait& walker, OdeState x, int steps) {
   auto stepper = odeint::make_dense_output(1e-10, 1e-10, odeint::runge_kutta_dopri5<OdeState>());
   double t = 0;
   stepper.initialize(x, t, 1e-3);
-  int taken = 0;
+  Walk w;
+  int& taken = w.taken;
   double g_prev = guard(x);
   OdeState probe;
   while (taken < steps) {
     const auto [t0, t1] = stepper.do_step(rhs);
+    ++w.integrator_steps;
     const double g1 = guard(stepper.current_state());
     if (!(g_prev < 0 && g1 >= 0)) {
       g_prev = g1;
@@ -58,7 +69,8 @@ int walk_odeint(const CompassGait& walker, OdeState x, int steps) {
     ++taken;
     if (after.stance_rate() <= 0) break;  // fell backward: not expected from the gait
   }
-  return taken;
+  w.t = t;
+  return w;
 }
 
 void BM_CompassGaitSteps_Odeint(benchmark::State& state) {
@@ -66,14 +78,20 @@ void BM_CompassGaitSteps_Odeint(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(0));
   const double th = -0.218669;
   const OdeState x0{th, 2 * walker.p.slope - th, 1.092384, 0.377374, 0.0};
-  std::int64_t done = 0;
+  std::int64_t done = 0, integrator_steps = 0;
+  double last_time = 0;
   for (auto _ : state) {
-    const int n = walk_odeint(walker, x0, steps);
-    if (n != steps) state.SkipWithError("did not walk");
-    done += n;
+    const Walk w = walk_odeint(walker, x0, steps);
+    if (w.taken != steps) state.SkipWithError("did not walk");
+    done += w.taken;
+    integrator_steps += w.integrator_steps;
+    last_time = w.t;
   }
   state.counters["steps_per_s"] =
       benchmark::Counter(static_cast<double>(done), benchmark::Counter::kIsRate);
+  state.counters["accepted_steps_per_step"] = static_cast<double>(integrator_steps) / done;
+  state.counters["strike_time_error"] =
+      std::abs(last_time - compass_gait_reference_strike_time(steps));
 }
 BENCHMARK(BM_CompassGaitSteps_Odeint)->Arg(100)->Unit(benchmark::kMillisecond);
 
