@@ -1,5 +1,6 @@
-// fig4-3 and fig4-4 (the rimless wheel) end to end through their experiment functions, with
-// quick settings: their numbers agree with the closed forms and their series are written.
+// fig4-4 (the rimless wheel's maps, basins and bifurcation) end to end through its experiment
+// function, with quick settings: its numbers agree with the closed forms and its series are
+// written.
 #include "gaitlab/experiments/fig4_4.h"
 
 #include <unistd.h>
@@ -7,8 +8,6 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
-
-#include "gaitlab/experiments/fig4_3.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -38,15 +37,6 @@ void expect_agrees(const io::Metrics& m, const char* name) {
   const auto* metric = m.find(name);
   ASSERT_NE(metric, nullptr) << name;
   EXPECT_EQ(metric->agrees(), std::optional<bool>(true)) << name << " = " << metric->value;
-}
-
-TEST(Fig43, RollingLimitCycleAgreesWithClosedForms) {
-  const auto m = run_quick(&run_fig4_3, "fig4-3", "[trajectory]\nduration = 3.0\n",
-                           {"trajectory.csv", "limit_cycle.csv", "impacts.csv"});
-  expect_agrees(m, "rolling_fixed_point");
-  expect_agrees(m, "rolling_multiplier");
-  expect_agrees(m, "step_period");
-  EXPECT_LT(m.find("stance_energy_drift")->value, 1e-8);
 }
 
 TEST(Fig44, MapsFixedPointsBasinsAndBifurcation) {
