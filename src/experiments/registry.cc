@@ -2,6 +2,9 @@
 #include <array>
 
 #include "gaitlab/experiments/experiment.h"
+#include "gaitlab/experiments/fig2_1.h"
+#include "gaitlab/experiments/fig2_2.h"
+#include "gaitlab/experiments/fig2_3.h"
 #include "gaitlab/experiments/fig3_2.h"
 
 namespace gaitlab::experiments {
@@ -9,6 +12,12 @@ namespace {
 
 // Every experiment gaitlab reproduces, in thesis order. A new capability adds its line here.
 constexpr std::array kRegistry{
+    Experiment{"fig2-1", "Fig. 2-1", "Value iteration vs discounted LQR on the double integrator",
+               "fig2-1.py", &run_fig2_1},
+    Experiment{"fig2-2", "Fig. 2-2", "An optimal limit cycle of the double integrator", "fig2-2.py",
+               &run_fig2_2},
+    Experiment{"fig2-3", "Fig. 2-3", "Value iteration on the torque-limited pendulum", "fig2-3.py",
+               &run_fig2_3},
     Experiment{"fig3-2", "Fig. 3-2", "Return map analysis of the Van der Pol oscillator",
                "fig3-2.py", &run_fig3_2},
 };

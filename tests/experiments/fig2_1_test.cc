@@ -1,0 +1,56 @@
+// fig2-1 end to end through its experiment function on its own TOML (quick settings).
+#include "gaitlab/experiments/fig2_1.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+namespace gaitlab::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Fig21Run {
+  io::Metrics metrics;
+  fs::path dir;
+};
+
+Fig21Run run_quick() {
+  Fig21Run out;
+  out.dir = fs::temp_directory_path() / ("gaitlab-fig2-1-test-" + std::to_string(::getpid()));
+  fs::remove_all(out.dir);
+  io::Config config = io::Config::load_file(GAITLAB_SOURCE_DIR "/experiments/fig2-1.toml", true);
+  config.string("experiment", "");  // read by the runner in the program
+  config.integer("seed", 1);
+  io::RunWriter writer(out.dir);
+  RunContext ctx{1, 2, true, &writer, &out.metrics};
+  run_fig2_1(config, ctx);
+  config.finish();
+  writer.commit();
+  return out;
+}
+
+double value(const Fig21Run& r, const char* name) {
+  const auto* m = r.metrics.find(name);
+  EXPECT_NE(m, nullptr) << name;
+  return m ? m->value : NAN;
+}
+
+TEST(Fig21, ValueIterationPolicyMatchesDiscountedLqrInTheInterior) {
+  const auto run = run_quick();
+  const auto* err = run.metrics.find("interior_policy_max_error");
+  ASSERT_NE(err, nullptr);
+  EXPECT_EQ(err->agrees(), std::optional<bool>(true));  // within one action spacing
+  EXPECT_LT(value(run, "interior_policy_rms_error"), 0.5 * value(run, "action_spacing") + 0.1);
+  EXPECT_GT(value(run, "interior_nodes"), 100);
+  EXPECT_LT(value(run, "trajectory_final_distance"), 0.1);
+  for (const char* f : {"maps.csv", "trajectory.csv", "lqr_comparison.csv"}) {
+    EXPECT_TRUE(fs::exists(run.dir / f)) << f;
+  }
+  fs::remove_all(run.dir);
+}
+
+}  // namespace
+}  // namespace gaitlab::experiments

@@ -1,0 +1,58 @@
+// fig2-2 end to end through its experiment function on its own TOML (quick settings).
+#include "gaitlab/experiments/fig2_2.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+namespace gaitlab::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Fig22Run {
+  io::Metrics metrics;
+  fs::path dir;
+};
+
+Fig22Run run_quick() {
+  Fig22Run out;
+  out.dir = fs::temp_directory_path() / ("gaitlab-fig2-2-test-" + std::to_string(::getpid()));
+  fs::remove_all(out.dir);
+  io::Config config = io::Config::load_file(GAITLAB_SOURCE_DIR "/experiments/fig2-2.toml", true);
+  config.string("experiment", "");  // read by the runner in the program
+  config.integer("seed", 1);
+  io::RunWriter writer(out.dir);
+  RunContext ctx{1, 2, true, &writer, &out.metrics};
+  run_fig2_2(config, ctx);
+  config.finish();
+  writer.commit();
+  return out;
+}
+
+double value(const Fig22Run& r, const char* name) {
+  const auto* m = r.metrics.find(name);
+  EXPECT_NE(m, nullptr) << name;
+  return m ? m->value : NAN;
+}
+
+TEST(Fig22, OptimalClosedLoopIsAStableLimitCycle) {
+  const auto run = run_quick();
+  // A cycle around the origin, symmetric in velocity, reached from two different starts.
+  EXPECT_GE(value(run, "cycles_in_tail"), 2);
+  EXPECT_GT(value(run, "cycle_max_velocity"), 2.5);
+  EXPECT_LT(value(run, "cycle_max_velocity"), 6.0);
+  EXPECT_NEAR(value(run, "cycle_min_velocity"), -value(run, "cycle_max_velocity"), 0.3);
+  EXPECT_GT(value(run, "cycle_period"), 1.0);
+  for (const char* name :
+       {"second_start_period", "second_start_max_velocity", "literal_cost_rest_position"}) {
+    EXPECT_EQ(run.metrics.find(name)->agrees(), std::optional<bool>(true)) << name;
+  }
+  EXPECT_TRUE(fs::exists(run.dir / "trajectory2.csv"));
+  fs::remove_all(run.dir);
+}
+
+}  // namespace
+}  // namespace gaitlab::experiments
