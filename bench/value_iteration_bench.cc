@@ -28,10 +28,10 @@ control::ValueIteration<DoubleIntegrator> fig21_problem(int points, int actions,
 
 /// Args: grid points per axis, actions, threads, interpolation (0 multilinear, 1 barycentric).
 void BM_ValueIterationFig21(benchmark::State& state) {
-  const auto vi = fig21_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
-                                static_cast<int>(state.range(2)),
-                                state.range(3) ? control::Interpolation::kBarycentric
-                                               : control::Interpolation::kMultilinear);
+  const auto vi = fig21_problem(
+      static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+      static_cast<int>(state.range(2)),
+      state.range(3) ? control::Interpolation::kBarycentric : control::Interpolation::kMultilinear);
   double backups = 0, sweep_seconds = 0;
   int sweeps = 0;
   for (auto _ : state) {

@@ -43,6 +43,16 @@ struct Stencil {
   std::array<double, K> weight;
 };
 
+/// The enclosing cell of a point in separable form: its lowest node, the index offset to the
+/// next node along each axis (a stride, or a wrap for a periodic axis), and the fraction along
+/// each axis. The corner c (bit D−1−d set = upper along axis d) has weight Π f or (1 − f).
+template <int D>
+struct Cell {
+  std::int32_t base;
+  std::array<std::int32_t, D> up;
+  std::array<double, D> frac;
+};
+
 /// A D-dimensional regular grid.
 template <int D>
 class StateGrid {
@@ -115,20 +125,32 @@ class StateGrid {
     }
   }
 
+  /// The enclosing cell of a point (see Cell).
+  template <class Vec>
+  Cell<D> cell(const Vec& x) const {
+    std::array<int, D> c;
+    Cell<D> out;
+    locate(x, c, out.frac);
+    out.base = 0;
+    for (int d = 0; d < D; ++d) {
+      out.base += c[d] * stride_[d];
+      out.up[d] = (upper_or_lower(d, c[d], true) - c[d]) * stride_[d];
+    }
+    return out;
+  }
+
   /// The multilinear stencil of a point: 2^D corners, weights Π (f or 1 − f), summing to 1.
   template <class Vec>
   Stencil<kCorners> multilinear(const Vec& x) const {
-    std::array<int, D> cell;
-    std::array<double, D> frac;
-    locate(x, cell, frac);
+    const Cell<D> cl = cell(x);
     Stencil<kCorners> st;
     for (int c = 0; c < kCorners; ++c) {
-      std::int32_t idx = 0;
+      std::int32_t idx = cl.base;
       double w = 1;
       for (int d = 0; d < D; ++d) {
         const bool up = (c >> (D - 1 - d)) & 1;
-        idx += upper_or_lower(d, cell[d], up) * stride_[d];
-        w *= up ? frac[d] : 1 - frac[d];
+        if (up) idx += cl.up[d];
+        w *= up ? cl.frac[d] : 1 - cl.frac[d];
       }
       st.index[c] = idx;
       st.weight[c] = w;

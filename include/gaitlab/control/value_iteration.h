@@ -90,8 +90,13 @@ class ValueIteration {
     const int A = static_cast<int>(actions_.size());
     const int K = stencil_size();
     const std::size_t backups = static_cast<std::size_t>(n) * A;
-    index_.resize(backups * K);
-    weight_.resize(backups * K);
+    const bool multilinear = opt_.interpolation == Interpolation::kMultilinear;
+    if (multilinear) {
+      cells_.resize(backups);
+    } else {
+      index_.resize(backups * K);
+      weight_.resize(backups * K);
+    }
     stage_cost_.resize(backups);
     // Filling the table is embarrassingly parallel and deterministic (one slot per backup).
     parallel::parallel_for(
@@ -102,12 +107,8 @@ class ValueIteration {
             const std::size_t b = i * A + a;
             stage_cost_[b] = cost(x, actions_[a]) * opt_.dt;
             const State next = successor(x, actions_[a]);
-            if (opt_.interpolation == Interpolation::kMultilinear) {
-              const auto st = grid_.multilinear(next);
-              for (int k = 0; k < K; ++k) {
-                index_[b * K + k] = st.index[k];
-                weight_[b * K + k] = st.weight[k];
-              }
+            if (multilinear) {
+              cells_[b] = grid_.cell(next);
             } else {
               const auto st = grid_.barycentric(next);
               for (int k = 0; k < K; ++k) {
@@ -242,9 +243,63 @@ class ValueIteration {
   double sweep(const std::vector<double>& cur, std::vector<double>& next, std::int32_t begin,
                std::int32_t end, int* argmin) const {
     if (opt_.interpolation == Interpolation::kMultilinear) {
-      return sweep_k<Grid::kCorners>(cur, next, begin, end, argmin);
+      return sweep_cells(cur, next, begin, end, argmin);
     }
     return sweep_k<Grid::kSimplex>(cur, next, begin, end, argmin);
+  }
+
+  /// The multilinear sweep on the separable cell table: 2^D gathers per backup with weights
+  /// formed from D fractions (less memory traffic than stored per-corner indices and weights).
+  double sweep_cells(const std::vector<double>& cur_v, std::vector<double>& next_v,
+                     std::int32_t begin, std::int32_t end, int* argmin) const {
+    const int A = static_cast<int>(actions_.size());
+    const double gamma = opt_.discount;
+    const double* __restrict cur = cur_v.data();
+    double* __restrict next = next_v.data();
+    const Cell<D>* __restrict cells = cells_.data();
+    const double* __restrict c = stage_cost_.data();
+    double change = 0;
+    for (std::int32_t i = begin; i < end; ++i) {
+      const std::size_t b0 = static_cast<std::size_t>(i) * A;
+      double best = std::numeric_limits<double>::infinity();
+      int best_a = 0;
+      for (int a = 0; a < A; ++a) {
+        const Cell<D>& cl = cells[b0 + a];
+        double v;
+        if constexpr (D == 2) {
+          const double fx = cl.frac[0], fy = cl.frac[1];
+          const double* j = cur + cl.base;
+          const double lo = j[0] + fy * (j[cl.up[1]] - j[0]);
+          const double hi = j[cl.up[0]] + fy * (j[cl.up[0] + cl.up[1]] - j[cl.up[0]]);
+          v = lo + fx * (hi - lo);
+        } else {
+          v = 0;
+          for (int corner = 0; corner < Grid::kCorners; ++corner) {
+            std::int32_t idx = cl.base;
+            double w = 1;
+            for (int d = 0; d < D; ++d) {
+              const bool up = (corner >> (D - 1 - d)) & 1;
+              if (up) idx += cl.up[d];
+              w *= up ? cl.frac[d] : 1 - cl.frac[d];
+            }
+            v += w * cur[idx];
+          }
+        }
+        const double q = c[b0 + a] + gamma * v;
+        if (argmin) {
+          if (q < best) {
+            best = q;
+            best_a = a;
+          }
+        } else {
+          best = std::min(best, q);
+        }
+      }
+      if (argmin) argmin[i] = best_a;
+      change = std::max(change, std::abs(best - cur[i]));
+      next[i] = best;
+    }
+    return change;
   }
 
   template <int K>
@@ -287,7 +342,8 @@ class ValueIteration {
   Grid grid_;
   std::vector<Input> actions_;
   ValueIterationOptions opt_;
-  std::vector<std::int32_t> index_;  // [backup][k], backup = node · actions + action
+  std::vector<Cell<D>> cells_;       // multilinear: [backup], backup = node · actions + action
+  std::vector<std::int32_t> index_;  // barycentric: [backup][k]
   std::vector<double> weight_;       // same layout
   std::vector<double> stage_cost_;   // [backup]: g(x, u) dt
 };
