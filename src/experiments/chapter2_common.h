@@ -46,6 +46,14 @@ inline SolverParams read_solver_params(io::Config& c, SolverParams d, bool perio
   io::Config& s = c.table("solver");
   p.vi.dt = s.number("dt", d.vi.dt, io::Range::open(0, 10));
   p.vi.discount = s.number("discount", d.vi.discount, io::Range::open(0, 1));
+  if (s.has("time_constant")) {
+    // The continuous-time discount e^{−t/τ} of thesis 2.1.3, as γ = e^{−dt/τ} per interval.
+    if (s.has("discount")) {
+      throw io::ConfigError(c.source() + ": [solver] give either 'discount' or 'time_constant'");
+    }
+    p.vi.discount = control::discount_for_time_constant(
+        p.vi.dt, s.number("time_constant", io::Range::greater_than(0)));
+  }
   p.vi.substeps = static_cast<int>(s.integer("substeps", d.vi.substeps, 1, 1000));
   p.vi.tolerance = s.number("tolerance", d.vi.tolerance, io::Range::open(0, 1));
   p.vi.max_sweeps = static_cast<int>(s.integer("max_sweeps", d.vi.max_sweeps, 1, 10'000'000));

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gaitlab/control/controlled_model.h"
+#include "gaitlab/control/lqr.h"
 #include "gaitlab/models/double_integrator.h"
 
 namespace gaitlab::models {
@@ -73,3 +74,38 @@ TEST(DoubleIntegrator, SampledConstantForceIsExactParabola) {
 
 }  // namespace
 }  // namespace gaitlab::models
+
+namespace gaitlab::control {
+namespace {
+
+/// u = −K (x − x*) about the upright equilibrium, for the closed-loop test below.
+struct UprightLqr {
+  Eigen::RowVector2d K;
+  models::Pendulum::Input operator()(double, const models::Pendulum::State& x) const {
+    return models::Pendulum::Input(-K.dot(x));
+  }
+};
+
+static_assert(sim::ContinuousModel<ClosedLoop<models::Pendulum, UprightLqr>>,
+              "a closed loop runs through the simulator and every analysis");
+
+TEST(ClosedLoop, LqrOnTheLinearisedPendulumBalancesItUpright) {
+  const models::Pendulum pendulum;
+  const auto lin =
+      linearize(pendulum, models::Pendulum::State(0.0, 0.0), models::Pendulum::Input(0.0));
+  const auto sol =
+      lqr(lin.A, lin.B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(1, 1));
+  const ClosedLoop loop{pendulum, UprightLqr{sol.K}};
+  sim::SimulationOptions opt;
+  opt.t_final = 10;
+  const auto r = sim::simulate(loop, models::Pendulum::State(0.3, -0.5), 0.0, opt);
+  ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
+  EXPECT_LT(r.x.norm(), 1e-6);
+  // Without feedback the same start falls over.
+  const ClosedLoop open{pendulum, UprightLqr{Eigen::RowVector2d::Zero()}};
+  opt.t_final = 2;
+  EXPECT_GT(std::abs(sim::simulate(open, models::Pendulum::State(0.3, -0.5), 0.0, opt).x[0]), 1);
+}
+
+}  // namespace
+}  // namespace gaitlab::control
