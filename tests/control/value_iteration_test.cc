@@ -129,6 +129,54 @@ TEST(ValueIteration, BarycentricAgreesWithMultilinear) {
   EXPECT_NEAR(vi_m.value(m.J, s), vi_b.value(b.J, s), 0.05);
 }
 
+/// Three states: a double integrator (x, v) beside a decaying mode z' = −z. The cost
+/// x² + v² + z² + u² separates, so J(x, v, z) = J_DI(x, v) + J_z(z), with the exactly
+/// discretised J_z(z) = z² dt / (1 − γ e^{−2 dt}) (z decays to e^{−dt} z each step).
+struct DoubleIntegratorAndDecay {
+  struct State : sim::StateVector<3> {
+    using StateVector::StateVector;
+  };
+  using Input = Eigen::Matrix<double, 1, 1>;
+  State derivative(double, const State& s, const Input& u) const {
+    return State(s[1], u[0], -s[2]);
+  }
+};
+
+TEST(ValueIteration, ThreeDimensionalSeparableProblem) {
+  const double dt = 0.1, gamma = 0.9;
+  auto cost3 = [](const DoubleIntegratorAndDecay::State& s,
+                  const DoubleIntegratorAndDecay::Input& u) {
+    return s.squaredNorm() + u[0] * u[0];
+  };
+  auto cost2 = [](const DoubleIntegrator::State& s, const DoubleIntegrator::Input& u) {
+    return s.squaredNorm() + u[0] * u[0];
+  };
+  const ValueIterationOptions opt{.dt = dt, .discount = gamma, .tolerance = 1e-9};
+  const auto actions = uniform_actions<Eigen::Matrix<double, 1, 1>>(-4, 4, 17);
+  const ValueIteration vi3(
+      DoubleIntegratorAndDecay{},
+      StateGrid<3>({GridAxis{-2, 2, 21}, GridAxis{-2, 2, 21}, GridAxis{-1, 1, 11}}), actions, cost3,
+      opt);
+  const ValueIteration vi2(DoubleIntegrator{},
+                           StateGrid<2>({GridAxis{-2, 2, 21}, GridAxis{-2, 2, 21}}), actions, cost2,
+                           opt);
+  const auto r3 = vi3.solve(), r2 = vi2.solve();
+  ASSERT_TRUE(r3.converged);
+  ASSERT_TRUE(r2.converged);
+  double worst = 0;
+  for (double x = -1; x <= 1.001; x += 0.5) {
+    for (double v = -1; v <= 1.001; v += 0.5) {
+      for (double z = -0.6; z <= 0.601; z += 0.2) {
+        const double jz = z * z * dt / (1 - gamma * std::exp(-2 * dt));
+        const double expected = vi2.value(r2.J, DoubleIntegrator::State(x, v)) + jz;
+        worst = std::max(
+            worst, std::abs(vi3.value(r3.J, DoubleIntegratorAndDecay::State(x, v, z)) - expected));
+      }
+    }
+  }
+  EXPECT_LT(worst, 0.02);  // interpolation error in z (spacing 0.2) on a J of order 1
+}
+
 TEST(ValueIteration, RejectsInvalidOptions) {
   const StateGrid<1> grid({GridAxis{0, 1, 3}});
   auto cost = [](const Still::State&, const Still::Input&) { return 0.0; };

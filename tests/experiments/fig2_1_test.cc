@@ -52,5 +52,28 @@ TEST(Fig21, ValueIterationPolicyMatchesDiscountedLqrInTheInterior) {
   fs::remove_all(run.dir);
 }
 
+TEST(Fig21, TimeConstantIsTheContinuousDiscount) {
+  auto run = [](const std::string& solver) {
+    io::Metrics metrics;
+    const fs::path dir =
+        fs::temp_directory_path() / ("gaitlab-fig2-1-tau-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    io::Config config = io::Config::from_string(
+        "[grid]\nposition_points = 21\nvelocity_points = 21\n[actions]\ncount = 11\n"
+        "[solver]\ntolerance = 1e-9\n" +
+            solver,
+        "test.toml");
+    io::RunWriter writer(dir);
+    RunContext ctx{1, 1, false, &writer, &metrics};
+    run_fig2_1(config, ctx);
+    config.finish();
+    fs::remove_all(dir);
+    return metrics.find("lqr_gain_position")->value;
+  };
+  // τ = −dt/ln γ with dt = 0.1, γ = 0.9 is the same problem.
+  EXPECT_NEAR(run("time_constant = 0.9491221581029903\n"), run("discount = 0.9\n"), 1e-12);
+  EXPECT_THROW(run("discount = 0.9\ntime_constant = 1.0\n"), io::ConfigError);
+}
+
 }  // namespace
 }  // namespace gaitlab::experiments
