@@ -1,0 +1,152 @@
+#include "gaitlab/experiments/fig4_8.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "gaitlab/experiments/foot_design.h"
+#include "gaitlab/experiments/walker_config.h"
+#include "gaitlab/io/progress.h"
+#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/sim/simulate.h"
+
+namespace gaitlab::experiments {
+namespace {
+
+/// The typed parameters of fig4-8.
+struct Fig48Params {
+  WalkerProperties walker;
+  double rs;               // sagittal foot radius [m]
+  double rf;               // frontal foot radius [m]
+  double slope;            // [rad]
+  double roll_amplitude;   // peak roll of the frontal rocking that sets the step period [rad]
+  int steps;               // steps of the trajectory from rest
+  double sample_interval;  // [s]
+  double rs_min, rs_max;   // sweep of the step length against Rs [m]
+  int rs_points;
+  double tolerance;  // integrator rtol = atol and event time tolerance
+};
+
+Fig48Params read_params(io::Config& c) {
+  Fig48Params p;
+  p.walker = read_walker(c.table("walker"));
+  io::Config& feet = c.table("feet");
+  p.rs = feet.number("rs", 0.25, io::Range::open(0, 10));
+  p.rf = feet.number("rf", 0.75, io::Range::open(0, 100));
+  io::Config& gait = c.table("gait");
+  p.slope = gait.number("slope", 0.027, io::Range::half_open(0, 0.7));
+  p.roll_amplitude = gait.number("roll_amplitude", 0.08, io::Range::open(0, 1));
+  p.steps = static_cast<int>(gait.integer("steps", 40, 1, 100000));
+  p.sample_interval = gait.number("sample_interval", 0.005, io::Range::open(0, 1));
+  io::Config& sweep = c.table("rs_sweep");
+  p.rs_min = sweep.number("min", 0.08, io::Range::open(0, 10));
+  p.rs_max = sweep.number("max", 0.36, io::Range::open(0, 10));
+  p.rs_points = static_cast<int>(sweep.integer("points", 15, 2, 10000));
+  if (p.rs_max <= p.rs_min) {
+    throw io::ConfigError(c.source() + ": key 'rs_sweep.max' must be greater than 'rs_sweep.min'");
+  }
+  p.tolerance = c.table("integrator").number("tolerance", 1e-10, io::Range::closed(1e-13, 1e-4));
+  return p;
+}
+
+}  // namespace
+
+void run_fig4_8(io::Config& config, RunContext& ctx) {
+  const Fig48Params p = read_params(config);
+  ctx.parameters_read();
+  const auto frontal = frontal_model(p.walker, p.rf);
+  const double rocking = rocking_period(frontal, p.roll_amplitude, p.tolerance);
+  const double step_period = rocking / 2;
+  const auto model = sagittal_model(p.walker, p.rs, p.slope, step_period);
+
+  // The trajectory from rest with every variable zero (thesis Fig. 4-8), the left leg in
+  // stance first; the legs' pitch is recovered from (θst, θsw) by book-keeping of the swaps.
+  sim::SimulationOptions o;
+  o.t_final = (p.steps + 1) * step_period;
+  o.integrator.rtol = o.integrator.atol = p.tolerance;
+  o.events.time_tolerance = p.tolerance;
+  o.sampling = sim::Sampling::kInterval;
+  o.sample_interval = p.sample_interval;
+  const auto run = sim::simulate(model, models::CurvedFoot::State(), 0.0, o,
+                                 sim::GuardStop{models::CurvedFoot::kStepGuard, p.steps});
+  if (run.status != sim::Status::kStopConditionMet) {
+    throw std::runtime_error("fig4-8: the walker did not take " + std::to_string(p.steps) +
+                             " steps from rest: " + std::string(sim::to_string(run.status)));
+  }
+  io::CsvTable traj{
+      {"t", "left_pitch", "right_pitch", "left_rate", "right_rate", "left_stance", "hip_x"}, {}};
+  bool left_stance = true;
+  double last_clock = 0;
+  for (std::size_t i = 0; i < run.trajectory.t.size(); ++i) {
+    const auto& x = run.trajectory.x[i];
+    if (x.clock() < last_clock - 0.5 * step_period) left_stance = !left_stance;
+    last_clock = x.clock();
+    const double st = x.stance(), sw = x.swing(), wst = x.stance_rate(), wsw = x.swing_rate();
+    const double hip = model.points(x).hip.x();
+    traj.add_row({run.trajectory.t[i], left_stance ? st : sw, left_stance ? sw : st,
+                  left_stance ? wst : wsw, left_stance ? wsw : wst, left_stance ? 1.0 : 0.0, hip});
+  }
+  ctx.writer->write_csv("trajectory.csv", traj);
+  io::CsvTable steps{{"n", "t", "stance", "swing", "stance_rate", "swing_rate", "step_length"}, {}};
+  double previous_contact = 0;
+  for (std::size_t k = 0; k < run.events.size(); ++k) {
+    const auto& e = run.events[k];
+    if (e.guard != models::CurvedFoot::kStepGuard) continue;
+    steps.add_row({static_cast<double>(k), e.t, e.after.stance(), e.after.swing(),
+                   e.after.stance_rate(), e.after.swing_rate(),
+                   e.after.contact_x() - previous_contact});
+    previous_contact = e.after.contact_x();
+  }
+  ctx.writer->write_csv("steps.csv", steps);
+
+  // The fixed point of the step map, its multipliers, and the gait it predicts.
+  const SagittalGait gait = find_sagittal_gait(model, p.steps, p.tolerance);
+  if (!gait.found) throw std::runtime_error("fig4-8: no steady gait: " + gait.message);
+
+  // Step length and speed against Rs at the same step period (the design curve of 4.3).
+  io::Progress progress("fig4-8 Rs sweep", static_cast<std::size_t>(p.rs_points));
+  const auto sweep = parallel::parallel_map(
+      static_cast<std::size_t>(p.rs_points), ctx.threads, [&](std::size_t i) {
+        const double rs =
+            p.rs_min + (p.rs_max - p.rs_min) * static_cast<double>(i) / (p.rs_points - 1);
+        std::array<double, 4> row{rs, std::nan(""), std::nan(""), std::nan("")};
+        if (rs <= p.walker.leg_length) {
+          const auto g = find_sagittal_gait(sagittal_model(p.walker, rs, p.slope, step_period), 40,
+                                            p.tolerance);
+          if (g.found) row = {rs, g.step_length, g.speed, g.fixed_point.spectral_radius()};
+        }
+        progress.advance();
+        return row;
+      });
+  io::CsvTable sweep_table{{"rs", "step_length", "speed", "spectral_radius"}, {}};
+  for (const auto& r : sweep) sweep_table.add_row({r[0], r[1], r[2], r[3]});
+  ctx.writer->write_csv("rs_sweep.csv", sweep_table);
+
+  io::Metrics& m = *ctx.metrics;
+  m.add("walker_mass", p.walker.total_mass(), "kg").note =
+      "chosen for Toddler (2.9 kg, 44 cm tall); the thesis's table Fig. 4-7 is not in the text";
+  m.add("leg_length", p.walker.leg_length, "m").note = "hip axis to sole (our choice)";
+  m.add("rs", p.rs, "m").note = "sagittal foot radius (our choice)";
+  m.add("rf", p.rf, "m").note = "frontal foot radius (our choice, near 1.4 Hz rocking)";
+  m.add("slope", p.slope, "rad");
+  m.add("rocking_frequency", 1 / rocking, "Hz").note =
+      "frontal rocking at the stated peak roll; the thesis's design target was ~1.4 Hz";
+  m.add("step_period", step_period, "s").note = "half the rocking period (the thesis's coupling)";
+  auto& len = m.add("step_length", 100 * gait.step_length, "cm");
+  len.thesis = 6.50;
+  len.note = "the thesis's robot with its own (unpublished) parameters; ours are chosen";
+  auto& speed = m.add("forward_speed", 100 * gait.speed, "cm/s");
+  speed.thesis = 22.38;
+  speed.note = "step length / step period; the thesis's robot with its own parameters";
+  m.add("largest_multiplier", gait.fixed_point.spectral_radius()).note =
+      "modulus of the largest eigenvalue of the post-impact step map (< 1: stable)";
+  for (int i = 0; i < gait.fixed_point.eigenvalues.size(); ++i) {
+    m.add("multiplier_" + std::to_string(i) + "_abs", std::abs(gait.fixed_point.eigenvalues[i]));
+  }
+  m.add("fixed_point_residual", gait.fixed_point.residual, "rad");
+  m.add("fixed_point_stance", gait.fixed_point.x[0], "rad");
+  m.add("fixed_point_swing", gait.fixed_point.x[1], "rad");
+  m.add("fixed_point_stance_rate", gait.fixed_point.x[2], "rad/s");
+  m.add("fixed_point_swing_rate", gait.fixed_point.x[3], "rad/s");
+}
+
+}  // namespace gaitlab::experiments
