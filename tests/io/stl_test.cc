@@ -1,0 +1,61 @@
+// Binary STL: header, count, size, and the triangles read back.
+#include "gaitlab/io/stl.h"
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+#include <gtest/gtest.h>
+
+#include "gaitlab/models/foot_surface.h"
+
+namespace gaitlab::io {
+namespace {
+
+TEST(BinaryStl, HeaderCountSizeAndTrianglesAreCorrect) {
+  const models::FootSurface f({.cells_x = 5, .cells_y = 6});
+  const auto mesh = f.mesh();
+  const std::string bytes = binary_stl(mesh, "gaitlab foot", 1000.0);
+  ASSERT_EQ(bytes.size(), 84 + 50 * mesh.triangles.size());
+  const std::string_view view(bytes);
+  EXPECT_EQ(view.substr(0, 12), "gaitlab foot");
+  EXPECT_EQ(view.substr(12, 68).find_first_not_of(' '), std::string_view::npos);
+  std::uint32_t count;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  EXPECT_EQ(count, mesh.triangles.size());
+  // The last triangle's normal and first vertex, in millimetres.
+  const std::size_t t = mesh.triangles.size() - 1;
+  float rec[12];
+  std::memcpy(rec, bytes.data() + 84 + 50 * t, 48);
+  const auto n = mesh.normal(t);
+  const auto& v = mesh.vertices[mesh.triangles[t][0]];
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_FLOAT_EQ(rec[k], static_cast<float>(n[k]));
+    EXPECT_FLOAT_EQ(rec[3 + k], static_cast<float>(1000 * v[k]));
+  }
+  EXPECT_EQ(bytes[84 + 50 * t + 48], '\0');
+  EXPECT_EQ(bytes[84 + 50 * t + 49], '\0');
+}
+
+TEST(BinaryStl, RejectsAnAsciiLookingHeaderAndWritesAtomically) {
+  const models::FootSurface f({.cells_x = 2, .cells_y = 2});
+  EXPECT_THROW(binary_stl(f.mesh(), "solid foot"), std::invalid_argument);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("gaitlab-stl-test-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  write_binary_stl(dir / "foot.stl", f.mesh(), "foot");
+  std::ifstream in(dir / "foot.stl", std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str(), binary_stl(f.mesh(), "foot"));
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary left beside it
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gaitlab::io
