@@ -47,5 +47,7 @@ Command add_list_command(CLI::App& parent);
 Command add_run_command(CLI::App& parent);
 /// `gaitlab reproduce`: every registered experiment, with a summary.
 Command add_reproduce_command(CLI::App& parent);
+/// `gaitlab design-feet`: foot radii for a target gait (thesis 4.3–4.5) and the foot's STL.
+Command add_design_feet_command(CLI::App& parent);
 
 }  // namespace gaitlab::app

@@ -109,7 +109,7 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
         const double rs =
             p.rs_min + (p.rs_max - p.rs_min) * static_cast<double>(i) / (p.rs_points - 1);
         std::array<double, 4> row{rs, std::nan(""), std::nan(""), std::nan("")};
-        if (rs <= p.walker.leg_length) {
+        if (rs <= 10 * p.walker.leg_length) {
           const auto g = find_sagittal_gait(sagittal_model(p.walker, rs, p.slope, step_period), 40,
                                             p.tolerance);
           if (g.found) row = {rs, g.step_length, g.speed, g.fixed_point.spectral_radius()};

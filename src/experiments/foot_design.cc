@@ -151,7 +151,7 @@ FootDesign design_feet(const WalkerProperties& walker, const DesignTargets& targ
     return find_sagittal_gait(sagittal_model(walker, rs, targets.slope, d.step_period));
   };
   const double rs_min = bounds.rs_min_fraction * walker.leg_length;
-  const double rs_max = walker.leg_length;
+  const double rs_max = bounds.rs_max_fraction * walker.leg_length;
   std::vector<double> rs(static_cast<std::size_t>(bounds.rs_scan_points));
   std::vector<double> len(rs.size(), std::numeric_limits<double>::quiet_NaN());
   double nearest = std::numeric_limits<double>::quiet_NaN();

@@ -119,7 +119,7 @@ TEST(CurvedFoot, InvalidParametersNameTheParameter) {
     return std::string();
   };
   CurvedFoot::Params p;
-  p.foot_radius = 2 * p.leg_length;
+  p.foot_radius = 11 * p.leg_length;
   EXPECT_NE(message(p).find("foot_radius"), std::string::npos);
   p = {};
   p.slope = 1.0;

@@ -106,8 +106,9 @@ class InfeasibleTarget : public std::runtime_error {
 /// Search bounds of a design [m].
 struct DesignBounds {
   double rf_max = 5.0;           // largest frontal radius considered
-  double rs_min_fraction = 0.2;  // Rs searched in [rs_min_fraction, 1] · leg_length
-  int rs_scan_points = 17;       // coarse scan of step length against Rs before bisection
+  double rs_min_fraction = 0.2;  // Rs searched in [rs_min_fraction, rs_max_fraction] · l
+  double rs_max_fraction = 3.0;
+  int rs_scan_points = 29;  // coarse scan of step length against Rs before bisection
 };
 
 /// The result of a design: the radii and the gait they predict.

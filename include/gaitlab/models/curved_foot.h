@@ -49,7 +49,7 @@ struct CurvedFoot {
     double hip_mass = 0.5;        // m_h, point mass at the hip [kg], >= 0
     double leg_length = 0.36;     // l, hip axis to sole [m], > 0
     double com_below_hip = 0.16;  // c, hip to each leg's COM along the leg [m], in [0, l]
-    double foot_radius = 0.25;    // Rs [m], in (0, l]
+    double foot_radius = 0.25;    // Rs [m], in (0, 10 l]; Rs > l: arc centre above the hip
     double slope = 0.027;         // γ [rad], in [0, π/4)
     double gravity = 9.81;        // g [m/s²], > 0
     double step_period = 0.3;     // time between transfers of support [s], > 0
@@ -92,8 +92,8 @@ struct CurvedFoot {
     require(p.leg_length > 0, "leg_length", p.leg_length, "(0, inf) m");
     require(p.com_below_hip >= 0 && p.com_below_hip <= p.leg_length, "com_below_hip",
             p.com_below_hip, "[0, leg_length] m");
-    require(p.foot_radius > 0 && p.foot_radius <= p.leg_length, "foot_radius (Rs)", p.foot_radius,
-            "(0, leg_length] m");
+    require(p.foot_radius > 0 && p.foot_radius <= 10 * p.leg_length, "foot_radius (Rs)",
+            p.foot_radius, "(0, 10 leg_length] m");
     require(p.slope >= 0 && p.slope < M_PI / 4, "slope", p.slope, "[0, pi/4) rad");
     require(p.gravity > 0, "gravity", p.gravity, "(0, inf) m/s^2");
     require(p.step_period > 0, "step_period", p.step_period, "(0, inf) s");
