@@ -111,7 +111,16 @@ int execute_design(const DesignArgs& a) {
   auto& vol = m.add("mesh_volume", util::enclosed_volume(mesh), "m^3");
   vol.reference = foot.volume();
   vol.reference_source = "exact integral of the surface over the outline";
-  vol.tolerance = 1e-3 * foot.volume();
+  // Linear interpolation on cells hx × hy errs by at most (hx² |z_xx| + hy² |z_yy|)/8 per unit
+  // area, |z_xx| <= Rf²/(Rf² − w²)^(3/2) on the outline (and likewise along y).
+  {
+    const double hx = 2 * fp.half_width / fp.cells_x, hy = 2 * fp.half_length / fp.cells_y;
+    auto curvature = [](double r, double h) { return r * r / std::pow(r * r - h * h, 1.5); };
+    vol.tolerance = 4 * fp.half_width * fp.half_length *
+                    (hx * hx * curvature(fp.frontal_radius, fp.half_width) +
+                     hy * hy * curvature(fp.sagittal_radius, fp.half_length)) /
+                    8;
+  }
   m.add("stl_scale", scale).note = "STL coordinates = metres × stl_scale (" + a.units + ")";
   writer.write_json("metrics.json", m.to_json());
   writer.commit();
