@@ -7,6 +7,7 @@ from common import plt, read_csv, run_dir, save
 folder = run_dir()
 traj = read_csv(folder, "trajectory.csv")
 sweep = read_csv(folder, "rs_sweep.csv")
+cycle = read_csv(folder, "limit_cycle.csv")
 
 fig, (phase, time, design) = plt.subplots(1, 3, figsize=(14, 4.3))
 t = traj["t"]
@@ -14,7 +15,9 @@ t_end = t[-1]
 late = [i for i, ti in enumerate(t) if ti > 0.6 * t_end]
 phase.plot(traj["left_pitch"], traj["left_rate"], color="0.75", lw=0.8, label="from rest")
 phase.plot([traj["left_pitch"][i] for i in late], [traj["left_rate"][i] for i in late],
-           color="k", lw=1.2, label="limit cycle (last 40%)")
+           color="tab:blue", lw=0.8, label="last 40% of the run")
+phase.plot(cycle["left_pitch"], cycle["left_rate"], color="k", lw=1.6,
+           label="limit cycle (from the fixed point)")
 phase.set_xlabel("θ_lPitch [rad] (from the slope normal)")
 phase.set_ylabel("dθ_lPitch/dt [rad/s]")
 phase.set_title("Left leg: state space")

@@ -102,6 +102,26 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
   const SagittalGait gait = find_sagittal_gait(model, p.steps, p.tolerance);
   if (!gait.found) throw std::runtime_error("fig4-8: no steady gait: " + gait.message);
 
+  // The limit cycle itself: two steps (left stance, then right) from the fixed point.
+  {
+    sim::SimulationOptions lo = o;
+    lo.t_final = 3 * step_period;
+    const CurvedFootStepSection section;
+    const auto cycle = sim::simulate(model, section.lift(gait.fixed_point.x), 0.0, lo,
+                                     sim::GuardStop{models::CurvedFoot::kStepGuard, 2});
+    io::CsvTable table{{"t", "left_pitch", "left_rate"}, {}};
+    bool left = true;
+    double last = 0;
+    for (std::size_t i = 0; i < cycle.trajectory.t.size(); ++i) {
+      const auto& x = cycle.trajectory.x[i];
+      if (x.clock() < last - 0.5 * step_period) left = !left;
+      last = x.clock();
+      table.add_row({cycle.trajectory.t[i], left ? x.stance() : x.swing(),
+                     left ? x.stance_rate() : x.swing_rate()});
+    }
+    ctx.writer->write_csv("limit_cycle.csv", table);
+  }
+
   // Step length and speed against Rs at the same step period (the design curve of 4.3).
   io::Progress progress("fig4-8 Rs sweep", static_cast<std::size_t>(p.rs_points));
   const auto sweep = parallel::parallel_map(
@@ -137,6 +157,8 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
   auto& speed = m.add("forward_speed", 100 * gait.speed, "cm/s");
   speed.thesis = 22.38;
   speed.note = "step length / step period; the thesis's robot with its own parameters";
+  m.add("thesis_implied_step_period", 6.50 / 22.38, "s").note =
+      "the thesis's step length / speed; compare step_period (ours, from the frontal rocking)";
   m.add("largest_multiplier", gait.fixed_point.spectral_radius()).note =
       "modulus of the largest eigenvalue of the post-impact step map (< 1: stable)";
   for (int i = 0; i < gait.fixed_point.eigenvalues.size(); ++i) {
