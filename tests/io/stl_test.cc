@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string_view>
 
@@ -38,6 +39,32 @@ TEST(BinaryStl, HeaderCountSizeAndTrianglesAreCorrect) {
   }
   EXPECT_EQ(bytes[84 + 50 * t + 48], '\0');
   EXPECT_EQ(bytes[84 + 50 * t + 49], '\0');
+}
+
+TEST(BinaryStl, FileIsWatertightByItsOwnVertexCoordinates) {
+  // What a CAM tool sees: triangles as float coordinates only. Weld equal coordinates, then
+  // every directed edge must occur once and its reverse once.
+  const models::FootSurface f({.cells_x = 6, .cells_y = 9});
+  const std::string bytes = binary_stl(f.mesh(), "foot", 1000.0);
+  std::uint32_t count;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  std::map<std::array<float, 3>, std::uint32_t> ids;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (std::uint32_t t = 0; t < count; ++t) {
+    float rec[12];
+    std::memcpy(rec, bytes.data() + 84 + 50 * t, 48);
+    std::array<std::uint32_t, 3> v;
+    for (int k = 0; k < 3; ++k) {
+      const std::array<float, 3> p{rec[3 + 3 * k], rec[4 + 3 * k], rec[5 + 3 * k]};
+      v[k] = ids.emplace(p, static_cast<std::uint32_t>(ids.size())).first->second;
+    }
+    for (int k = 0; k < 3; ++k) ++edges[{v[k], v[(k + 1) % 3]}];
+  }
+  EXPECT_EQ(ids.size(), 2u * 7 * 10);
+  for (const auto& [e, n] : edges) {
+    ASSERT_EQ(n, 1);
+    ASSERT_EQ(edges.count({e.second, e.first}), 1u);
+  }
 }
 
 TEST(BinaryStl, RejectsAnAsciiLookingHeaderAndWritesAtomically) {

@@ -98,6 +98,30 @@ TEST(CurvedFoot, TransferOfSupportConservesAngularMomentumAboutTheNewContact) {
   EXPECT_LT(m.energy(after), m.energy(before));
 }
 
+TEST(CurvedFoot, ContinuousPhaseIsTimeReversible) {
+  // Forward for 0.2 s, velocities negated, forward again: back to the start (angles and the
+  // rolled contact position), velocities negated.
+  const CurvedFoot m;
+  State x0 = state(-0.12, 0.25, 0.9, -1.4);
+  x0[5] = 0.05;
+  sim::SimulationOptions o;
+  o.t_final = 0.2;
+  o.integrator.rtol = o.integrator.atol = 1e-12;
+  const auto there = sim::simulate(m, x0, 0.0, o);
+  ASSERT_EQ(there.status, sim::Status::kReachedFinalTime);
+  State back_start = there.x;
+  back_start[2] = -back_start[2];
+  back_start[3] = -back_start[3];
+  back_start[4] = 0;  // restart the step clock: no transfer of support on the way back
+  const auto back = sim::simulate(m, back_start, 0.0, o);
+  ASSERT_EQ(back.status, sim::Status::kReachedFinalTime);
+  EXPECT_NEAR(back.x[0], x0[0], 1e-9);
+  EXPECT_NEAR(back.x[1], x0[1], 1e-9);
+  EXPECT_NEAR(back.x[2], -x0[2], 1e-9);
+  EXPECT_NEAR(back.x[3], -x0[3], 1e-9);
+  EXPECT_NEAR(back.x[5], x0[5], 1e-9);
+}
+
 TEST(CurvedFoot, FlatGroundStandingIsAnEquilibrium) {
   CurvedFoot::Params p;
   p.slope = 0;
