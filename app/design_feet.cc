@@ -25,7 +25,7 @@ struct DesignArgs {
       inner_edge_angle;
   experiments::DesignTargets targets;
   double half_width = 0, half_length = 0;  // 0: chosen from the radii
-  double back_height = 0;                  // 0: 1 cm above the outline's corners
+  double back_depth = 0;                   // 0: 1 cm below the outline's corners
   int cells = 64;
   std::string units = "mm";
 };
@@ -68,16 +68,21 @@ int execute_design(const DesignArgs& a) {
   fp.half_length = a.half_length > 0 ? a.half_length : std::min(0.06, 0.5 * d.rs);
   fp.cells_x = a.cells;
   fp.cells_y = 2 * a.cells;
-  {
-    const models::FootSurface probe({.frontal_radius = fp.frontal_radius,
-                                     .sagittal_radius = fp.sagittal_radius,
-                                     .half_width = fp.half_width,
-                                     .half_length = fp.half_length,
-                                     .back_height = 1e3});
-    const double corner = -probe.height(fp.half_width, fp.half_length);
-    fp.back_height = a.back_height > 0 ? a.back_height : corner + 0.01;
+  // Depth of the sole at the outline's corners (NaN if the outline does not fit the radii,
+  // which the FootSurface constructor then reports).
+  const double corner =
+      fp.frontal_radius -
+      std::sqrt(fp.frontal_radius * fp.frontal_radius - fp.half_width * fp.half_width) +
+      fp.sagittal_radius -
+      std::sqrt(fp.sagittal_radius * fp.sagittal_radius - fp.half_length * fp.half_length);
+  fp.back_depth = a.back_depth > 0 ? a.back_depth : corner + 0.01;
+  std::optional<models::FootSurface> built;
+  try {
+    built.emplace(fp);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(e.what()) + " (check --half-width, --half-length, --back-depth)");
   }
-  models::FootSurface foot(fp);  // throws naming an outline value that does not fit the radii
+  const models::FootSurface& foot = *built;
   const auto mesh = foot.mesh();
   const double scale = a.units == "mm" ? 1000.0 : 1.0;
 
@@ -105,7 +110,7 @@ int execute_design(const DesignArgs& a) {
   m.add("com_height", w.com_height(), "m");
   m.add("foot_half_width", fp.half_width, "m");
   m.add("foot_half_length", fp.half_length, "m");
-  m.add("foot_back_height", fp.back_height, "m");
+  m.add("foot_back_depth", fp.back_depth, "m");
   m.add("mesh_triangles", static_cast<double>(mesh.triangles.size()));
   m.add("mesh_watertight", util::is_closed_and_oriented(mesh) ? 1.0 : 0.0);
   auto& vol = m.add("mesh_volume", util::enclosed_volume(mesh), "m^3");
@@ -177,9 +182,10 @@ Command add_design_feet_command(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--half-length", a->half_length, "Foot outline half-length [m] (default auto)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--back-height", a->back_height,
-                  "Flat back above the sole's lowest point [m] (default: 1 cm above the "
-                  "outline's corners)")
+  cmd->add_option("--back-depth", a->back_depth,
+                  "Depth of the flat back below the sole's top (the centre, z = 0) [m] "
+                  "(default: 1 cm below the outline's corners). The STL has the sole on top, "
+                  "as milled")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--cells", a->cells, "Mesh cells across the width (twice as many along)")
       ->check(CLI::Range(1, 2048))

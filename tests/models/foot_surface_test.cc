@@ -24,10 +24,10 @@ TEST(FootSurface, MeshIsClosedOrientedAndCountsAsDocumented) {
   EXPECT_EQ(m.triangles.size(), 4u * 7 * 11 + 4u * (7 + 11));
   EXPECT_TRUE(util::is_closed_and_oriented(m));
   // Every face points out: the sole's normals down, the back's up.
-  EXPECT_GT(m.normal(0)[2], 0);  // the first cell's back triangles come first
-  EXPECT_GT(m.normal(1)[2], 0);
-  EXPECT_LT(m.normal(2)[2], 0);  // then its sole triangles
-  EXPECT_LT(m.normal(3)[2], 0);
+  EXPECT_LT(m.normal(0)[2], 0);  // the first cell's back triangles come first, facing down
+  EXPECT_LT(m.normal(1)[2], 0);
+  EXPECT_GT(m.normal(2)[2], 0);  // then its sole triangles, facing up (the foot as milled)
+  EXPECT_GT(m.normal(3)[2], 0);
 }
 
 TEST(FootSurface, BrokenMeshIsNotClosed) {
@@ -45,7 +45,7 @@ TEST(FootSurface, EnclosedVolumeConvergesToTheIntegralOfTheSurface) {
                         .sagittal_radius = 0.12,
                         .half_width = 0.04,
                         .half_length = 0.08,
-                        .back_height = 0.04};
+                        .back_depth = 0.04};
   double previous_error = 1;
   for (int cells : {4, 16, 64}) {
     p.cells_x = cells;
@@ -71,7 +71,7 @@ TEST(FootSurface, InvalidParametersNameTheParameter) {
   };
   EXPECT_NE(message({.sagittal_radius = 0.05}).find("sagittal_radius"), std::string::npos);
   EXPECT_NE(message({.frontal_radius = 0.01}).find("frontal_radius"), std::string::npos);
-  EXPECT_NE(message({.back_height = 0.0}).find("back_height"), std::string::npos);
+  EXPECT_NE(message({.back_depth = 0.0}).find("back_depth"), std::string::npos);
   EXPECT_NE(message({.cells_x = 0}).find("cells_x"), std::string::npos);
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 /// The sole of the curved-foot walker (thesis 4.5): the surface
 ///   z(x, y) = sqrt(Rf² − x²) − Rf + sqrt(Rs² − y²) − Rs,
-/// x lateral (the frontal radius Rf), y fore-aft (the sagittal radius Rs), z up, z(0, 0) = 0
-/// at the lowest point; and the closed solid a machinist can mill or a simulator can load: the
-/// sole below, a flat back at z = back_height above the lowest point, and side walls around a
+/// x lateral (the frontal radius Rf), y fore-aft (the sagittal radius Rs). As the formula is
+/// written (z <= 0, its maximum 0 at the centre) z points out of the sole: the foot as it is
+/// milled, sole up. The closed solid a machinist can mill or a simulator can load (turned
+/// over) is the sole on top, a flat back at z = −back_depth, and side walls around a
 /// rectangular outline. Shared by `gaitlab design-feet` and the 3D walker's meshes.
 #include <cmath>
 #include <cstdint>
@@ -21,8 +22,8 @@ struct FootSurface {
     double sagittal_radius = 0.25;  // Rs [m], > half_length
     double half_width = 0.03;       // outline |x| <= half_width [m], > 0
     double half_length = 0.06;      // outline |y| <= half_length [m], > 0
-    double back_height = 0.02;      // flat back above the lowest point [m], above the sole's
-                                    // highest (outline corner) point
+    double back_depth = 0.02;       // flat back at z = −back_depth [m], below the sole's
+                                    // lowest point (the outline's corners)
     int cells_x = 40;               // grid cells across the width, in [1, 4096]
     int cells_y = 80;               // grid cells along the length, in [1, 4096]
   };
@@ -49,8 +50,8 @@ struct FootSurface {
     // Built with append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
     std::string range("(");
     range.append(std::to_string(corner))
-        .append(", inf) m: above the sole at the outline's corners");
-    require(p.back_height > corner, "back_height", p.back_height, range);
+        .append(", inf) m: below the sole at the outline's corners");
+    require(p.back_depth > corner, "back_depth", p.back_depth, range);
   }
 
   /// The sole's height z(x, y) [m] (thesis 4.5), for |x| <= Rf, |y| <= Rs.
@@ -59,7 +60,7 @@ struct FootSurface {
     return std::sqrt(rf * rf - x * x) - rf + std::sqrt(rs * rs - y * y) - rs;
   }
 
-  /// Exact volume of the solid [m³]: ∫∫ (back − z) over the outline, with
+  /// Exact volume of the solid [m³]: ∫∫ (z + back_depth) over the outline, with
   /// ∫_{-w}^{w} sqrt(R² − x²) dx = w sqrt(R² − w²) + R² asin(w/R).
   double volume() const {
     auto arc_integral = [](double r, double w) {
@@ -69,7 +70,7 @@ struct FootSurface {
     const double area = 4 * w * l;
     const double fx = arc_integral(p.frontal_radius, w) - 2 * w * p.frontal_radius;
     const double gy = arc_integral(p.sagittal_radius, l) - 2 * l * p.sagittal_radius;
-    return area * p.back_height - (2 * l * fx + 2 * w * gy);
+    return area * p.back_depth + (2 * l * fx + 2 * w * gy);
   }
 
   /// The closed, outward-oriented mesh of the solid: (cells_x + 1)(cells_y + 1) vertices on
@@ -83,7 +84,7 @@ struct FootSurface {
         for (int i = 0; i < nx; ++i) {
           const double x = -p.half_width + 2 * p.half_width * i / p.cells_x;
           const double y = -p.half_length + 2 * p.half_length * j / p.cells_y;
-          m.vertices.emplace_back(x, y, layer == 0 ? height(x, y) : p.back_height);
+          m.vertices.emplace_back(x, y, layer == 0 ? height(x, y) : -p.back_depth);
         }
       }
     }
@@ -91,25 +92,26 @@ struct FootSurface {
     const auto back = [&](int i, int j) {
       return static_cast<std::uint32_t>(nx * ny + j * nx + i);
     };
-    // A quad a, b, c, d counter-clockwise seen from outside, as two triangles.
+    // A quad a, b, c, d clockwise seen from outside (counter-clockwise seen from inside), as
+    // two outward-facing triangles.
     const auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-      m.triangles.push_back({a, b, c});
-      m.triangles.push_back({a, c, d});
+      m.triangles.push_back({a, c, b});
+      m.triangles.push_back({a, d, c});
     };
     for (int j = 0; j + 1 < ny; ++j) {
       for (int i = 0; i + 1 < nx; ++i) {
-        quad(back(i, j), back(i + 1, j), back(i + 1, j + 1), back(i, j + 1));  // faces +z
-        quad(sole(i, j), sole(i, j + 1), sole(i + 1, j + 1), sole(i + 1, j));  // faces −z
+        quad(back(i, j), back(i + 1, j), back(i + 1, j + 1), back(i, j + 1));  // faces −z
+        quad(sole(i, j), sole(i, j + 1), sole(i + 1, j + 1), sole(i + 1, j));  // faces +z
       }
     }
     const int ix = nx - 1, jy = ny - 1;
     for (int i = 0; i + 1 < nx; ++i) {
-      quad(sole(i, 0), sole(i + 1, 0), back(i + 1, 0), back(i, 0));      // y = −l, faces −y
-      quad(sole(i + 1, jy), sole(i, jy), back(i, jy), back(i + 1, jy));  // y = +l, faces +y
+      quad(sole(i, 0), sole(i + 1, 0), back(i + 1, 0), back(i, 0));      // y = −l
+      quad(sole(i + 1, jy), sole(i, jy), back(i, jy), back(i + 1, jy));  // y = +l
     }
     for (int j = 0; j + 1 < ny; ++j) {
-      quad(sole(0, j + 1), sole(0, j), back(0, j), back(0, j + 1));      // x = −w, faces −x
-      quad(sole(ix, j), sole(ix, j + 1), back(ix, j + 1), back(ix, j));  // x = +w, faces +x
+      quad(sole(0, j + 1), sole(0, j), back(0, j), back(0, j + 1));      // x = −w
+      quad(sole(ix, j), sole(ix, j + 1), back(ix, j + 1), back(ix, j));  // x = +w
     }
     return m;
   }
