@@ -9,7 +9,8 @@ traj = read_csv(folder, "trajectory.csv")
 sweep = read_csv(folder, "rs_sweep.csv")
 cycle = read_csv(folder, "limit_cycle.csv")
 
-fig, (phase, time, design) = plt.subplots(1, 3, figsize=(14, 4.3))
+basin = read_csv(folder, "basin.csv")
+fig, (phase, time, design, bas) = plt.subplots(1, 4, figsize=(19, 4.3))
 t = traj["t"]
 t_end = t[-1]
 late = [i for i, ti in enumerate(t) if ti > 0.6 * t_end]
@@ -38,4 +39,21 @@ design.set_xlabel("Rs [m]")
 design.set_ylabel("step length [cm]")
 design.set_title("Step length against the sagittal radius")
 design.legend(fontsize=8)
+xs = sorted(set(basin["stance"]))
+ys = sorted(set(basin["stance_rate"]))
+image = [[0.0] * len(xs) for _ in ys]
+code = {0.0: 2, -2.0: 1, -1.0: 0}  # walking (converged), still walking, fell
+for x, y, lab in zip(basin["stance"], basin["stance_rate"], basin["label"]):
+    image[ys.index(y)][xs.index(x)] = code[lab]
+from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+colors = ["white", "0.75", "0.35"]
+bas.imshow(image, origin="lower", aspect="auto", cmap=ListedColormap(colors), vmin=0, vmax=2,
+           extent=[xs[0], xs[-1], ys[0], ys[-1]], interpolation="nearest")
+bas.set_xlabel("θst just after an impact [rad] (θsw = −θst)")
+bas.set_ylabel("dθst/dt [rad/s] (swing leg at rest)")
+bas.set_title("Basin slice")
+bas.legend(handles=[Patch(facecolor=c, edgecolor="k", label=l) for c, l in
+                    zip(colors, ["falls", "still walking, not yet converged", "converges"])],
+           fontsize=7, loc="lower right", framealpha=0.9)
 save(fig, folder, "fig4-8.png")

@@ -1,8 +1,10 @@
 #include "gaitlab/experiments/fig4_8.h"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
+#include "gaitlab/analysis/basin.h"
 #include "gaitlab/experiments/foot_design.h"
 #include "gaitlab/experiments/walker_config.h"
 #include "gaitlab/io/progress.h"
@@ -23,7 +25,10 @@ struct Fig48Params {
   double sample_interval;  // [s]
   double rs_min, rs_max;   // sweep of the step length against Rs [m]
   int rs_points;
-  double tolerance;  // integrator rtol = atol and event time tolerance
+  double tolerance;     // integrator rtol = atol and event time tolerance
+  int basin_points;     // per axis of the basin slice (θst, θ̇st) just after an impact
+  int basin_steps;      // steps allowed to come within basin_radius of the fixed point
+  double basin_radius;  // [rad, rad/s], max-norm
 };
 
 Fig48Params read_params(io::Config& c) {
@@ -45,6 +50,10 @@ Fig48Params read_params(io::Config& c) {
     throw io::ConfigError(c.source() + ": key 'rs_sweep.max' must be greater than 'rs_sweep.min'");
   }
   p.tolerance = c.table("integrator").number("tolerance", 1e-10, io::Range::closed(1e-13, 1e-4));
+  io::Config& basin = c.table("basin");
+  p.basin_points = static_cast<int>(basin.integer("points", 31, 2, 2000));
+  p.basin_steps = static_cast<int>(basin.integer("steps", 300, 1, 100000));
+  p.basin_radius = basin.number("radius", 0.05, io::Range::open(0, 10));
   return p;
 }
 
@@ -141,6 +150,31 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
   for (const auto& r : sweep) sweep_table.add_row({r[0], r[1], r[2], r[3]});
   ctx.writer->write_csv("rs_sweep.csv", sweep_table);
 
+  // A basin slice through the post-impact section: initial stance angle and rate, the swing
+  // leg at −θst (both feet on the ground) and at rest; the same basin_sweep as every model.
+  const CurvedFootStepSection section;
+  sim::SimulationOptions map_options = o;
+  map_options.t_final = 20 * step_period;
+  map_options.sampling = sim::Sampling::kNone;
+  const analysis::ReturnMap step_map(model, section, map_options);
+  const analysis::Grid grid{{{-0.4, 0.4, p.basin_points}, {-1.0, 3.0, p.basin_points}}};
+  const std::array<CurvedFootStepSection::Coords, 1> attractors{gait.fixed_point.x};
+  io::Progress basin_progress("fig4-8 basin", grid.size());
+  const auto basin = analysis::basin_sweep(
+      grid,
+      [&](const Eigen::VectorXd& q) {
+        const CurvedFootStepSection::Coords c(q[0], -q[0], q[1], 0.0);
+        return analysis::classify_by_iteration(step_map, c, std::span(attractors), p.basin_steps,
+                                               p.basin_radius);
+      },
+      ctx.threads, [&](std::size_t k) { basin_progress.advance(k); });
+  io::CsvTable basin_table{{"stance", "stance_rate", "label"}, {}};
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const auto q = grid.point(i);
+    basin_table.add_row({q[0], q[1], static_cast<double>(basin.labels[i])});
+  }
+  ctx.writer->write_csv("basin.csv", basin_table);
+
   io::Metrics& m = *ctx.metrics;
   m.add("walker_mass", p.walker.total_mass(), "kg").note =
       "chosen for Toddler (2.9 kg, 44 cm tall); the thesis's table Fig. 4-7 is not in the text";
@@ -165,6 +199,13 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
     m.add("multiplier_" + std::to_string(i) + "_abs", std::abs(gait.fixed_point.eigenvalues[i]));
   }
   m.add("fixed_point_residual", gait.fixed_point.residual, "rad");
+  m.add("basin_fraction_walking", basin.fraction(0)).note =
+      "of the basin slice: reached the fixed point's neighbourhood within basin.steps steps";
+  m.add("basin_fraction_fell", basin.fraction(analysis::kDidNotReturn)).note =
+      "of the basin slice: fell (|θst| reached fall_angle)";
+  m.add("basin_fraction_undecided", basin.fraction(analysis::kUndecided)).note =
+      "of the basin slice: still walking after basin.steps steps, not yet near the fixed point "
+      "(the largest multiplier is close to 1, so convergence is slow)";
   m.add("fixed_point_stance", gait.fixed_point.x[0], "rad");
   m.add("fixed_point_swing", gait.fixed_point.x[1], "rad");
   m.add("fixed_point_stance_rate", gait.fixed_point.x[2], "rad/s");
