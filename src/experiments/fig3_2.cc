@@ -18,14 +18,14 @@ using Coords = Eigen::Matrix<double, 1, 1>;
 
 /// The typed parameters of fig3-2, read and validated once from the TOML file.
 struct Fig32Params {
-  double mu;                   // Van der Pol μ, >= 0
-  double initial_position;     // x(0) of the sample trajectory
-  double initial_velocity;     // ẋ(0) of the sample trajectory
-  double trajectory_duration;  // [time] of the sample trajectory
-  double sample_interval;      // [time] between trajectory samples
-  double map_min, map_max;     // range of ẋ_n drawn for the return map curve, 0 < min < max
-  int map_points;              // points on the return map curve, >= 2
-  double tolerance;            // integrator rtol = atol, and event time tolerance
+  double mu;                    // Van der Pol μ, >= 0
+  double initial_position;      // x(0) of the sample trajectory
+  double initial_velocity;      // ẋ(0) of the sample trajectory
+  double trajectory_duration;   // [time] of the sample trajectory
+  double sample_interval;       // [time] between trajectory samples
+  double map_min, map_max;      // range of ẋ_n drawn for the return map curve, 0 < min < max
+  int map_points;               // points on the return map curve, >= 2
+  double tolerance;             // integrator rtol = atol, and event time tolerance
 };
 
 Fig32Params read_params(io::Config& c) {
@@ -41,9 +41,10 @@ Fig32Params read_params(io::Config& c) {
   p.map_min = map.number("min_velocity", 0.05, io::Range::greater_than(0));
   p.map_max = map.number("max_velocity", 4.0, io::Range::greater_than(0));
   if (p.map_max <= p.map_min) {
-    throw io::ConfigError(
-        c.source() + ": key 'return_map.max_velocity' = " + std::to_string(p.map_max) +
-        " must be greater than 'return_map.min_velocity' = " + std::to_string(p.map_min));
+    throw io::ConfigError(c.source() + ": key 'return_map.max_velocity' = " +
+                          std::to_string(p.map_max) +
+                          " must be greater than 'return_map.min_velocity' = " +
+                          std::to_string(p.map_min));
   }
   p.map_points = static_cast<int>(map.integer("points", 80, 2, 100000));
   io::Config& integ = c.table("integrator");
@@ -84,9 +85,10 @@ void run_fig3_2(io::Config& config, RunContext& ctx) {
   traj_options.sample_interval = p.sample_interval;
   auto on_section = [](double, const VanDerPol::State& x) { return x[0]; };
   // A SurfaceStop that is never reached logs every crossing of the section on the way.
-  const auto traj = sim::simulate(
-      vdp, VanDerPol::State(p.initial_position, p.initial_velocity), 0.0, traj_options,
-      sim::SurfaceStop{on_section, sim::Crossing::kRising, std::numeric_limits<int>::max()});
+  const auto traj = sim::simulate(vdp, VanDerPol::State(p.initial_position, p.initial_velocity),
+                                  0.0, traj_options,
+                                  sim::SurfaceStop{on_section, sim::Crossing::kRising,
+                                                   std::numeric_limits<int>::max()});
   if (!sim::is_normal_end(traj.status)) {
     throw std::runtime_error("fig3-2: the sample trajectory failed: " +
                              std::string(sim::to_string(traj.status)));
@@ -107,8 +109,8 @@ void run_fig3_2(io::Config& config, RunContext& ctx) {
   io::Progress progress("fig3-2 return map", static_cast<std::size_t>(p.map_points));
   const auto curve = parallel::parallel_map(
       static_cast<std::size_t>(p.map_points), ctx.threads, [&](std::size_t i) {
-        const double v =
-            p.map_min + (p.map_max - p.map_min) * static_cast<double>(i) / (p.map_points - 1);
+        const double v = p.map_min + (p.map_max - p.map_min) * static_cast<double>(i) /
+                                         (p.map_points - 1);
         const auto r = map(Coords(v));
         progress.advance();
         return std::array<double, 3>{v, r.returned ? r.next[0] : std::nan(""), r.period};
@@ -121,10 +123,10 @@ void run_fig3_2(io::Config& config, RunContext& ctx) {
   const auto fp = analysis::find_fixed_point(map, Coords(1.0), {.tolerance = 10 * p.tolerance});
   if (!fp.converged) throw std::runtime_error("fig3-2: no fixed point found: " + fp.message);
   const VanDerPolWithDivergence augmented{vdp};
-  const auto loop =
-      sim::simulate(augmented, Eigen::Vector3d(0.0, fp.x[0], 0.0), 0.0, options,
-                    sim::SurfaceStop{[](double, const Eigen::Vector3d& s) { return s[0]; },
-                                     sim::Crossing::kRising, 1});
+  const auto loop = sim::simulate(
+      augmented, Eigen::Vector3d(0.0, fp.x[0], 0.0), 0.0, options,
+      sim::SurfaceStop{[](double, const Eigen::Vector3d& s) { return s[0]; },
+                       sim::Crossing::kRising, 1});
   const double slope_reference = std::exp(loop.x[2]);
   const double slope = fp.eigenvalues[0].real();
 

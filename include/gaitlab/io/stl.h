@@ -2,6 +2,8 @@
 /// Binary STL output of a triangle mesh (the format CAM tools and simulators such as MuJoCo
 /// load): an 80-byte header, a little-endian uint32 triangle count, then per triangle the
 /// normal and three vertices as 12 float32 and a zero uint16 — 84 + 50·n bytes in all.
+/// Written here rather than taken from a library: none of the Debian-packaged ones we use
+/// writes STL, and the format is these few lines.
 #include <filesystem>
 #include <string>
 #include <string_view>
