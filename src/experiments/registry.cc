@@ -9,6 +9,8 @@
 #include "gaitlab/experiments/fig4_3.h"
 #include "gaitlab/experiments/fig4_4.h"
 #include "gaitlab/experiments/fig4_6.h"
+#include "gaitlab/experiments/fig4_8.h"
+#include "gaitlab/experiments/frontal_plane.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -31,6 +33,11 @@ constexpr std::array kRegistry{
     Experiment{"fig4-6", "Fig. 4-6",
                "Compass gait limit cycle, fixed point, basin slice and period-doubling diagram",
                "fig4-6.py", &run_fig4_6},
+    Experiment{"fig4-8", "Fig. 4-8", "Limit cycle of the curved-foot walker on a 0.027 rad slope",
+               "fig4-8.py", &run_fig4_8},
+    Experiment{"frontal-plane", "Sec. 4.4",
+               "Frontal-plane rocking: frequency against Rf, energy lost per impact",
+               "frontal-plane.py", &run_frontal_plane},
 };
 
 }  // namespace

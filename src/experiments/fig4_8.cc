@@ -1,0 +1,215 @@
+#include "gaitlab/experiments/fig4_8.h"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "gaitlab/analysis/basin.h"
+#include "gaitlab/experiments/foot_design.h"
+#include "gaitlab/experiments/walker_config.h"
+#include "gaitlab/io/progress.h"
+#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/sim/simulate.h"
+
+namespace gaitlab::experiments {
+namespace {
+
+/// The typed parameters of fig4-8.
+struct Fig48Params {
+  WalkerProperties walker;
+  double rs;               // sagittal foot radius [m]
+  double rf;               // frontal foot radius [m]
+  double slope;            // [rad]
+  double roll_amplitude;   // peak roll of the frontal rocking that sets the step period [rad]
+  int steps;               // steps of the trajectory from rest
+  double sample_interval;  // [s]
+  double rs_min, rs_max;   // sweep of the step length against Rs [m]
+  int rs_points;
+  double tolerance;     // integrator rtol = atol and event time tolerance
+  int basin_points;     // per axis of the basin slice (θst, θ̇st) just after an impact
+  int basin_steps;      // steps allowed to come within basin_radius of the fixed point
+  double basin_radius;  // [rad, rad/s], max-norm
+};
+
+Fig48Params read_params(io::Config& c) {
+  Fig48Params p;
+  p.walker = read_walker(c.table("walker"));
+  io::Config& feet = c.table("feet");
+  p.rs = feet.number("rs", 0.25, io::Range::open(0, 10));
+  p.rf = feet.number("rf", 0.75, io::Range::open(0, 100));
+  io::Config& gait = c.table("gait");
+  p.slope = gait.number("slope", 0.027, io::Range::half_open(0, 0.7));
+  p.roll_amplitude = gait.number("roll_amplitude", 0.08, io::Range::open(0, 1));
+  p.steps = static_cast<int>(gait.integer("steps", 40, 1, 100000));
+  p.sample_interval = gait.number("sample_interval", 0.005, io::Range::open(0, 1));
+  io::Config& sweep = c.table("rs_sweep");
+  p.rs_min = sweep.number("min", 0.08, io::Range::open(0, 10));
+  p.rs_max = sweep.number("max", 0.36, io::Range::open(0, 10));
+  p.rs_points = static_cast<int>(sweep.integer("points", 15, 2, 10000));
+  if (p.rs_max <= p.rs_min) {
+    throw io::ConfigError(c.source() + ": key 'rs_sweep.max' must be greater than 'rs_sweep.min'");
+  }
+  p.tolerance = c.table("integrator").number("tolerance", 1e-10, io::Range::closed(1e-13, 1e-4));
+  io::Config& basin = c.table("basin");
+  p.basin_points = static_cast<int>(basin.integer("points", 31, 2, 2000));
+  p.basin_steps = static_cast<int>(basin.integer("steps", 300, 1, 100000));
+  p.basin_radius = basin.number("radius", 0.05, io::Range::open(0, 10));
+  return p;
+}
+
+}  // namespace
+
+void run_fig4_8(io::Config& config, RunContext& ctx) {
+  const Fig48Params p = read_params(config);
+  ctx.parameters_read();
+  const auto frontal = frontal_model(p.walker, p.rf);
+  const double rocking = rocking_period(frontal, p.roll_amplitude, p.tolerance);
+  const double step_period = rocking / 2;
+  const auto model = sagittal_model(p.walker, p.rs, p.slope, step_period);
+
+  // The trajectory from rest with every variable zero (thesis Fig. 4-8), the left leg in
+  // stance first; the legs' pitch is recovered from (θst, θsw) by book-keeping of the swaps.
+  sim::SimulationOptions o;
+  o.t_final = (p.steps + 1) * step_period;
+  o.integrator.rtol = o.integrator.atol = p.tolerance;
+  o.events.time_tolerance = p.tolerance;
+  o.sampling = sim::Sampling::kInterval;
+  o.sample_interval = p.sample_interval;
+  const auto run = sim::simulate(model, models::CurvedFoot::State(), 0.0, o,
+                                 sim::GuardStop{models::CurvedFoot::kStepGuard, p.steps});
+  if (run.status != sim::Status::kStopConditionMet) {
+    throw std::runtime_error("fig4-8: the walker did not take " + std::to_string(p.steps) +
+                             " steps from rest: " + std::string(sim::to_string(run.status)));
+  }
+  io::CsvTable traj{
+      {"t", "left_pitch", "right_pitch", "left_rate", "right_rate", "left_stance", "hip_x"}, {}};
+  bool left_stance = true;
+  double last_clock = 0;
+  for (std::size_t i = 0; i < run.trajectory.t.size(); ++i) {
+    const auto& x = run.trajectory.x[i];
+    if (x.clock() < last_clock - 0.5 * step_period) left_stance = !left_stance;
+    last_clock = x.clock();
+    const double st = x.stance(), sw = x.swing(), wst = x.stance_rate(), wsw = x.swing_rate();
+    const double hip = model.points(x).hip.x();
+    traj.add_row({run.trajectory.t[i], left_stance ? st : sw, left_stance ? sw : st,
+                  left_stance ? wst : wsw, left_stance ? wsw : wst, left_stance ? 1.0 : 0.0, hip});
+  }
+  ctx.writer->write_csv("trajectory.csv", traj);
+  io::CsvTable steps{{"n", "t", "stance", "swing", "stance_rate", "swing_rate", "step_length"}, {}};
+  double previous_contact = 0;
+  for (std::size_t k = 0; k < run.events.size(); ++k) {
+    const auto& e = run.events[k];
+    if (e.guard != models::CurvedFoot::kStepGuard) continue;
+    steps.add_row({static_cast<double>(k), e.t, e.after.stance(), e.after.swing(),
+                   e.after.stance_rate(), e.after.swing_rate(),
+                   e.after.contact_x() - previous_contact});
+    previous_contact = e.after.contact_x();
+  }
+  ctx.writer->write_csv("steps.csv", steps);
+
+  // The fixed point of the step map, its multipliers, and the gait it predicts.
+  const SagittalGait gait = find_sagittal_gait(model, p.steps, p.tolerance);
+  if (!gait.found) throw std::runtime_error("fig4-8: no steady gait: " + gait.message);
+
+  // The limit cycle itself: two steps (left stance, then right) from the fixed point.
+  {
+    sim::SimulationOptions lo = o;
+    lo.t_final = 3 * step_period;
+    const CurvedFootStepSection section;
+    const auto cycle = sim::simulate(model, section.lift(gait.fixed_point.x), 0.0, lo,
+                                     sim::GuardStop{models::CurvedFoot::kStepGuard, 2});
+    io::CsvTable table{{"t", "left_pitch", "left_rate"}, {}};
+    bool left = true;
+    double last = 0;
+    for (std::size_t i = 0; i < cycle.trajectory.t.size(); ++i) {
+      const auto& x = cycle.trajectory.x[i];
+      if (x.clock() < last - 0.5 * step_period) left = !left;
+      last = x.clock();
+      table.add_row({cycle.trajectory.t[i], left ? x.stance() : x.swing(),
+                     left ? x.stance_rate() : x.swing_rate()});
+    }
+    ctx.writer->write_csv("limit_cycle.csv", table);
+  }
+
+  // Step length and speed against Rs at the same step period (the design curve of 4.3).
+  io::Progress progress("fig4-8 Rs sweep", static_cast<std::size_t>(p.rs_points));
+  const auto sweep = parallel::parallel_map(
+      static_cast<std::size_t>(p.rs_points), ctx.threads, [&](std::size_t i) {
+        const double rs =
+            p.rs_min + (p.rs_max - p.rs_min) * static_cast<double>(i) / (p.rs_points - 1);
+        std::array<double, 4> row{rs, std::nan(""), std::nan(""), std::nan("")};
+        if (rs <= 10 * p.walker.leg_length) {
+          const auto g = find_sagittal_gait(sagittal_model(p.walker, rs, p.slope, step_period), 40,
+                                            p.tolerance);
+          if (g.found) row = {rs, g.step_length, g.speed, g.fixed_point.spectral_radius()};
+        }
+        progress.advance();
+        return row;
+      });
+  io::CsvTable sweep_table{{"rs", "step_length", "speed", "spectral_radius"}, {}};
+  for (const auto& r : sweep) sweep_table.add_row({r[0], r[1], r[2], r[3]});
+  ctx.writer->write_csv("rs_sweep.csv", sweep_table);
+
+  // A basin slice through the post-impact section: initial stance angle and rate, the swing
+  // leg at −θst (both feet on the ground) and at rest; the same basin_sweep as every model.
+  const CurvedFootStepSection section;
+  sim::SimulationOptions map_options = o;
+  map_options.t_final = 20 * step_period;
+  map_options.sampling = sim::Sampling::kNone;
+  const analysis::ReturnMap step_map(model, section, map_options);
+  const analysis::Grid grid{{{-0.4, 0.4, p.basin_points}, {-1.0, 3.0, p.basin_points}}};
+  const std::array<CurvedFootStepSection::Coords, 1> attractors{gait.fixed_point.x};
+  io::Progress basin_progress("fig4-8 basin", grid.size());
+  const auto basin = analysis::basin_sweep(
+      grid,
+      [&](const Eigen::VectorXd& q) {
+        const CurvedFootStepSection::Coords c(q[0], -q[0], q[1], 0.0);
+        return analysis::classify_by_iteration(step_map, c, std::span(attractors), p.basin_steps,
+                                               p.basin_radius);
+      },
+      ctx.threads, [&](std::size_t k) { basin_progress.advance(k); });
+  io::CsvTable basin_table{{"stance", "stance_rate", "label"}, {}};
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const auto q = grid.point(i);
+    basin_table.add_row({q[0], q[1], static_cast<double>(basin.labels[i])});
+  }
+  ctx.writer->write_csv("basin.csv", basin_table);
+
+  io::Metrics& m = *ctx.metrics;
+  m.add("walker_mass", p.walker.total_mass(), "kg").note =
+      "chosen for Toddler (2.9 kg, 44 cm tall); the thesis's table Fig. 4-7 is not in the text";
+  m.add("leg_length", p.walker.leg_length, "m").note = "hip axis to sole (our choice)";
+  m.add("rs", p.rs, "m").note = "sagittal foot radius (our choice)";
+  m.add("rf", p.rf, "m").note = "frontal foot radius (our choice, near 1.4 Hz rocking)";
+  m.add("slope", p.slope, "rad");
+  m.add("rocking_frequency", 1 / rocking, "Hz").note =
+      "frontal rocking at the stated peak roll; the thesis's design target was ~1.4 Hz";
+  m.add("step_period", step_period, "s").note = "half the rocking period (the thesis's coupling)";
+  auto& len = m.add("step_length", 100 * gait.step_length, "cm");
+  len.thesis = 6.50;
+  len.note = "the thesis's robot with its own (unpublished) parameters; ours are chosen";
+  auto& speed = m.add("forward_speed", 100 * gait.speed, "cm/s");
+  speed.thesis = 22.38;
+  speed.note = "step length / step period; the thesis's robot with its own parameters";
+  m.add("thesis_implied_step_period", 6.50 / 22.38, "s").note =
+      "the thesis's step length / speed; compare step_period (ours, from the frontal rocking)";
+  m.add("largest_multiplier", gait.fixed_point.spectral_radius()).note =
+      "modulus of the largest eigenvalue of the post-impact step map (< 1: stable)";
+  for (int i = 0; i < gait.fixed_point.eigenvalues.size(); ++i) {
+    m.add("multiplier_" + std::to_string(i) + "_abs", std::abs(gait.fixed_point.eigenvalues[i]));
+  }
+  m.add("fixed_point_residual", gait.fixed_point.residual, "rad");
+  m.add("basin_fraction_walking", basin.fraction(0)).note =
+      "of the basin slice: reached the fixed point's neighbourhood within basin.steps steps";
+  m.add("basin_fraction_fell", basin.fraction(analysis::kDidNotReturn)).note =
+      "of the basin slice: fell (|θst| reached fall_angle)";
+  m.add("basin_fraction_undecided", basin.fraction(analysis::kUndecided)).note =
+      "of the basin slice: still walking after basin.steps steps, not yet near the fixed point "
+      "(the largest multiplier is close to 1, so convergence is slow)";
+  m.add("fixed_point_stance", gait.fixed_point.x[0], "rad");
+  m.add("fixed_point_swing", gait.fixed_point.x[1], "rad");
+  m.add("fixed_point_stance_rate", gait.fixed_point.x[2], "rad/s");
+  m.add("fixed_point_swing_rate", gait.fixed_point.x[3], "rad/s");
+}
+
+}  // namespace gaitlab::experiments
