@@ -14,6 +14,8 @@
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/version.h"
 
+#include "../support/test_support.h"
+
 namespace {
 namespace fs = std::filesystem;
 
@@ -45,29 +47,18 @@ std::string single_quoted(std::string_view s) {
   return out;
 }
 
-/// A fresh empty folder for one test, removed at the end.
-class TempDir {
+/// A fresh empty folder for one test, removed at the end, with helpers for the command line.
+class TempDir : public gaitlab::testing_support::TempDir {
  public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("gaitlab-cli-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
+  TempDir() : gaitlab::testing_support::TempDir("gaitlab-cli") {}
   /// Writes `text` to a file in this folder and returns its quoted path.
   std::string file(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name) << text;
-    return single_quoted((path_ / name).string());
+    std::ofstream(path() / name) << text;
+    return single_quoted((path() / name).string());
   }
   std::string quoted(const std::string& name) const {
-    return single_quoted((path_ / name).string());
+    return single_quoted((path() / name).string());
   }
-
- private:
-  fs::path path_;
 };
 
 bool contains(const std::string& haystack, const std::string& needle) {

@@ -7,29 +7,21 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/test_support.h"
+
 namespace gaitlab::experiments {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Fig21Run {
-  io::Metrics metrics;
-  fs::path dir;
-};
+using Fig21Run = testing_support::QuickRun;
 
+/// fig2-1 on its own TOML at quick settings; the caller removes run.dir.
 Fig21Run run_quick() {
-  Fig21Run out;
-  out.dir = fs::temp_directory_path() / ("gaitlab-fig2-1-test-" + std::to_string(::getpid()));
-  fs::remove_all(out.dir);
   io::Config config = io::Config::load_file(GAITLAB_SOURCE_DIR "/experiments/fig2-1.toml", true);
   config.string("experiment", "");  // read by the runner in the program
   config.integer("seed", 1);
-  io::RunWriter writer(out.dir);
-  RunContext ctx{1, 2, true, &writer, &out.metrics};
-  run_fig2_1(config, ctx);
-  config.finish();
-  writer.commit();
-  return out;
+  return testing_support::run_experiment_on(&run_fig2_1, "fig2-1", config);
 }
 
 double value(const Fig21Run& r, const char* name) {

@@ -1,35 +1,25 @@
 // fig2-3 end to end through its experiment function on its own TOML (quick settings).
 #include "gaitlab/experiments/fig2_3.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 
 #include <gtest/gtest.h>
+
+#include "../support/test_support.h"
 
 namespace gaitlab::experiments {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Fig23Run {
-  io::Metrics metrics;
-  fs::path dir;
-};
+using Fig23Run = testing_support::QuickRun;
 
+/// fig2-3 on its own TOML at quick settings; the caller removes run.dir.
 Fig23Run run_quick() {
-  Fig23Run out;
-  out.dir = fs::temp_directory_path() / ("gaitlab-fig2-3-test-" + std::to_string(::getpid()));
-  fs::remove_all(out.dir);
   io::Config config = io::Config::load_file(GAITLAB_SOURCE_DIR "/experiments/fig2-3.toml", true);
   config.string("experiment", "");  // read by the runner in the program
   config.integer("seed", 1);
-  io::RunWriter writer(out.dir);
-  RunContext ctx{1, 2, true, &writer, &out.metrics};
-  run_fig2_3(config, ctx);
-  config.finish();
-  writer.commit();
-  return out;
+  return testing_support::run_experiment_on(&run_fig2_3, "fig2-3", config);
 }
 
 double value(const Fig23Run& r, const char* name) {

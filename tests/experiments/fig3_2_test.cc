@@ -8,33 +8,20 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+
+#include "../support/test_support.h"
 
 namespace gaitlab::experiments {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Fig32Run {
-  io::Metrics metrics;
-  fs::path dir;
-};
+using Fig32Run = testing_support::QuickRun;
 
+/// fig3-2 on `toml` at quick settings; the caller removes run.dir.
 Fig32Run run_quick(const std::string& toml, int threads = 2) {
-  Fig32Run out;
-  static int counter = 0;
-  out.dir = fs::temp_directory_path() /
-            ("gaitlab-fig3-2-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  fs::remove_all(out.dir);
-  io::Config config = io::Config::from_string(toml, "test.toml", /*quick=*/true);
-  io::RunWriter writer(out.dir);
-  RunContext ctx{1, threads, true, &writer, &out.metrics};
-  run_fig3_2(config, ctx);
-  config.finish();
-  writer.commit();
-  return out;
+  return testing_support::run_experiment_kept(&run_fig3_2, "fig3-2", toml, threads);
 }
 
 TEST(Fig32, ReportsFixedPointSlopeAndPeriodAgainstReferences) {

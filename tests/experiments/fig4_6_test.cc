@@ -3,38 +3,20 @@
 // the gait is stable at 3°, and the period-doubling slope is found by continuation.
 #include "gaitlab/experiments/fig4_6.h"
 
-#include <unistd.h>
-
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include "../support/test_support.h"
 
 namespace gaitlab::experiments {
 namespace {
 
-namespace fs = std::filesystem;
-
 TEST(Fig46, FixedPointEigenvaluesAndPeriodDoubling) {
-  io::Metrics m;
-  const fs::path dir =
-      fs::temp_directory_path() / ("gaitlab-fig4-6-test-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  io::Config config = io::Config::from_string(
+  const io::Metrics m = testing_support::run_experiment_quick(
+      &run_fig4_6, "fig4-6",
       "[basin]\npoints = 8\n[bifurcation]\npoints = 24\nbrute_force_points = 6\n"
       "transient_steps = 10\nrecorded_steps = 2\nmin_slope_deg = 3.0\nmax_slope_deg = 5.0\n",
-      "test.toml", /*quick=*/true);
-  {
-    io::RunWriter writer(dir);
-    RunContext ctx{1, 2, true, &writer, &m, &config};
-    run_fig4_6(config, ctx);
-    config.finish();
-    writer.commit();
-  }
-  for (const char* f : {"trajectory.csv", "limit_cycle.csv", "basin.csv", "continuation.csv",
-                        "continuation_period2.csv", "brute_force.csv", "fixed_point.csv"}) {
-    EXPECT_TRUE(fs::exists(dir / f)) << f;
-  }
-  fs::remove_all(dir);
+      {"trajectory.csv", "limit_cycle.csv", "basin.csv", "continuation.csv",
+       "continuation_period2.csv", "brute_force.csv", "fixed_point.csv"});
   for (const char* name : {"fixed_point_stance_angle", "fixed_point_stance_rate",
                            "fixed_point_swing_rate", "fixed_point_map_residual"}) {
     const auto* metric = m.find(name);

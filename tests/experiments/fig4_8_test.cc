@@ -1,38 +1,20 @@
 // fig4-8 and frontal-plane end to end at quick settings: their series are written and their
 // numbers agree with the references they carry.
-#include <filesystem>
-
 #include <gtest/gtest.h>
 
 #include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/experiments/frontal_plane.h"
 
+#include "../support/test_support.h"
+
 namespace gaitlab::experiments {
 namespace {
 
-namespace fs = std::filesystem;
-
-io::Metrics run_quick(void (*fn)(io::Config&, RunContext&), const std::string& name,
-                      const std::string& toml, const std::vector<std::string>& files) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("gaitlab-" + name + "-test-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  io::Metrics metrics;
-  io::Config config = io::Config::from_string(toml, "test.toml", /*quick=*/true);
-  {
-    io::RunWriter writer(dir);
-    RunContext ctx{1, 2, true, &writer, &metrics};
-    fn(config, ctx);
-    config.finish();
-    writer.commit();
-  }
-  for (const auto& f : files) EXPECT_TRUE(fs::exists(dir / f)) << f;
-  fs::remove_all(dir);
-  return metrics;
-}
+using testing_support::run_experiment_quick;
 
 TEST(Fig48, WalksFromRestToAStableGaitAndReportsTheThesisNumbersBeside) {
-  const auto m = run_quick(&run_fig4_8, "fig4-8", "[gait]\nsteps = 20\n[rs_sweep]\npoints = 3\n",
+  const auto m =
+      run_experiment_quick(&run_fig4_8, "fig4-8", "[gait]\nsteps = 20\n[rs_sweep]\npoints = 3\n",
                            {"trajectory.csv", "steps.csv", "rs_sweep.csv"});
   const auto* len = m.find("step_length");
   const auto* speed = m.find("forward_speed");
@@ -48,9 +30,9 @@ TEST(Fig48, WalksFromRestToAStableGaitAndReportsTheThesisNumbersBeside) {
 }
 
 TEST(FrontalPlaneExperiment, SimulatedImpactLossAgreesWithTheClosedForm) {
-  const auto m = run_quick(&run_frontal_plane, "frontal-plane",
-                           "[rf_sweep]\npoints = 4\n[trajectory]\nduration = 1.0\n",
-                           {"rf_sweep.csv", "trajectory.csv", "impacts.csv"});
+  const auto m = run_experiment_quick(&run_frontal_plane, "frontal-plane",
+                                      "[rf_sweep]\npoints = 4\n[trajectory]\nduration = 1.0\n",
+                                      {"rf_sweep.csv", "trajectory.csv", "impacts.csv"});
   const auto* loss = m.find("energy_loss_fraction_per_impact");
   ASSERT_NE(loss, nullptr);
   EXPECT_EQ(loss->agrees(), std::optional<bool>(true));

@@ -1,40 +1,19 @@
 #include "gaitlab/experiments/runner.h"
 
-#include <unistd.h>
-
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
+#include "../support/test_support.h"
+
 namespace gaitlab::experiments {
 namespace fs = std::filesystem;
 namespace {
 
-/// A fresh empty folder for one test, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("gaitlab-runner-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_support::read_file;
+using testing_support::TempDir;
 
 bool any_staging_left(const fs::path& dir) {
   if (!fs::exists(dir)) return false;
@@ -88,8 +67,8 @@ TEST(RunExperiment, CommitsSeriesConfigAndMetricsRecord) {
   EXPECT_EQ(g_seen_seed, 4u);
   EXPECT_EQ(g_seen_threads, 3);
   EXPECT_TRUE(fs::exists(dir / "series.csv"));
-  EXPECT_NE(read(dir / "config.toml").find("mu = 0.5"), std::string::npos);
-  const auto record = nlohmann::ordered_json::parse(read(dir / "metrics.json"));
+  EXPECT_NE(read_file(dir / "config.toml").find("mu = 0.5"), std::string::npos);
+  const auto record = nlohmann::ordered_json::parse(read_file(dir / "metrics.json"));
   std::vector<std::string> keys;
   for (const auto& [k, v] : record.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"experiment", "thesis_ref", "title", "seed", "threads",
@@ -116,7 +95,7 @@ TEST(RunExperiment, SeedDefaultsToOneAndCommandLineOverrideIsRecorded) {
   auto plain = io::Config::from_string("", "fake.toml");
   run_experiment(kFake, plain, options_for(tmp.path() / "a"));
   EXPECT_EQ(g_seen_seed, 1u);
-  EXPECT_NE(read(tmp.path() / "a" / "config.toml").find("seed = 1"), std::string::npos);
+  EXPECT_NE(read_file(tmp.path() / "a" / "config.toml").find("seed = 1"), std::string::npos);
 
   auto seeded = io::Config::from_string("seed = 4\n", "fake.toml");
   auto o = options_for(tmp.path() / "b");
@@ -127,7 +106,7 @@ TEST(RunExperiment, SeedDefaultsToOneAndCommandLineOverrideIsRecorded) {
   EXPECT_EQ(outcome.record["seed"], 77);
   EXPECT_EQ(outcome.record["config"]["seed"], 77);
   // Rerunning the recorded config.toml reproduces the seed.
-  EXPECT_NE(read(tmp.path() / "b" / "config.toml").find("seed = 77"), std::string::npos);
+  EXPECT_NE(read_file(tmp.path() / "b" / "config.toml").find("seed = 77"), std::string::npos);
 }
 
 TEST(RunExperiment, ThrowingExperimentLeavesNoMetricsAndNoStaging) {
@@ -147,7 +126,7 @@ TEST(RunExperiment, FailureKeepsAnEarlierRunUntouched) {
   std::ofstream(dest / "earlier.txt") << "earlier";
   auto config = io::Config::from_string("", "throwing.toml");
   EXPECT_THROW(run_experiment(kThrowing, config, options_for(dest)), std::runtime_error);
-  EXPECT_EQ(read(dest / "earlier.txt"), "earlier");
+  EXPECT_EQ(read_file(dest / "earlier.txt"), "earlier");
   EXPECT_FALSE(fs::exists(dest / "partial.txt"));
   EXPECT_FALSE(fs::exists(dest / "metrics.json"));
   EXPECT_FALSE(any_staging_left(tmp.path()));

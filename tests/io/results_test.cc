@@ -10,33 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/test_support.h"
+
 namespace gaitlab::io {
 namespace fs = std::filesystem;
 namespace {
 
-/// A fresh empty folder for one test, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("gaitlab-results-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_support::read_file;
+using testing_support::TempDir;
 
 /// Entries of `dir` whose names contain `part`.
 int count_containing(const fs::path& dir, const std::string& part) {
@@ -127,7 +108,7 @@ TEST(RunWriter, StagesBesideTheDestinationAndRemovesItUnlessCommitted) {
     EXPECT_EQ(staging.filename().string(), "run.partial-" + std::to_string(::getpid()));
     EXPECT_TRUE(fs::is_directory(staging));
     w.write_text("notes.txt", "hello");
-    EXPECT_EQ(read(staging / "notes.txt"), "hello");
+    EXPECT_EQ(read_file(staging / "notes.txt"), "hello");
     EXPECT_FALSE(fs::exists(dest));
   }
   EXPECT_FALSE(fs::exists(staging));
@@ -174,7 +155,7 @@ TEST(RunWriter, CsvRoundTripsEveryDouble) {
   t.add_row({0.1, third});
   t.add_row({-tiny, 1e300});
   w.write_csv("series.csv", t);
-  std::istringstream lines(read(w.staging_dir() / "series.csv"));
+  std::istringstream lines(read_file(w.staging_dir() / "series.csv"));
   std::string line;
   std::getline(lines, line);
   EXPECT_EQ(line, "t,x");
@@ -206,7 +187,7 @@ TEST(RunWriter, JsonWritesNonFiniteAsNull) {
   j["b"] = std::nan("");
   j["a"] = std::numeric_limits<double>::infinity();
   w.write_json("m.json", j);
-  const auto back = nlohmann::ordered_json::parse(read(w.staging_dir() / "m.json"));
+  const auto back = nlohmann::ordered_json::parse(read_file(w.staging_dir() / "m.json"));
   EXPECT_TRUE(back["a"].is_null());
   EXPECT_TRUE(back["b"].is_null());
   EXPECT_EQ(back.begin().key(), "b");  // the object's order, not sorted
@@ -227,7 +208,7 @@ TEST(RunWriter, WriteFailuresNameThePath) {
   EXPECT_THROW(w.write_text("/etc/escape.txt", "x"), std::runtime_error);
   EXPECT_FALSE(fs::exists(tmp.path() / "escape.txt"));
   w.write_text("nested/ok.txt", "y");
-  EXPECT_EQ(read(w.staging_dir() / "nested" / "ok.txt"), "y");
+  EXPECT_EQ(read_file(w.staging_dir() / "nested" / "ok.txt"), "y");
 }
 
 TEST(RunWriter, RejectsDestinationsThatAreNotFolderNames) {
@@ -241,7 +222,7 @@ TEST(WriteFileAtomically, WritesCompletelyAndLeavesNoTemporary) {
   const fs::path p = tmp.path() / "deep" / "summary.json";
   write_file_atomically(p, "first");
   write_file_atomically(p, "second");
-  EXPECT_EQ(read(p), "second");
+  EXPECT_EQ(read_file(p), "second");
   EXPECT_EQ(count_containing(p.parent_path(), ".tmp-"), 0);
 }
 

@@ -1,0 +1,130 @@
+// Scaffolding shared by the tests: temporary folders, reading files back, and running one
+// experiment function quickly into a fresh folder. Header-only; include it by a path relative to
+// the test file (e.g. "../support/test_support.h").
+#pragma once
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "gaitlab/experiments/experiment.h"
+#include "gaitlab/io/config.h"
+#include "gaitlab/io/results.h"
+
+namespace gaitlab::testing_support {
+
+/// A number unique within this process, for folder names that must not collide.
+inline int next_unique_id() {
+  static std::atomic<int> counter{0};
+  return counter++;
+}
+
+/// A fresh empty folder for one test, removed at the end. Its name is `prefix`, the current
+/// test's suite and name, the process id and a per-process counter, so parallel ctest runs (one
+/// process per test) and several folders in one test do not collide.
+class TempDir {
+ public:
+  explicit TempDir(std::string_view prefix = "gaitlab-test") {
+    std::string test = "no-test";
+    if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+      test = std::string(info->test_suite_name()) + "." + info->name();
+    }
+    for (char& c : test) {
+      if (c == '/') c = '_';  // parameterized tests have '/' in their names
+    }
+    path_ = std::filesystem::temp_directory_path() /
+            (std::string(prefix) + "-" + test + "-" + std::to_string(::getpid()) + "-" +
+             std::to_string(next_unique_id()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  /// The folder's path.
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// The whole contents of the file at `p` (empty if it cannot be opened).
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The metrics an experiment run reported and the folder it committed its files to.
+struct QuickRun {
+  io::Metrics metrics;
+  std::filesystem::path dir;
+};
+
+/// A not-yet-existing folder under the system temp folder for one run of experiment `name`,
+/// unique per call (process id and a per-process counter).
+inline std::filesystem::path unique_run_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gaitlab-" + name + "-test-" + std::to_string(::getpid()) + "-" +
+                    std::to_string(next_unique_id()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+/// Runs experiment function `fn` on `config` with seed 1, `threads` threads and quick settings
+/// into a fresh folder (see unique_run_dir), checks for unknown keys and commits. The folder is
+/// kept: the caller reads it and removes it. Exceptions from `fn` propagate.
+inline QuickRun run_experiment_on(void (*fn)(io::Config&, experiments::RunContext&),
+                                  const std::string& name, io::Config& config, int threads = 2) {
+  QuickRun out;
+  out.dir = unique_run_dir(name);
+  io::RunWriter writer(out.dir);
+  experiments::RunContext ctx{1, threads, true, &writer, &out.metrics, &config};
+  fn(config, ctx);
+  config.finish();
+  writer.commit();
+  return out;
+}
+
+/// run_experiment_on with the configuration parsed from `toml` at quick settings. The folder is
+/// kept: the caller reads it and removes it.
+inline QuickRun run_experiment_kept(void (*fn)(io::Config&, experiments::RunContext&),
+                                    const std::string& name, const std::string& toml,
+                                    int threads = 2) {
+  io::Config config = io::Config::from_string(toml, "test.toml", /*quick=*/true);
+  return run_experiment_on(fn, name, config, threads);
+}
+
+/// Runs experiment function `fn` on `toml` at quick settings into a fresh folder, expects each
+/// of `files` to have been written there, removes the folder and returns the metrics.
+inline io::Metrics run_experiment_quick(void (*fn)(io::Config&, experiments::RunContext&),
+                                        const std::string& name, const std::string& toml,
+                                        const std::vector<std::string>& files, int threads = 2) {
+  QuickRun run = run_experiment_kept(fn, name, toml, threads);
+  for (const auto& f : files) EXPECT_TRUE(std::filesystem::exists(run.dir / f)) << f;
+  std::filesystem::remove_all(run.dir);
+  return std::move(run.metrics);
+}
+
+/// Expects metric `name` to be present in `m` and to agree with its thesis or reference value.
+inline void expect_agrees(const io::Metrics& m, const char* name) {
+  const auto* metric = m.find(name);
+  ASSERT_NE(metric, nullptr) << name;
+  EXPECT_EQ(metric->agrees(), std::optional<bool>(true)) << name << " = " << metric->value;
+}
+
+}  // namespace gaitlab::testing_support
