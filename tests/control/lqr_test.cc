@@ -157,6 +157,22 @@ TEST(FiniteHorizonLqr, LongHorizonReachesTheAlgebraicSolution) {
   EXPECT_LT(sol.S.back().norm(), 1e-15);
 }
 
+TEST(FiniteHorizonLqr, DiscountedLongHorizonReachesTheDiscountedAlgebraicSolution) {
+  Eigen::Matrix2d A, Q = Eigen::Matrix2d::Identity(), Qf = Eigen::Matrix2d::Zero();
+  A << 0, 1, 0, 0;
+  const Eigen::Vector2d B(0, 1);
+  const double rate = 0.7;  // 1/τ [1/s]
+  const auto sol =
+      finite_horizon_lqr<2, 1>(A, B, Q, Eigen::Matrix<double, 1, 1>(1.0), Qf, 40.0, 3, 1e-11, rate);
+  const auto inf = lqr(A, B, Q, Eigen::Matrix<double, 1, 1>(1.0), rate);
+  EXPECT_LT((sol.S.front() - inf.S).cwiseAbs().maxCoeff(), 1e-8);
+  // Discounting changes the answer: the undiscounted gain is [1, √3].
+  EXPECT_GT(std::abs(sol.K.front()(0, 1) - std::sqrt(3.0)), 1e-3);
+  const Eigen::Matrix<double, 1, 1> R(1.0);
+  EXPECT_THROW((finite_horizon_lqr<2, 1>(A, B, Q, R, Qf, 1.0, 3, 1e-11, -1.0)),
+               std::invalid_argument);
+}
+
 TEST(Linearize, PendulumAboutUprightAndDoubleIntegratorExactly) {
   const models::Pendulum pendulum;
   const auto lin =

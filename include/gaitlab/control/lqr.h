@@ -137,13 +137,21 @@ struct FiniteHorizonLqr {
 /// Integrates the Riccati ODE −Ṡ = SA + AᵀS − S B R⁻¹ Bᵀ S + Q backward from S(T) = Q_f
 /// (thesis 2.2, terminal cost h(x) = xᵀQ_f x) with the adaptive Dormand–Prince integrator, and
 /// returns S and K at `samples` >= 2 evenly spaced times in [0, T]. T > 0 [time].
+/// `discount_rate` = 1/τ >= 0 [1/time] discounts the running and terminal costs by e^{−t/τ}:
+/// the same ODE with A − I/(2τ) (so a long horizon tends to lqr(A, B, Q, R, 1/τ)).
 template <int N, int M>
 FiniteHorizonLqr<N, M> finite_horizon_lqr(const Eigen::Matrix<double, N, N>& A,
                                           const Eigen::Matrix<double, N, M>& B,
                                           const Eigen::Matrix<double, N, N>& Q,
                                           const Eigen::Matrix<double, M, M>& R,
                                           const Eigen::Matrix<double, N, N>& Qf, double T,
-                                          int samples = 101, double tolerance = 1e-11) {
+                                          int samples = 101, double tolerance = 1e-11,
+                                          double discount_rate = 0) {
+  if (!(discount_rate >= 0) || !std::isfinite(discount_rate)) {
+    throw std::invalid_argument(
+        "finite_horizon_lqr: discount_rate = " + std::to_string(discount_rate) +
+        " is out of range; allowed [0, inf)");
+  }
   if (!(T > 0) || !std::isfinite(T)) {
     throw std::invalid_argument("finite_horizon_lqr: T = " + std::to_string(T) +
                                 " is out of range; allowed (0, inf)");
@@ -165,7 +173,7 @@ FiniteHorizonLqr<N, M> finite_horizon_lqr(const Eigen::Matrix<double, N, N>& A,
       return State(Eigen::Map<const Eigen::Matrix<double, N * N, 1>>(dS.data()));
     }
   };
-  const RiccatiFlow flow{A, G, Q};
+  const RiccatiFlow flow{A - 0.5 * discount_rate * Mat::Identity(), G, Q};
   sim::SimulationOptions options;
   options.integrator.rtol = options.integrator.atol = tolerance;
   FiniteHorizonLqr<N, M> out;
