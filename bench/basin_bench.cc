@@ -35,9 +35,8 @@ void BM_BasinSweepVdp(benchmark::State& state) {
   o.integrator.rtol = kTolerance;
   o.integrator.atol = kTolerance;
   o.events.time_tolerance = kTolerance;
-  const analysis::ReturnMap map(VanDerPol({kMu}),
-                                analysis::HyperplaneSection<State>{0, 0.0, sim::Crossing::kRising},
-                                o);
+  const analysis::ReturnMap map(
+      VanDerPol({kMu}), analysis::HyperplaneSection<State>{0, 0.0, sim::Crossing::kRising}, o);
   const auto classify = [&map](const Eigen::VectorXd& p) {
     auto r = map.from_state(State(p[0], p[1]));
     for (int k = 1; k < 3 && r.returned; ++k) r = map(r.next);

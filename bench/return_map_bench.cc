@@ -44,10 +44,11 @@ void BM_GaitlabVdpReturnMap(benchmark::State& state) {
   for (double v0 : kStarts) {
     const auto ours = map(Coords(v0));
     const OdeintReturn peer = odeint_vdp_return(kMu, v0, kTolerance);
-    max_diff = std::max(max_diff, ours.returned ? std::abs(ours.next[0] - peer.velocity) : INFINITY);
-    const auto run = sim::simulate(map.model(), kSection.lift(Coords(v0)), 0.0, o,
-                                   sim::SurfaceStop{[](double, const State& x) { return x[0]; },
-                                                    sim::Crossing::kRising, 1});
+    max_diff =
+        std::max(max_diff, ours.returned ? std::abs(ours.next[0] - peer.velocity) : INFINITY);
+    const auto run = sim::simulate(
+        map.model(), kSection.lift(Coords(v0)), 0.0, o,
+        sim::SurfaceStop{[](double, const State& x) { return x[0]; }, sim::Crossing::kRising, 1});
     steps += run.steps + run.rejected_steps;
     evals += run.derivative_evaluations;
   }
@@ -76,8 +77,8 @@ void BM_GaitlabVdpReturnMapWithEventLog(benchmark::State& state) {
   const VanDerPol vdp({kMu});
   sim::SimulationOptions o = vdp_options();
   o.record_events = true;
-  const auto stop = sim::SurfaceStop{[](double, const State& x) { return x[0]; },
-                                     sim::Crossing::kRising, 1};
+  const auto stop =
+      sim::SurfaceStop{[](double, const State& x) { return x[0]; }, sim::Crossing::kRising, 1};
   double logged = 0;
   for (auto _ : state) {
     for (double v0 : kStarts) {

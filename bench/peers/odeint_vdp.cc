@@ -65,7 +65,8 @@ void BM_OdeintVdpReturnMap(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kStarts.size()));
   const double n = kStarts.size();
-  state.counters["return_velocity"] = return_once(kMu, kStarts[kFixedPointStart], kTolerance).velocity;
+  state.counters["return_velocity"] =
+      return_once(kMu, kStarts[kFixedPointStart], kTolerance).velocity;
   state.counters["steps_per_return"] = steps / n;
   state.counters["dense_evals_per_return"] = bisections / n;
 }
@@ -73,6 +74,8 @@ BENCHMARK(BM_OdeintVdpReturnMap)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 
-OdeintReturn odeint_vdp_return(double mu, double v0, double tol) { return return_once(mu, v0, tol); }
+OdeintReturn odeint_vdp_return(double mu, double v0, double tol) {
+  return return_once(mu, v0, tol);
+}
 
 }  // namespace gaitlab::bench

@@ -141,7 +141,8 @@ BootstrapEigenvalues bootstrap_eigenvalues(const std::vector<Trial>& trials,
         Rng rng(seed, r);
         std::vector<Trial> sample;
         sample.reserve(trials.size());
-        for (std::size_t k = 0; k < trials.size(); ++k) sample.push_back(trials[rng.below(trials.size())]);
+        for (std::size_t k = 0; k < trials.size(); ++k)
+          sample.push_back(trials[rng.below(trials.size())]);
         try {
           return fit_linear_return_map(sample, options).eigenvalues;
         } catch (const std::invalid_argument&) {

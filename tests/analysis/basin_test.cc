@@ -27,9 +27,9 @@ struct SineMap {
 
 int expected_label(double x) {
   if (std::abs(x) > 2.5) return kDidNotReturn;
-  if (x > 0 && x < 2) return 0;  // attractor +1
+  if (x > 0 && x < 2) return 0;   // attractor +1
   if (x < 0 && x > -2) return 1;  // attractor −1
-  return kUndecided;             // on an unstable fixed point or beyond ±2
+  return kUndecided;              // on an unstable fixed point or beyond ±2
 }
 
 TEST(Basin, LabelsMatchTheKnownBasinsAtAnyThreadCount) {

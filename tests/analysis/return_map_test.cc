@@ -91,8 +91,8 @@ struct VelocityOnlySection {
 TEST(VanDerPol, PeriodMatchesSmallMuSeries) {
   for (double mu : {0.1, 0.2, 0.3}) {
     const models::VanDerPol vdp({mu});
-    const ReturnMap map(vdp, HyperplaneSection<models::VanDerPol::State>{0, 0.0,
-                                                                          sim::Crossing::kRising},
+    const ReturnMap map(vdp,
+                        HyperplaneSection<models::VanDerPol::State>{0, 0.0, sim::Crossing::kRising},
                         tight_options());
     const auto fp = find_fixed_point(map, Eigen::Matrix<double, 1, 1>(2.0));
     ASSERT_TRUE(fp.converged) << fp.message;
@@ -109,20 +109,17 @@ TEST(VanDerPol, PeriodMatchesSmallMuSeries) {
 TEST(VanDerPol, ReturnMapSlopeIsTheDivergenceIntegral) {
   const double mu = 0.2;
   const ReturnMap map(models::VanDerPol({mu}),
-                      HyperplaneSection<models::VanDerPol::State>{0, 0.0,
-                                                                  sim::Crossing::kRising},
+                      HyperplaneSection<models::VanDerPol::State>{0, 0.0, sim::Crossing::kRising},
                       tight_options());
   const auto fp = find_fixed_point(map, Eigen::Matrix<double, 1, 1>(1.0));
   ASSERT_TRUE(fp.converged) << fp.message;
   // Integrate the divergence once around the cycle from the fixed point.
-  const ReturnMap augmented(VanDerPolWithDivergence{models::VanDerPol({mu})},
-                            VelocityOnlySection{}, tight_options());
-  const auto run = sim::simulate(augmented.model(), augmented.section().lift(fp.x), 0.0,
-                                 tight_options(),
-                                 sim::SurfaceStop{[](double, const Eigen::Vector3d& s) {
-                                                    return s[0];
-                                                  },
-                                                  sim::Crossing::kRising, 1});
+  const ReturnMap augmented(VanDerPolWithDivergence{models::VanDerPol({mu})}, VelocityOnlySection{},
+                            tight_options());
+  const auto run =
+      sim::simulate(augmented.model(), augmented.section().lift(fp.x), 0.0, tight_options(),
+                    sim::SurfaceStop{[](double, const Eigen::Vector3d& s) { return s[0]; },
+                                     sim::Crossing::kRising, 1});
   ASSERT_EQ(run.status, sim::Status::kStopConditionMet);
   const double multiplier = std::exp(run.x[2]);
   EXPECT_NEAR(fp.eigenvalues[0].real(), multiplier, 1e-6);
@@ -138,8 +135,7 @@ TEST(VanDerPol, RejectsNegativeMu) {
 TEST(VanDerPol, NoLimitCycleAtMuZeroMeansNeutralMap) {
   // μ = 0 is the harmonic oscillator: every orbit is periodic, the map is the identity.
   const ReturnMap map(models::VanDerPol({0.0}),
-                      HyperplaneSection<models::VanDerPol::State>{0, 0.0,
-                                                                  sim::Crossing::kRising},
+                      HyperplaneSection<models::VanDerPol::State>{0, 0.0, sim::Crossing::kRising},
                       tight_options());
   const auto r = map(Eigen::Matrix<double, 1, 1>(0.7));
   ASSERT_TRUE(r.returned);

@@ -70,8 +70,8 @@ struct BasinResult {
 /// Classifies every grid point with classify(const Eigen::VectorXd&) -> int on `threads`
 /// threads; on_done(k) is called (from worker threads) after each chunk of k points.
 template <class Classify, class OnDone = void (*)(std::size_t)>
-BasinResult basin_sweep(const Grid& grid, Classify&& classify, int threads,
-                        OnDone on_done = [](std::size_t) {}) {
+BasinResult basin_sweep(
+    const Grid& grid, Classify&& classify, int threads, OnDone on_done = [](std::size_t) {}) {
   BasinResult result{grid, std::vector<int>(grid.size())};
   constexpr std::size_t kChunk = 64;
   const std::size_t n = grid.size();

@@ -32,12 +32,12 @@ struct ReturnMapFitOptions {
 
 /// The fitted linear return map.
 struct ReturnMapFit {
-  Eigen::MatrixXd a;                     // n × n
-  Eigen::VectorXcd eigenvalues;          // of a, by decreasing modulus
+  Eigen::MatrixXd a;                        // n × n
+  Eigen::VectorXcd eigenvalues;             // of a, by decreasing modulus
   std::vector<Eigen::VectorXd> equilibria;  // x*_j per trial used
-  int pairs = 0;                         // (x^i, x^{i+1}) pairs in the fit
-  int trials_used = 0;                   // trials with at least one pair
-  double residual_rms = 0;               // RMS of Y − A X over all components
+  int pairs = 0;                            // (x^i, x^{i+1}) pairs in the fit
+  int trials_used = 0;                      // trials with at least one pair
+  double residual_rms = 0;                  // RMS of Y − A X over all components
 };
 
 /// Fits A from `trials` (each with >= skip + 2 crossings to contribute). Throws

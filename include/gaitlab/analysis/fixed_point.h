@@ -20,12 +20,12 @@ Eigen::VectorXcd sorted_eigenvalues(const Eigen::MatrixXd& a);
 
 /// Settings of the Newton iteration.
 struct FixedPointOptions {
-  double tolerance = 1e-10;   // converged when max|r(x) − x| <= tolerance
+  double tolerance = 1e-10;  // converged when max|r(x) − x| <= tolerance
   int max_iterations = 50;
   // Central-difference step, relative_step · max(1, |x_j|): with a map accurate to δ the
   // Jacobian error is ~ δ/h + h²|r'''|, so 1e-4 suits maps simulated to ~1e-10.
   double relative_step = 1e-4;
-  int max_halvings = 20;        // backtracking of a Newton step that does not reduce |F|
+  int max_halvings = 20;  // backtracking of a Newton step that does not reduce |F|
 };
 
 /// A fixed point x* = r(x*) with its Jacobian, eigenvalues and period. When `converged` is
@@ -36,10 +36,10 @@ struct FixedPoint {
   using Matrix = Eigen::Matrix<double, K, K>;
   bool converged = false;
   Vector x = Vector::Zero();
-  Matrix jacobian = Matrix::Zero();     // dr/dx at x
-  Eigen::VectorXcd eigenvalues;         // of the Jacobian, by decreasing modulus
-  double period = 0;                    // return time at x [time]
-  double residual = 0;                  // max|r(x) − x|
+  Matrix jacobian = Matrix::Zero();  // dr/dx at x
+  Eigen::VectorXcd eigenvalues;      // of the Jacobian, by decreasing modulus
+  double period = 0;                 // return time at x [time]
+  double residual = 0;               // max|r(x) − x|
   int iterations = 0;
   int map_evaluations = 0;
   std::string message;
@@ -52,18 +52,19 @@ struct FixedPoint {
 
 /// A map that also provides its exact Jacobian: map.jacobian(c) -> K × K matrix.
 template <class Map>
-concept HasExactJacobian = ReturnMapLike<Map> && requires(const Map& m,
-                                                          const typename Map::Coords& c) {
-  { m.jacobian(c) } -> std::convertible_to<
-      Eigen::Matrix<double, Map::Coords::RowsAtCompileTime, Map::Coords::RowsAtCompileTime>>;
+concept HasExactJacobian = ReturnMapLike<Map> &&
+    requires(const Map& m, const typename Map::Coords& c) {
+  {
+    m.jacobian(c)
+    } -> std::convertible_to<
+        Eigen::Matrix<double, Map::Coords::RowsAtCompileTime, Map::Coords::RowsAtCompileTime>>;
 };
 
 /// The Jacobian of map at c: exact if the map has one, else central differences with steps
 /// relative_step · max(1, |c_j|). Returns nullopt if the map fails to return at a probe point.
 /// `evaluations` (if given) is incremented by the number of map calls.
 template <ReturnMapLike Map>
-std::optional<Eigen::Matrix<double, Map::Coords::RowsAtCompileTime,
-                            Map::Coords::RowsAtCompileTime>>
+std::optional<Eigen::Matrix<double, Map::Coords::RowsAtCompileTime, Map::Coords::RowsAtCompileTime>>
 jacobian(const Map& map, const typename Map::Coords& c, double relative_step = 1e-4,
          int* evaluations = nullptr) {
   constexpr int K = Map::Coords::RowsAtCompileTime;
@@ -90,8 +91,9 @@ jacobian(const Map& map, const typename Map::Coords& c, double relative_step = 1
 /// Newton's method on F(x) = r(x) − x from `guess`, with backtracking; on convergence the
 /// Jacobian, its eigenvalues and the period are evaluated at the fixed point.
 template <ReturnMapLike Map>
-FixedPoint<Map::Coords::RowsAtCompileTime> find_fixed_point(
-    const Map& map, const typename Map::Coords& guess, const FixedPointOptions& opt = {}) {
+FixedPoint<Map::Coords::RowsAtCompileTime> find_fixed_point(const Map& map,
+                                                            const typename Map::Coords& guess,
+                                                            const FixedPointOptions& opt = {}) {
   constexpr int K = Map::Coords::RowsAtCompileTime;
   using Vector = Eigen::Matrix<double, K, 1>;
   using Matrix = Eigen::Matrix<double, K, K>;

@@ -38,8 +38,8 @@ struct HyperplaneSection {
   static_assert(kStateDim >= 2, "a hyperplane section needs a state of dimension >= 2");
   using Coords = Eigen::Matrix<double, kStateDim - 1, 1>;
 
-  int axis = 0;        // in [0, N)
-  double offset = 0;   // the plane's position on that axis
+  int axis = 0;       // in [0, N)
+  double offset = 0;  // the plane's position on that axis
   sim::Crossing direction = sim::Crossing::kRising;
 
   double value(double /*t*/, const State& x) const { return x[axis] - offset; }

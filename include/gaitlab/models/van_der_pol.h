@@ -42,9 +42,7 @@ struct VanDerPol {
 
   /// Divergence of the vector field, −μ(x² − 1): its integral over a period gives the log of
   /// the return map's slope at the fixed point.
-  double divergence(const State& s) const {
-    return -p.mu * (s.position() * s.position() - 1);
-  }
+  double divergence(const State& s) const { return -p.mu * (s.position() * s.position() - 1); }
 
   /// The small-μ series of the limit cycle's period, 2π(1 + μ²/16 − 5μ⁴/3072).
   static double period_series(double mu) {

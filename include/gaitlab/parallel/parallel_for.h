@@ -62,7 +62,8 @@ template <class Body>
 auto parallel_map(std::size_t n, int threads, Body&& body, std::size_t chunk = 1) {
   using R = decltype(body(std::size_t{0}));
   std::vector<R> results(n);
-  parallel_for(n, threads, [&](std::size_t i) { results[i] = body(i); }, chunk);
+  parallel_for(
+      n, threads, [&](std::size_t i) { results[i] = body(i); }, chunk);
   return results;
 }
 
