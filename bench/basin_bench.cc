@@ -3,7 +3,9 @@
 // crossing of x = 0 and then mapped twice more; a point is in the basin (label 0) when its
 // third return velocity is within 0.1 of the fixed point. Deterministic and cheap per point;
 // the measured quantity is the thread speed-up. GAITLAB_BENCH_QUICK=1 sweeps 100 × 100.
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -45,9 +47,20 @@ void BM_BasinSweepVdp(benchmark::State& state) {
   };
   const analysis::Grid grid{{{-3, 3, side}, {-3, 3, side}}};
 
-  double in_basin = 0;
+  // CPU time of the whole process (every thread) against wall time: the share of `threads`
+  // cores the sweep actually got, so a run on a busy machine shows itself.
+  const auto process_cpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  double in_basin = 0, cpu = 0, wall = 0;
   for (auto _ : state) {
+    const double cpu0 = process_cpu();
+    const auto wall0 = std::chrono::steady_clock::now();
     const analysis::BasinResult result = analysis::basin_sweep(grid, classify, threads);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    cpu += process_cpu() - cpu0;
     in_basin = result.fraction(0);
     benchmark::DoNotOptimize(result.labels.data());
   }
@@ -55,6 +68,7 @@ void BM_BasinSweepVdp(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(grid.size());
   state.counters["fraction_in_basin"] = in_basin;
   state.counters["sweep_threads"] = threads;
+  state.counters["core_share"] = wall > 0 ? cpu / (wall * threads) : 0;
 }
 BENCHMARK(BM_BasinSweepVdp)
     ->ArgName("threads")

@@ -127,11 +127,14 @@ def main():
     lines.append("")
     r = ours["items_per_second"] / odeint_rate
     rl = logged["items_per_second"] / odeint_rate
-    # The 1-thread sweep keeps one core busy: CPU time below wall time means other jobs took it.
-    share = basin1["cpu_time"] / basin1["real_time"]
-    contended = share < 0.95
-    lines.append(f"Contention check: the 1-thread sweep got {share:.2f} of a core "
-                 f"(CPU time / wall time; 1.00 means an uncontended core)"
+    # Each sweep keeps its threads busy: process CPU time below threads × wall time means other
+    # jobs took the cores.
+    share1 = basin1.get("core_share", basin1["cpu_time"] / basin1["real_time"])
+    share2 = basin2.get("core_share", float("nan"))
+    contended = not (share1 >= 0.95 and share2 >= 0.95)
+    lines.append(f"Contention check: the 1-thread sweep got {share1:.2f} of its core, the "
+                 f"2-thread sweep {share2:.2f} of its two (process CPU time / (threads × wall "
+                 f"time); 1.00 means uncontended cores)"
                  + (" — **other jobs were running: the thread speed-up is not meaningful, and "
                     "even the CPU-time rates are depressed**." if contended else "."))
     lines.append("")

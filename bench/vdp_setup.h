@@ -10,7 +10,7 @@ inline constexpr double kMu = 0.2;
 /// Integration tolerances (rtol = atol) and the width of the final bracket around a crossing.
 inline constexpr double kTolerance = 1e-10;
 /// The limit cycle's crossing velocity for μ = 0.2 (Newton on our return map at tolerance
-/// 1e-12; Odeint and scipy agree to ~1e-9).
+/// 1e-12; Odeint and scipy return it to within 2e-10).
 inline constexpr double kFixedPointVelocity = 2.0070786528575;
 /// Starting velocities on the section, x = 0: inside, on and outside the limit cycle. Each
 /// benchmark iteration evaluates the return map once from each.

@@ -280,11 +280,14 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     nonfinite_attempts = 0;
     if (adaptive) {
       // PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, factors [0.2, 10])
-      // with a dead band: a step accepted with 0.5 <= err <= 1 keeps h, as Boost.Odeint's
+      // with a dead band: a step accepted with 0.3 <= err <= 1 keeps h, like Boost.Odeint's
       // controller does, so the common case puts no arithmetic between one step's error and
       // the next step's start. Elsewhere err^0.17 / err_old^0.04 is formed in base-2
       // logarithms with the libm-free approximations of step_control.h.
       constexpr double kBeta = 0.04, kSafe = 0.9, kExpo = 0.2 - kBeta * 0.75;
+      // The band's lower edge sits below the PI controller's equilibrium, err ≈ 0.9^(1/0.13)
+      // ≈ 0.44, so that steady stepping mostly stays inside the band.
+      constexpr double kDeadBandLowSq = 0.3 * 0.3;
       if (err_sq > 1) {
         const double log_err = 0.5 * approx_log2(err_sq);
         ++r.rejected_steps;
@@ -293,7 +296,7 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
         continue;
       }
       double h_new = h_try;
-      if (err_sq < 0.25) {
+      if (err_sq < kDeadBandLowSq) {
         const double log_err = 0.5 * approx_log2(std::max(err_sq, 1e-300));
         const double fac =
             std::clamp(approx_exp2(kExpo * log_err - kBeta * log_err_old) / kSafe, 0.1, 5.0);
