@@ -5,10 +5,10 @@
 // the measured quantity is the thread speed-up. GAITLAB_BENCH_QUICK=1 sweeps 100 × 100.
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 
 #include <benchmark/benchmark.h>
 

@@ -32,3 +32,17 @@ def save(fig, folder, name):
     fig.tight_layout()
     fig.savefig(os.path.join(folder, name), dpi=120)
     plt.close(fig)
+
+
+def split_at_events(t, x, y):
+    """Splits a sampled path where a time repeats (both sides of an impact are recorded), so
+    the jump of a reset is not drawn as a line. Returns a list of (xs, ys) pieces."""
+    out, cur = [], ([], [])
+    for i in range(len(t)):
+        if i and t[i] == t[i - 1]:
+            out.append(cur)
+            cur = ([], [])
+        cur[0].append(x[i])
+        cur[1].append(y[i])
+    out.append(cur)
+    return out

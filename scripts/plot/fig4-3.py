@@ -2,30 +2,18 @@
 limit cycle (thick), with the impacts as vertical jumps joined by the transfer of support."""
 import math
 
-from common import plt, read_csv, run_dir, save
+from common import plt, read_csv, run_dir, save, split_at_events
 
 folder = run_dir()
 traj = read_csv(folder, "trajectory.csv")
 cycle = read_csv(folder, "limit_cycle.csv")
 
 
-def segments(t, x, y):
-    """Splits a sampled path at impacts (repeated times), so jumps are not drawn as lines."""
-    out, cur = [], ([], [])
-    for i in range(len(t)):
-        if i and t[i] == t[i - 1]:
-            out.append(cur)
-            cur = ([], [])
-        cur[0].append(x[i])
-        cur[1].append(y[i])
-    out.append(cur)
-    return out
-
 
 fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5))
-for k, (xs, ys) in enumerate(segments(traj["t"], traj["theta"], traj["theta_dot"])):
+for k, (xs, ys) in enumerate(split_at_events(traj["t"], traj["theta"], traj["theta_dot"])):
     left.plot(xs, ys, color="0.45", lw=0.9, label="trajectory" if k == 0 else None)
-for k, (xs, ys) in enumerate(segments(cycle["t"], cycle["theta"], cycle["theta_dot"])):
+for k, (xs, ys) in enumerate(split_at_events(cycle["t"], cycle["theta"], cycle["theta_dot"])):
     left.plot(xs, ys, color="tab:blue", lw=2.2, label="limit cycle" if k == 0 else None)
 left.plot(traj["theta"][0], traj["theta_dot"][0], "o", color="tab:red", ms=6,
           label="initial condition")

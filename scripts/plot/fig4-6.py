@@ -3,7 +3,7 @@ stance/swing angles by book-keeping), a basin slice of its post-impact map, and 
 thesis the bifurcation diagram of step period against slope (continuation and brute force)."""
 import math
 
-from common import plt, read_csv, run_dir, save
+from common import plt, read_csv, run_dir, save, split_at_events
 
 folder = run_dir()
 traj = read_csv(folder, "trajectory.csv")
@@ -15,22 +15,11 @@ cont2 = read_csv(folder, "continuation_period2.csv")
 brute = read_csv(folder, "brute_force.csv")
 
 
-def split_at_jumps(t, x, y):
-    out, cur = [], ([], [])
-    for i in range(len(t)):
-        if i and t[i] == t[i - 1]:
-            out.append(cur)
-            cur = ([], [])
-        cur[0].append(x[i])
-        cur[1].append(y[i])
-    out.append(cur)
-    return out
-
 
 fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.8))
-for k, (xs, ys) in enumerate(split_at_jumps(traj["t"], traj["left_pitch"], traj["left_rate"])):
+for k, (xs, ys) in enumerate(split_at_events(traj["t"], traj["left_pitch"], traj["left_rate"])):
     left.plot(xs, ys, color="0.6", lw=0.8, label="from the thesis's q(0)" if k == 0 else None)
-for k, (xs, ys) in enumerate(split_at_jumps(cycle["t"], cycle["left_pitch"], cycle["left_rate"])):
+for k, (xs, ys) in enumerate(split_at_events(cycle["t"], cycle["left_pitch"], cycle["left_rate"])):
     left.plot(xs, ys, color="tab:blue", lw=2.0, label="limit cycle" if k == 0 else None)
 left.plot(traj["left_pitch"][0], traj["left_rate"][0], "o", color="tab:red", label="q(0)")
 left.set_xlabel(r"$\theta_{lPitch}$ [rad]")
