@@ -41,6 +41,7 @@
 
 #include <Eigen/Core>
 
+#include "gaitlab/models/require_parameter.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/state.h"
 
@@ -79,16 +80,20 @@ struct CompassGait {
   CompassGait() : CompassGait(Params{}) {}
   /// Throws std::invalid_argument naming the parameter when one is out of range.
   explicit CompassGait(Params params) : p(params) {
-    check("hip_mass", p.hip_mass, p.hip_mass > 0, "(0, inf)");
-    check("leg_mass", p.leg_mass, p.leg_mass > 0, "(0, inf)");
-    check("a", p.a, p.a > 0, "(0, inf)");
-    check("b", p.b, p.b > 0, "(0, inf)");
-    check("leg_length", p.leg_length,
-          p.leg_length > 0 && std::abs(p.a + p.b - p.leg_length) <= 1e-12 * p.leg_length, "a + b");
-    check("gravity", p.gravity, p.gravity > 0, "(0, inf)");
-    check("slope", p.slope, p.slope >= 0 && p.slope <= std::numbers::pi / 6, "[0, pi/6]");
-    check("scuff_margin", p.scuff_margin, p.scuff_margin > 0 && p.scuff_margin < 0.5, "(0, 0.5)");
-    check("fall_height", p.fall_height, p.fall_height >= 0 && p.fall_height <= 0.9, "[0, 0.9]");
+    require_finite_parameter(p.hip_mass > 0, "CompassGait", "hip_mass", p.hip_mass, "(0, inf)");
+    require_finite_parameter(p.leg_mass > 0, "CompassGait", "leg_mass", p.leg_mass, "(0, inf)");
+    require_finite_parameter(p.a > 0, "CompassGait", "a", p.a, "(0, inf)");
+    require_finite_parameter(p.b > 0, "CompassGait", "b", p.b, "(0, inf)");
+    require_finite_parameter(
+        p.leg_length > 0 && std::abs(p.a + p.b - p.leg_length) <= 1e-12 * p.leg_length,
+        "CompassGait", "leg_length", p.leg_length, "a + b");
+    require_finite_parameter(p.gravity > 0, "CompassGait", "gravity", p.gravity, "(0, inf)");
+    require_finite_parameter(p.slope >= 0 && p.slope <= std::numbers::pi / 6, "CompassGait",
+                             "slope", p.slope, "[0, pi/6]");
+    require_finite_parameter(p.scuff_margin > 0 && p.scuff_margin < 0.5, "CompassGait",
+                             "scuff_margin", p.scuff_margin, "(0, 0.5)");
+    require_finite_parameter(p.fall_height >= 0 && p.fall_height <= 0.9, "CompassGait",
+                             "fall_height", p.fall_height, "[0, 0.9]");
     const double m = p.leg_mass, l = p.leg_length;
     h11_ = (p.hip_mass + m) * l * l + m * p.a * p.a;
     mlb_ = m * l * p.b;
@@ -189,12 +194,6 @@ struct CompassGait {
   double hip_height(const State& x) const { return p.leg_length * std::cos(x.stance() - p.slope); }
 
  private:
-  static void check(const char* name, double v, bool ok, const char* range) {
-    if (!ok || !std::isfinite(v)) {
-      throw std::invalid_argument("CompassGait: " + std::string(name) + " = " + std::to_string(v) +
-                                  " is out of range; allowed " + range);
-    }
-  }
   double h11_ = 0, mlb_ = 0, mb2_ = 0, g_stance_ = 0, g_swing_ = 0, fall_angle_ = 0;
 };
 

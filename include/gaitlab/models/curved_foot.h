@@ -36,6 +36,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include "gaitlab/models/require_parameter.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/state.h"
 
@@ -80,25 +81,23 @@ struct CurvedFoot {
   CurvedFoot() : CurvedFoot(Params{}) {}
   /// Throws std::invalid_argument naming the parameter and its allowed range.
   explicit CurvedFoot(Params params) : p(params) {
-    auto require = [](bool ok, const char* name, double v, const std::string& range) {
-      if (!ok || !std::isfinite(v)) {
-        throw std::invalid_argument(std::string("CurvedFoot: ") + name + " = " + std::to_string(v) +
-                                    " is out of range; allowed " + range);
-      }
-    };
-    require(p.leg_mass > 0, "leg_mass", p.leg_mass, "(0, inf) kg");
-    require(p.leg_inertia >= 0, "leg_inertia", p.leg_inertia, "[0, inf) kg m^2");
-    require(p.hip_mass >= 0, "hip_mass", p.hip_mass, "[0, inf) kg");
-    require(p.leg_length > 0, "leg_length", p.leg_length, "(0, inf) m");
-    require(p.com_below_hip >= 0 && p.com_below_hip <= p.leg_length, "com_below_hip",
-            p.com_below_hip, "[0, leg_length] m");
-    require(p.foot_radius > 0 && p.foot_radius <= 10 * p.leg_length, "foot_radius (Rs)",
-            p.foot_radius, "(0, 10 leg_length] m");
-    require(p.slope >= 0 && p.slope < M_PI / 4, "slope", p.slope, "[0, pi/4) rad");
-    require(p.gravity > 0, "gravity", p.gravity, "(0, inf) m/s^2");
-    require(p.step_period > 0, "step_period", p.step_period, "(0, inf) s");
-    require(p.fall_angle > 0 && p.fall_angle < M_PI / 2, "fall_angle", p.fall_angle,
-            "(0, pi/2) rad");
+    require_finite_parameter(p.leg_mass > 0, "CurvedFoot", "leg_mass", p.leg_mass, "(0, inf) kg");
+    require_finite_parameter(p.leg_inertia >= 0, "CurvedFoot", "leg_inertia", p.leg_inertia,
+                             "[0, inf) kg m^2");
+    require_finite_parameter(p.hip_mass >= 0, "CurvedFoot", "hip_mass", p.hip_mass, "[0, inf) kg");
+    require_finite_parameter(p.leg_length > 0, "CurvedFoot", "leg_length", p.leg_length,
+                             "(0, inf) m");
+    require_finite_parameter(p.com_below_hip >= 0 && p.com_below_hip <= p.leg_length, "CurvedFoot",
+                             "com_below_hip", p.com_below_hip, "[0, leg_length] m");
+    require_finite_parameter(p.foot_radius > 0 && p.foot_radius <= 10 * p.leg_length, "CurvedFoot",
+                             "foot_radius (Rs)", p.foot_radius, "(0, 10 leg_length] m");
+    require_finite_parameter(p.slope >= 0 && p.slope < M_PI / 4, "CurvedFoot", "slope", p.slope,
+                             "[0, pi/4) rad");
+    require_finite_parameter(p.gravity > 0, "CurvedFoot", "gravity", p.gravity, "(0, inf) m/s^2");
+    require_finite_parameter(p.step_period > 0, "CurvedFoot", "step_period", p.step_period,
+                             "(0, inf) s");
+    require_finite_parameter(p.fall_angle > 0 && p.fall_angle < M_PI / 2, "CurvedFoot",
+                             "fall_angle", p.fall_angle, "(0, pi/2) rad");
   }
 
   /// Positions [m] of the hip and the two legs' centres of mass, slope frame.

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gaitlab/models/require_parameter.h"
 #include "gaitlab/util/triangle_mesh.h"
 
 namespace gaitlab::models {
@@ -32,26 +33,25 @@ struct FootSurface {
 
   /// Throws std::invalid_argument naming the parameter and its allowed range.
   explicit FootSurface(Params params) : p(params) {
-    auto require = [](bool ok, const char* name, double v, const std::string& range) {
-      if (!ok || !std::isfinite(v)) {
-        throw std::invalid_argument(std::string("FootSurface: ") + name + " = " +
-                                    std::to_string(v) + " is out of range; allowed " + range);
-      }
-    };
-    require(p.half_width > 0, "half_width", p.half_width, "(0, inf) m");
-    require(p.half_length > 0, "half_length", p.half_length, "(0, inf) m");
-    require(p.frontal_radius > p.half_width, "frontal_radius (Rf)", p.frontal_radius,
-            "(half_width, inf) m");
-    require(p.sagittal_radius > p.half_length, "sagittal_radius (Rs)", p.sagittal_radius,
-            "(half_length, inf) m");
-    require(p.cells_x >= 1 && p.cells_x <= 4096, "cells_x", p.cells_x, "[1, 4096]");
-    require(p.cells_y >= 1 && p.cells_y <= 4096, "cells_y", p.cells_y, "[1, 4096]");
+    require_finite_parameter(p.half_width > 0, "FootSurface", "half_width", p.half_width,
+                             "(0, inf) m");
+    require_finite_parameter(p.half_length > 0, "FootSurface", "half_length", p.half_length,
+                             "(0, inf) m");
+    require_finite_parameter(p.frontal_radius > p.half_width, "FootSurface", "frontal_radius (Rf)",
+                             p.frontal_radius, "(half_width, inf) m");
+    require_finite_parameter(p.sagittal_radius > p.half_length, "FootSurface",
+                             "sagittal_radius (Rs)", p.sagittal_radius, "(half_length, inf) m");
+    require_finite_parameter(p.cells_x >= 1 && p.cells_x <= 4096, "FootSurface", "cells_x",
+                             p.cells_x, "[1, 4096]");
+    require_finite_parameter(p.cells_y >= 1 && p.cells_y <= 4096, "FootSurface", "cells_y",
+                             p.cells_y, "[1, 4096]");
     const double corner = -height(p.half_width, p.half_length);
     // Built with append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
     std::string range("(");
     range.append(std::to_string(corner))
         .append(", inf) m: below the sole at the outline's corners");
-    require(p.back_depth > corner, "back_depth", p.back_depth, range);
+    require_finite_parameter(p.back_depth > corner, "FootSurface", "back_depth", p.back_depth,
+                             range);
   }
 
   /// The sole's height z(x, y) [m] (thesis 4.5), for |x| <= Rf, |y| <= Rs.

@@ -27,6 +27,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gaitlab/models/require_parameter.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/state.h"
 
@@ -61,19 +62,17 @@ struct FrontalPlane {
   FrontalPlane() : FrontalPlane(Params{}) {}
   /// Throws std::invalid_argument naming the parameter and its allowed range.
   explicit FrontalPlane(Params params) : p(params) {
-    auto require = [](bool ok, const char* name, double v, const std::string& range) {
-      if (!ok || !std::isfinite(v)) {
-        throw std::invalid_argument(std::string("FrontalPlane: ") + name + " = " +
-                                    std::to_string(v) + " is out of range; allowed " + range);
-      }
-    };
-    require(p.mass > 0, "mass", p.mass, "(0, inf) kg");
-    require(p.inertia >= 0, "inertia", p.inertia, "[0, inf) kg m^2");
-    require(p.com_below_center > 0, "com_below_center (a)", p.com_below_center, "(0, inf) m");
-    require(p.foot_radius > 0, "foot_radius (Rf)", p.foot_radius, "(0, inf) m");
-    require(p.inner_edge_angle >= 0 && p.inner_edge_angle < M_PI / 2, "inner_edge_angle (phi)",
-            p.inner_edge_angle, "[0, pi/2) rad");
-    require(p.gravity > 0, "gravity", p.gravity, "(0, inf) m/s^2");
+    require_finite_parameter(p.mass > 0, "FrontalPlane", "mass", p.mass, "(0, inf) kg");
+    require_finite_parameter(p.inertia >= 0, "FrontalPlane", "inertia", p.inertia,
+                             "[0, inf) kg m^2");
+    require_finite_parameter(p.com_below_center > 0, "FrontalPlane", "com_below_center (a)",
+                             p.com_below_center, "(0, inf) m");
+    require_finite_parameter(p.foot_radius > 0, "FrontalPlane", "foot_radius (Rf)", p.foot_radius,
+                             "(0, inf) m");
+    require_finite_parameter(p.inner_edge_angle >= 0 && p.inner_edge_angle < M_PI / 2,
+                             "FrontalPlane", "inner_edge_angle (phi)", p.inner_edge_angle,
+                             "[0, pi/2) rad");
+    require_finite_parameter(p.gravity > 0, "FrontalPlane", "gravity", p.gravity, "(0, inf) m/s^2");
     const double edge_height = p.foot_radius * std::cos(p.inner_edge_angle);
     if (!(edge_height > p.com_below_center)) {
       throw std::invalid_argument(

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "gaitlab/models/require_parameter.h"
 #include "gaitlab/sim/state.h"
 
 namespace gaitlab::models {
@@ -38,17 +39,14 @@ struct Pendulum {
   Pendulum() = default;
   /// Throws std::invalid_argument naming the first parameter out of its range.
   explicit Pendulum(Params params) : p(params) {
-    auto check = [](bool ok, const char* name, double v, const char* range) {
-      if (!ok) {
-        throw std::invalid_argument(std::string("Pendulum: ") + name + " = " + std::to_string(v) +
-                                    " is out of range; allowed " + range);
-      }
-    };
-    check(p.mass > 0 && std::isfinite(p.mass), "mass", p.mass, "(0, inf)");
-    check(p.length > 0 && std::isfinite(p.length), "length", p.length, "(0, inf)");
-    check(p.gravity >= 0 && std::isfinite(p.gravity), "gravity", p.gravity, "[0, inf)");
-    check(p.damping >= 0 && std::isfinite(p.damping), "damping", p.damping, "[0, inf)");
-    check(p.max_torque > 0, "max_torque", p.max_torque, "(0, inf]");
+    require_parameter(p.mass > 0 && std::isfinite(p.mass), "Pendulum", "mass", p.mass, "(0, inf)");
+    require_parameter(p.length > 0 && std::isfinite(p.length), "Pendulum", "length", p.length,
+                      "(0, inf)");
+    require_parameter(p.gravity >= 0 && std::isfinite(p.gravity), "Pendulum", "gravity", p.gravity,
+                      "[0, inf)");
+    require_parameter(p.damping >= 0 && std::isfinite(p.damping), "Pendulum", "damping", p.damping,
+                      "[0, inf)");
+    require_parameter(p.max_torque > 0, "Pendulum", "max_torque", p.max_torque, "(0, inf]");
   }
 
   State derivative(double /*t*/, const State& x, const Input& u) const {

@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include "gaitlab/models/require_parameter.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/state.h"
 
@@ -66,14 +67,16 @@ struct RimlessWheel {
   /// because for 2α ≥ π/2 the impact law θ̇⁺ = θ̇⁻cos 2α would reverse or stop the rotation:
   /// the new spoke would not take the load.
   explicit RimlessWheel(Params params) : p(params) {
-    check("mass", p.mass, p.mass > 0, "(0, inf)");
-    check("leg_length", p.leg_length, p.leg_length > 0, "(0, inf)");
-    check("gravity", p.gravity, p.gravity > 0, "(0, inf)");
-    check("half_angle", p.half_angle, p.half_angle > 0 && p.half_angle < std::numbers::pi / 4,
-          "(0, pi/4)");
-    check("slope", p.slope, p.slope >= 0 && p.slope < std::numbers::pi / 2, "[0, pi/2)");
-    check("rest_speed_ratio", p.rest_speed_ratio,
-          p.rest_speed_ratio > 0 && p.rest_speed_ratio <= 1e-2, "(0, 0.01]");
+    require_finite_parameter(p.mass > 0, "RimlessWheel", "mass", p.mass, "(0, inf)");
+    require_finite_parameter(p.leg_length > 0, "RimlessWheel", "leg_length", p.leg_length,
+                             "(0, inf)");
+    require_finite_parameter(p.gravity > 0, "RimlessWheel", "gravity", p.gravity, "(0, inf)");
+    require_finite_parameter(p.half_angle > 0 && p.half_angle < std::numbers::pi / 4,
+                             "RimlessWheel", "half_angle", p.half_angle, "(0, pi/4)");
+    require_finite_parameter(p.slope >= 0 && p.slope < std::numbers::pi / 2, "RimlessWheel",
+                             "slope", p.slope, "[0, pi/2)");
+    require_finite_parameter(p.rest_speed_ratio > 0 && p.rest_speed_ratio <= 1e-2, "RimlessWheel",
+                             "rest_speed_ratio", p.rest_speed_ratio, "(0, 0.01]");
     g_over_l_ = p.gravity / p.leg_length;
     cos2a_ = std::cos(2 * p.half_angle);
     rest_speed_ = p.rest_speed_ratio * std::sqrt(g_over_l_);
@@ -148,12 +151,6 @@ struct RimlessWheel {
   double rest_speed() const { return rest_speed_; }
 
  private:
-  static void check(const char* name, double v, bool ok, const char* range) {
-    if (!ok || !std::isfinite(v)) {
-      throw std::invalid_argument("RimlessWheel: " + std::string(name) + " = " + std::to_string(v) +
-                                  " is out of range; allowed " + range);
-    }
-  }
   double g_over_l_ = 0, cos2a_ = 0, rest_speed_ = 0;
 };
 
