@@ -23,6 +23,12 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
+# MuJoCo 2.2.2 for the 3D walkers (its Debian CMake config needs libqhull-dev's headers),
+# NLopt and pagmo for policy search, OpenMPI for evaluation across machines.
+find_package(mujoco 2.2 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(Pagmo 2.18 REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # The version recorded in every run's output: the project version plus the git commit.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
@@ -41,7 +47,8 @@ set_target_properties(gaitlab_lib PROPERTIES OUTPUT_NAME gaitlab)
 target_include_directories(gaitlab_lib PUBLIC ${CMAKE_SOURCE_DIR}/include
                                               ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-                                         tomlplusplus::tomlplusplus)
+                                         tomlplusplus::tomlplusplus mujoco::mujoco
+                                         NLopt::nlopt Pagmo::pagmo MPI::MPI_CXX)
 target_compile_definitions(gaitlab_lib PUBLIC
   GAITLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
