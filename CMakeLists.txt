@@ -52,6 +52,27 @@ target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Threads::Threads nlohmann
 target_compile_definitions(gaitlab_lib PUBLIC
   GAITLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The walker viewer: three.js (pinned in viewer/package-lock.json) and viewer/src/main.js
+# bundled by esbuild into one script that `gaitlab animate` and the report inline into pages.
+# It lives at run time in <build>/viewer/viewer.js (beside the executable; see io/viewer.h).
+set(GAITLAB_VIEWER_JS ${CMAKE_BINARY_DIR}/viewer/viewer.js)
+find_program(GAITLAB_NPM npm)
+if(GAITLAB_NPM)
+  add_custom_command(
+    OUTPUT ${GAITLAB_VIEWER_JS}
+    COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/build-viewer ${GAITLAB_VIEWER_JS}
+    DEPENDS ${CMAKE_SOURCE_DIR}/viewer/src/main.js ${CMAKE_SOURCE_DIR}/viewer/package.json
+            ${CMAKE_SOURCE_DIR}/viewer/package-lock.json ${CMAKE_SOURCE_DIR}/scripts/build-viewer
+    COMMENT "Bundling the walker viewer (three.js, esbuild)"
+    VERBATIM)
+  add_custom_target(gaitlab_viewer ALL DEPENDS ${GAITLAB_VIEWER_JS})
+else()
+  message(WARNING "npm not found: the walker viewer is not bundled and `gaitlab animate` will "
+                  "fail; run scripts/install-deps")
+endif()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/io/viewer.cc PROPERTIES COMPILE_DEFINITIONS
+                            GAITLAB_VIEWER_BUNDLE="${GAITLAB_VIEWER_JS}")
+
 # The program.
 file(GLOB GAITLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)
 add_executable(gaitlab ${GAITLAB_APP_SOURCES})

@@ -2,6 +2,7 @@
 /// The subcommands of the `gaitlab` program. Each is defined in app/<name>.cc; gaitlab.cc
 /// parses the command line, runs the chosen one and turns errors into exit codes.
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -49,5 +50,12 @@ Command add_run_command(CLI::App& parent);
 Command add_reproduce_command(CLI::App& parent);
 /// `gaitlab design-feet`: foot radii for a target gait (thesis 4.3–4.5) and the foot's STL.
 Command add_design_feet_command(CLI::App& parent);
+/// `gaitlab report OUTDIR`: the reproduction report, OUTDIR/index.html.
+Command add_report_command(CLI::App& parent);
+/// `gaitlab animate RUN_DIR`: RUN_DIR/animation.json as an HTML animation, MP4, GIF, strip.
+Command add_animate_command(CLI::App& parent);
+
+/// Writes OUTDIR/index.html with report::write_report, printing its path and warnings.
+int write_report_and_tell(const std::filesystem::path& out_dir);
 
 }  // namespace gaitlab::app

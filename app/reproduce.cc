@@ -96,6 +96,7 @@ int execute_reproduce(const ReproduceArgs& args) {
   std::cout << chosen.size() - static_cast<std::size_t>(failures) << " of " << chosen.size()
             << " experiments passed; "
             << "summary in " << summary_path.string() << "\n";
+  write_report_and_tell(out);
   return failures == 0 ? kExitOk : kExitFailure;
 }
 
@@ -107,7 +108,8 @@ Command add_reproduce_command(CLI::App& parent) {
       "reproduce", "Run every registered experiment and write a summary of the results");
   cmd->footer(
       "Runs <experiments-dir>/<name>.toml into <out>/<name> for each experiment, then writes "
-      "<out>/summary.json.\nExits 1 if any experiment failed; the others still run.");
+      "<out>/summary.json and the report <out>/index.html.\nExits 1 if any experiment failed; the "
+      "others still run.");
   cmd->add_option("-o,--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--experiments-dir", args->experiments_dir, "Folder of the experiment files")
       ->capture_default_str();

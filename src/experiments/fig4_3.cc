@@ -1,11 +1,14 @@
 #include "gaitlab/experiments/fig4_3.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/analysis/rimless_wheel_map.h"
+#include "gaitlab/io/animation.h"
 #include "gaitlab/models/rimless_wheel.h"
 #include "rimless_wheel_params.h"
 
@@ -28,6 +31,71 @@ double stance_time_quadrature(const RimlessWheel& w, double omega0) {
   double s = inv_rate(-a) + inv_rate(a);
   for (int i = 1; i < kN; ++i) s += (i % 2 ? 4 : 2) * inv_rate(-a + i * h);
   return s * h / 3;
+}
+
+/// The trajectory as an animation (animation.json): one body, the wheel, its frame at the hub
+/// with spoke 0 along −z. The stance contact moves by ±2l·sin α along the slope at each forward
+/// (backward) strike; the hub is l(sin(θ + γ), cos(θ + γ)) above it, and the wheel has turned
+/// by θ + γ + 2α·(net strikes) about +y (θ is measured from the slope normal, γ the slope).
+/// Samples at an impact's time (before and after) give one frame, the one after: the pose is
+/// continuous through it.
+io::Animation wheel_animation(const RimlessWheel& w,
+                              const sim::SimulationResult<RimlessWheel::State>& run) {
+  const double l = w.p.leg_length, a = w.p.half_angle, g = w.p.slope;
+  io::Animation anim;
+  anim.title = "Rimless wheel (thesis Fig. 4-3): α = " + std::to_string(a) +
+               " rad, γ = " + std::to_string(g) + " rad";
+  anim.ramp_slope = g;
+  io::AnimationBody wheel{"wheel", {}};
+  const int spokes = std::max(3, static_cast<int>(std::lround(std::numbers::pi / a)));
+  const double radius = 0.02 * l;  // drawing only, m
+  for (int i = 0; i < spokes; ++i) {
+    const double phi = 2 * a * i;
+    io::AnimationShape spoke;
+    spoke.kind = io::AnimationShape::Kind::kCapsule;
+    spoke.size = {radius, l / 2, 0};
+    spoke.position = {-std::sin(phi) * l / 2, 0, -std::cos(phi) * l / 2};
+    spoke.orientation = io::axis_angle(0, 1, 0, phi);
+    spoke.rgba = i == 0 ? std::array<double, 4>{0.8, 0.25, 0.2, 1}
+                        : std::array<double, 4>{0.3, 0.35, 0.45, 1};
+    wheel.shapes.push_back(spoke);
+  }
+  io::AnimationShape hub;
+  hub.kind = io::AnimationShape::Kind::kSphere;
+  hub.size = {0.08 * l, 0, 0};
+  hub.rgba = {0.2, 0.2, 0.25, 1};
+  wheel.shapes.push_back(hub);
+  anim.bodies.push_back(std::move(wheel));
+
+  io::Animation::Trace angle{"θ (rad)", {}}, rate{"θ̇ (rad/s)", {}};
+  const double step = 2 * l * std::sin(a);  // m along the slope per strike
+  std::size_t next_event = 0;
+  int net_strikes = 0;
+  for (std::size_t k = 0; k < run.trajectory.t.size(); ++k) {
+    const double t = run.trajectory.t[k];
+    while (next_event < run.events.size() && run.events[next_event].t <= t) {
+      net_strikes += w.angle(run.events[next_event].before) > 0 ? 1 : -1;
+      ++next_event;
+    }
+    if (!anim.times.empty() && !(t > anim.times.back())) {
+      // The second sample at an impact (after it, with the strike counted) replaces the first.
+      anim.times.pop_back();
+      anim.poses.pop_back();
+      angle.values.pop_back();
+      rate.values.pop_back();
+    }
+    const auto& x = run.trajectory.x[k];
+    const double th = w.angle(x);
+    const double s = net_strikes * step;
+    const io::Pose pose{
+        {s * std::cos(g) + l * std::sin(th + g), 0, -s * std::sin(g) + l * std::cos(th + g)},
+        io::axis_angle(0, 1, 0, th + g + 2 * a * net_strikes)};
+    anim.add_frame(t, {pose});
+    angle.values.push_back(th);
+    rate.values.push_back(x.rate());
+  }
+  anim.traces = {std::move(angle), std::move(rate)};
+  return anim;
 }
 
 }  // namespace
@@ -63,6 +131,7 @@ void run_fig4_3(io::Config& config, RunContext& ctx) {
     impacts.add_row({e.t, wheel.angle(e.before), e.before.rate(), e.after.rate()});
   }
   ctx.writer->write_csv("impacts.csv", impacts);
+  ctx.writer->write_text("animation.json", wheel_animation(wheel, run).to_json().dump() + "\n");
 
   // The limit cycle: the rolling fixed point of the simulated map.
   const analysis::RimlessWheelMap analytic(wheel);

@@ -11,6 +11,7 @@
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/io/animation.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/models/compass_gait.h"
 #include "gaitlab/parallel/parallel_for.h"
@@ -24,6 +25,65 @@ using models::CompassGait;
 using Coords = Eigen::Vector3d;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDeg = std::numbers::pi / 180;
+
+/// The walk as an animation (animation.json): the hip and two legs. Each leg's frame is at
+/// the hip with the leg along −z, turned by its angle θ about +y (the model's angles are from
+/// the vertical, positive downhill, and the hip is l(sin θst, cos θst) above the stance foot).
+/// The legs are drawn 0.06·l apart in y so both stay visible from the side.
+io::Animation walk_animation(const CompassGait& w,
+                             const sim::SimulationResult<CompassGait::State>& run) {
+  const double l = w.p.leg_length;
+  io::Animation anim;
+  anim.title = "Compass gait (thesis Fig. 4-6): slope " + std::to_string(w.p.slope / kDeg) + "°";
+  anim.ramp_slope = w.p.slope;
+  io::AnimationShape hip;
+  hip.kind = io::AnimationShape::Kind::kSphere;
+  hip.size = {0.07 * l, 0, 0};
+  hip.rgba = {0.2, 0.2, 0.25, 1};
+  anim.bodies.push_back({"hip", {hip}});
+  const std::array<std::array<double, 4>, 2> colours{{{0.8, 0.3, 0.2, 1}, {0.25, 0.4, 0.75, 1}}};
+  for (int leg = 0; leg < 2; ++leg) {
+    io::AnimationShape bar;
+    bar.kind = io::AnimationShape::Kind::kCapsule;
+    bar.size = {0.015 * l, l / 2, 0};
+    bar.position = {0, 0, -l / 2};
+    bar.rgba = colours[leg];
+    io::AnimationShape mass;
+    mass.kind = io::AnimationShape::Kind::kSphere;
+    mass.size = {0.04 * l, 0, 0};
+    mass.position = {0, 0, -w.p.b};
+    mass.rgba = colours[leg];
+    anim.bodies.push_back({leg == 0 ? "left leg" : "right leg", {bar, mass}});
+  }
+  io::Animation::Trace left{"left leg θ (rad)", {}}, right{"right leg θ (rad)", {}};
+  std::size_t next_event = 0;
+  bool left_stance = true;
+  for (std::size_t k = 0; k < run.trajectory.t.size(); ++k) {
+    const double t = run.trajectory.t[k];
+    while (next_event < run.events.size() && run.events[next_event].t <= t) {
+      left_stance = !left_stance;
+      ++next_event;
+    }
+    if (!anim.times.empty() && !(t > anim.times.back())) {
+      // The second sample at a heel strike (after the swap) replaces the first.
+      anim.times.pop_back();
+      anim.poses.pop_back();
+      left.values.pop_back();
+      right.values.pop_back();
+    }
+    const auto& x = run.trajectory.x[k];
+    const Eigen::Vector2d h = w.mass_positions(x)[1];
+    const double th_left = left_stance ? x.stance() : x.swing();
+    const double th_right = left_stance ? x.swing() : x.stance();
+    anim.add_frame(t, {io::Pose{{h[0], 0, h[1]}, {1, 0, 0, 0}},
+                       io::Pose{{h[0], 0.03 * l, h[1]}, io::axis_angle(0, 1, 0, th_left)},
+                       io::Pose{{h[0], -0.03 * l, h[1]}, io::axis_angle(0, 1, 0, th_right)}});
+    left.values.push_back(th_left);
+    right.values.push_back(th_right);
+  }
+  anim.traces = {std::move(left), std::move(right)};
+  return anim;
+}
 
 /// The typed parameters of fig4-6.
 struct Fig46Params {
@@ -205,6 +265,7 @@ void run_fig4_6(io::Config& config, RunContext& ctx) {
     }
   }
   ctx.writer->write_csv("trajectory.csv", trajectory);
+  ctx.writer->write_text("animation.json", walk_animation(walker, traj).to_json().dump() + "\n");
   // One stride (two steps) on the limit cycle.
   {
     sim::SimulationOptions o = options;

@@ -1,0 +1,55 @@
+// The report and an animation of a quick reproduce, opened in Debian's headless Chromium: the
+// pages load with no console errors, every image decodes, the animation advances when played.
+// Screenshots are kept in <build>/test-screenshots/ (the tests run in the build folder).
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include "report_test_support.h"
+
+namespace gaitlab::report {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::open_in_chromium;
+using testing_support::read_file;
+using testing_support::TempDir;
+
+/// Expects the run to have produced a self-test report and no uncaught error in the log.
+nlohmann::json expect_clean(const testing_support::BrowserRun& run) {
+  EXPECT_EQ(run.exit_code, 0) << run.log;
+  EXPECT_EQ(run.log.find("Uncaught"), std::string::npos) << run.log;
+  EXPECT_FALSE(run.selftest.empty()) << "the page's self-test did not report; DOM:\n"
+                                     << run.dom.substr(0, 2000);
+  if (run.selftest.empty()) return {};
+  const auto j = nlohmann::json::parse(run.selftest);
+  EXPECT_TRUE(j["errors"].empty()) << j.dump();
+  EXPECT_TRUE(j["ok"].get<bool>()) << j.dump();
+  return j;
+}
+
+TEST(Browser, ReportAndAnimationLoadCleanlyAndTheAnimationPlays) {
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium"))
+      << "install Debian's chromium (scripts/install-deps)";
+  TempDir tmp("gaitlab-browser");
+  const fs::path out = tmp.path() / "out";
+  ASSERT_EQ(testing_support::reproduce_quick(out), 0) << read_file(out.string() + ".log");
+
+  const auto report =
+      open_in_chromium(out / "index.html", "test-screenshots/report.png", tmp.path());
+  const auto r = expect_clean(report);
+  EXPECT_GE(r.value("images", 0), 2) << "fig3-2's and fig4-3's figures";
+  EXPECT_TRUE(r["broken"].empty()) << r.dump();
+  EXPECT_GT(fs::file_size("test-screenshots/report.png"), 10000u);
+
+  const auto anim = open_in_chromium(out / "fig4-3" / "animation.html",
+                                     "test-screenshots/animation.png", tmp.path());
+  const auto a = expect_clean(anim);
+  EXPECT_TRUE(a.value("webgl", false)) << "the 3D view did not get a WebGL context";
+  EXPECT_GT(a.value("t_last", 0.0), a.value("t_first", 0.0)) << "the animation did not advance";
+  EXPECT_GT(a.value("frames", 0), 1);
+  EXPECT_GT(fs::file_size("test-screenshots/animation.png"), 10000u);
+}
+
+}  // namespace
+}  // namespace gaitlab::report

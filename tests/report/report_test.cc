@@ -1,0 +1,211 @@
+// The reproduction report (report/report.h): its summary table says what the metrics files
+// say, every file it references exists, and it is honest about runs that disagree, failed or
+// did not run. Headless-Chromium checks of the same pages are in browser_test.cc.
+#include "gaitlab/report/report.h"
+
+#include <fstream>
+#include <regex>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../support/test_support.h"
+#include "gaitlab/experiments/experiment.h"
+#include "gaitlab/io/results.h"
+#include "report_test_support.h"
+
+namespace gaitlab::report {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::attributes;
+using testing_support::read_file;
+using testing_support::TempDir;
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+/// The start tags of the summary table's rows, by experiment name.
+std::map<std::string, std::map<std::string, std::string>> summary_rows(const std::string& page) {
+  std::map<std::string, std::map<std::string, std::string>> rows;
+  static const std::regex tr(R"re(<tr class="(run|notrun)"[^>]*>)re");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), tr); it != std::sregex_iterator();
+       ++it) {
+    auto a = attributes(it->str());
+    rows[a["data-name"]] = a;
+  }
+  return rows;
+}
+
+/// The section of the page about one experiment.
+std::string section(const std::string& page, const std::string& name) {
+  const auto begin = page.find("<h2 id=\"exp-" + name + "\"");
+  if (begin == std::string::npos) return "";
+  const auto end = page.find("<h2 ", begin + 1);
+  return page.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
+/// Every src= and href= of the page that is a relative file path.
+std::vector<std::string> referenced_files(const std::string& page) {
+  std::vector<std::string> out;
+  static const std::regex ref(R"re((?:src|href)="([^"#][^"]*)")re");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), ref); it != std::sregex_iterator();
+       ++it) {
+    const std::string target = (*it)[1];
+    if (target.find("://") == std::string::npos) out.push_back(target);
+  }
+  return out;
+}
+
+TEST(Report, SummaryTableOfAQuickReproduceMatchesItsMetricsFiles) {
+  TempDir tmp("gaitlab-report");
+  const fs::path out = tmp.path() / "out";
+  ASSERT_EQ(testing_support::reproduce_quick(out), 0) << read_file(out.string() + ".log");
+  const std::string page = read_file(out / "index.html");
+  ASSERT_FALSE(page.empty()) << "reproduce wrote no index.html";
+  const auto rows = summary_rows(page);
+  // One row per registered experiment (thesis figure or table), the unrun ones marked so.
+  EXPECT_EQ(rows.size(), experiments::registry().size());
+  const auto summary = read_json(out / "summary.json");
+  ASSERT_EQ(summary.size(), 2u);
+  for (const auto& entry : summary) {
+    const std::string name = entry["name"];
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(rows.count(name));
+    const auto& row = rows.at(name);
+    const auto record = read_json(out / name / "metrics.json");
+    int compared = 0, agree = 0, disagree = 0;
+    for (const auto& [metric, m] : record["metrics"].items()) {
+      if (m["agrees"].is_boolean()) {
+        ++compared;
+        (m["agrees"].get<bool>() ? agree : disagree) += 1;
+      }
+    }
+    EXPECT_GT(compared, 0);
+    EXPECT_EQ(row.at("data-status"), entry["status"].get<std::string>());
+    EXPECT_EQ(std::stoi(row.at("data-compared")), compared);
+    EXPECT_EQ(std::stoi(row.at("data-agree")), agree);
+    EXPECT_EQ(std::stoi(row.at("data-disagree")), disagree);
+    EXPECT_EQ(std::stod(row.at("data-wall-time")), entry["wall_time_s"].get<double>());
+    // Every metric of the run is in its section with the value of metrics.json.
+    const std::string sec = section(page, name);
+    std::set<std::string> shown;
+    static const std::regex tr(R"re(<tr data-metric="[^"]*"[^>]*>)re");
+    for (auto it = std::sregex_iterator(sec.begin(), sec.end(), tr); it != std::sregex_iterator();
+         ++it) {
+      auto a = attributes(it->str());
+      shown.insert(a["data-metric"]);
+      const auto& m = record["metrics"][a["data-metric"]];
+      if (m["value"].is_number()) {
+        EXPECT_EQ(std::stod(a.at("data-value")), m["value"].get<double>()) << a["data-metric"];
+      }
+    }
+    EXPECT_EQ(shown.size(), record["metrics"].size());
+    EXPECT_NE(
+        sec.find("run experiments/" + name + ".toml --seed " + record["seed"].dump() + " --quick"),
+        std::string::npos)
+        << "the reproducing command";
+    EXPECT_NE(sec.find(record["version"].get<std::string>()), std::string::npos);
+  }
+  for (const auto& e : experiments::registry()) {
+    if (e.name != "fig3-2" && e.name != "fig4-3") {
+      EXPECT_EQ(rows.at(std::string(e.name)).at("data-status"), "not run") << e.name;
+    }
+  }
+  // Figures and the animation page are referenced relatively and exist.
+  const auto refs = referenced_files(page);
+  EXPECT_NE(std::find(refs.begin(), refs.end(), "fig4-3/animation.html"), refs.end());
+  int pngs = 0;
+  for (const auto& r : refs) {
+    EXPECT_TRUE(fs::is_regular_file(out / r)) << r;
+    pngs += r.size() > 4 && r.substr(r.size() - 4) == ".png";
+  }
+  EXPECT_GE(pngs, 2) << "fig3-2 and fig4-3 draw figures";
+  EXPECT_NE(page.find("id=\"environment\""), std::string::npos);
+}
+
+/// A run folder written like the runner does, with the given metrics and figure names.
+void synthetic_run(const fs::path& out, const std::string& name, const io::Metrics& metrics,
+                   const std::vector<std::string>& figures) {
+  io::RunWriter w(out / name);
+  nlohmann::ordered_json r;
+  r["experiment"] = name;
+  r["thesis_ref"] = "Fig. 9-9";
+  r["title"] = "synthetic";
+  r["seed"] = 42;
+  r["threads"] = 1;
+  r["quick"] = false;
+  r["version"] = "0.0.0 (test)";
+  r["wall_time_s"] = 1.5;
+  r["figures"] = figures;
+  r["metrics"] = metrics.to_json();
+  w.write_text("config.toml", "experiment = \"" + name + "\"\nseed = 42\n");
+  w.write_json("metrics.json", r);
+  w.commit();
+}
+
+TEST(Report, NamesDisagreementsWithTheirNotesAndMissingFigures) {
+  TempDir tmp("gaitlab-report");
+  io::Metrics m;
+  auto& good = m.add("period", 1.0, "s");
+  good.thesis = 1.0005;
+  good.tolerance = 1e-3;
+  auto& bad = m.add("speed", 0.3, "m/s");
+  bad.thesis = 0.2238;
+  bad.tolerance = 0.01;
+  bad.note = "parameters ours: the thesis does not print the masses";
+  m.add("steps", 12);
+  synthetic_run(tmp.path(), "zz-synthetic", m, {"missing.png"});
+  const auto result = write_report(tmp.path());
+  const std::string page = read_file(result.index);
+  const auto rows = summary_rows(page);
+  ASSERT_TRUE(rows.count("zz-synthetic"));
+  const auto& row = rows.at("zz-synthetic");
+  EXPECT_EQ(row.at("data-compared"), "2");
+  EXPECT_EQ(row.at("data-agree"), "1");
+  EXPECT_EQ(row.at("data-disagree"), "1");
+  EXPECT_NE(page.find("disagrees: 1 of 2"), std::string::npos);
+  EXPECT_NE(page.find("speed: parameters ours: the thesis does not print the masses"),
+            std::string::npos);
+  EXPECT_NE(page.find("figure listed but missing: zz-synthetic/missing.png"), std::string::npos);
+  for (const auto& r : referenced_files(page)) {
+    EXPECT_TRUE(fs::exists(tmp.path() / r)) << "the page references a missing file: " << r;
+  }
+  ASSERT_EQ(result.rows.back().name, "zz-synthetic");
+  EXPECT_EQ(result.rows.back().missing_figures.size(), 1u);
+  EXPECT_TRUE(result.rows.back().figures.empty());
+}
+
+TEST(Report, FailedRunsFromTheSummaryAreShownAsFailed) {
+  TempDir tmp("gaitlab-report");
+  const std::string name(experiments::registry().front().name);
+  io::write_file_atomically(tmp.path() / "summary.json",
+                            R"([{"name": ")" + name +
+                                R"(", "status": "failed", "wall_time_s": 0.25, "dir": null,
+                                "error": "a <b>bad</b> config"}])");
+  const auto result = write_report(tmp.path());
+  const std::string page = read_file(result.index);
+  const auto rows = summary_rows(page);
+  EXPECT_EQ(rows.at(name).at("data-status"), "failed");
+  EXPECT_EQ(std::stod(rows.at(name).at("data-wall-time")), 0.25);
+  EXPECT_NE(page.find("a &lt;b&gt;bad&lt;/b&gt; config"), std::string::npos) << "escaped";
+}
+
+TEST(Report, RejectsAMissingFolderAndBrokenJson) {
+  TempDir tmp("gaitlab-report");
+  EXPECT_THROW(write_report(tmp.path() / "nope"), std::runtime_error);
+  io::write_file_atomically(tmp.path() / "x" / "metrics.json", "{not json");
+  try {
+    write_report(tmp.path());
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("metrics.json"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(tmp.path() / "index.html")) << "nothing half-written";
+}
+
+}  // namespace
+}  // namespace gaitlab::report
