@@ -1,5 +1,6 @@
 #include "gaitlab/experiments/fig4_8.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/experiments/foot_design.h"
 #include "gaitlab/experiments/walker_config.h"
+#include "gaitlab/io/animation.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/sim/simulate.h"
@@ -57,6 +59,88 @@ Fig48Params read_params(io::Config& c) {
   return p;
 }
 
+/// The walk as an animation (animation.json): the hip and two legs, each a rod ending in its
+/// circular sole (radius Rs, drawn ±0.3·l long, as an extruded arc mesh). A leg's frame is at
+/// the hip, turned about +y by θ + γ (the model's angles are from the slope normal); the hip
+/// is the model's, mapped from the slope frame (x down the slope, y along its normal) to the
+/// world: x = X cos γ + Y sin γ, z = −X sin γ + Y cos γ. Legs are drawn 0.06·l apart in y.
+io::Animation walk_animation(const models::CurvedFoot& model,
+                             const sim::SimulationResult<models::CurvedFoot::State>& run,
+                             double step_period) {
+  const double l = model.p.leg_length, rs = model.p.foot_radius, g = model.p.slope;
+  const double len = l - rs;  // hip to the sole's arc centre, along the leg [m]
+  io::Animation anim;
+  anim.title = "Curved-foot walker (thesis Fig. 4-8): Rs = " + std::to_string(rs) + " m";
+  anim.ramp_slope = g;
+  io::AnimationShape hip;
+  hip.kind = io::AnimationShape::Kind::kSphere;
+  hip.size = {0.05 * l, 0, 0};
+  hip.rgba = {0.2, 0.2, 0.25, 1};
+  anim.bodies.push_back({"hip", {hip}});
+  const double phi_max = std::min(std::asin(std::min(1.0, 0.3 * l / rs)), 1.0);
+  const double sole_top = l - rs * (1 - std::cos(phi_max));  // hip to the chord [m]
+  const std::array<std::array<double, 4>, 2> colours{{{0.8, 0.3, 0.2, 1}, {0.25, 0.4, 0.75, 1}}};
+  for (int leg = 0; leg < 2; ++leg) {
+    io::AnimationShape rod;
+    rod.kind = io::AnimationShape::Kind::kCapsule;
+    rod.size = {0.012 * l, sole_top / 2, 0};
+    rod.position = {0, 0, -sole_top / 2};
+    rod.rgba = colours[leg];
+    io::AnimationShape sole;  // the arc and its chord, extruded ±0.04·l in y: convex
+    sole.kind = io::AnimationShape::Kind::kMesh;
+    sole.rgba = colours[leg];
+    constexpr int kArc = 24;
+    for (const double y : {-0.04 * l, 0.04 * l}) {
+      for (int i = 0; i <= kArc; ++i) {
+        const double phi = -phi_max + 2 * phi_max * i / kArc;
+        sole.vertices.push_back({static_cast<float>(rs * std::sin(phi)), static_cast<float>(y),
+                                 static_cast<float>(-len - rs * std::cos(phi))});
+      }
+    }
+    const int n = kArc + 1;
+    for (int i = 1; i + 1 < n; ++i) {  // the two caps, as fans
+      sole.faces.push_back({0, i + 1, i});
+      sole.faces.push_back({n, n + i, n + i + 1});
+    }
+    for (int i = 0; i < n; ++i) {  // the sides, the chord included (i = n − 1 back to 0)
+      const int j = (i + 1) % n;
+      sole.faces.push_back({i, j, n + j});
+      sole.faces.push_back({i, n + j, n + i});
+    }
+    anim.bodies.push_back({leg == 0 ? "left leg" : "right leg", {rod, sole}});
+  }
+  io::Animation::Trace left{"left leg θ (rad)", {}}, right{"right leg θ (rad)", {}};
+  bool left_stance = true;
+  double last_clock = 0;
+  for (std::size_t k = 0; k < run.trajectory.t.size(); ++k) {
+    const double t = run.trajectory.t[k];
+    const auto& x = run.trajectory.x[k];
+    if (x.clock() < last_clock - 0.5 * step_period) left_stance = !left_stance;
+    last_clock = x.clock();
+    if (!anim.times.empty() && !(t > anim.times.back())) {
+      // The second sample at a transfer of support (after the swap) replaces the first.
+      anim.times.pop_back();
+      anim.poses.pop_back();
+      left.values.pop_back();
+      right.values.pop_back();
+    }
+    const auto h = model.points(x).hip;
+    const std::array<double, 3> hip_world{h.x() * std::cos(g) + h.y() * std::sin(g), 0,
+                                          -h.x() * std::sin(g) + h.y() * std::cos(g)};
+    const double th_left = left_stance ? x.stance() : x.swing();
+    const double th_right = left_stance ? x.swing() : x.stance();
+    anim.add_frame(
+        t,
+        {io::Pose{hip_world, {1, 0, 0, 0}},
+         io::Pose{{hip_world[0], 0.03 * l, hip_world[2]}, io::axis_angle(0, 1, 0, th_left + g)},
+         io::Pose{{hip_world[0], -0.03 * l, hip_world[2]}, io::axis_angle(0, 1, 0, th_right + g)}});
+    left.values.push_back(th_left);
+    right.values.push_back(th_right);
+  }
+  anim.traces = {std::move(left), std::move(right)};
+  return anim;
+}
+
 }  // namespace
 
 void run_fig4_8(io::Config& config, RunContext& ctx) {
@@ -95,6 +179,8 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
                   left_stance ? wst : wsw, left_stance ? wsw : wst, left_stance ? 1.0 : 0.0, hip});
   }
   ctx.writer->write_csv("trajectory.csv", traj);
+  ctx.writer->write_text("animation.json",
+                         walk_animation(model, run, step_period).to_json().dump() + "\n");
   io::CsvTable steps{{"n", "t", "stance", "swing", "stance_rate", "swing_rate", "step_length"}, {}};
   double previous_contact = 0;
   for (std::size_t k = 0; k < run.events.size(); ++k) {

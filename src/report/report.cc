@@ -53,8 +53,6 @@ std::string number(const ordered_json& v) {
   return buf;
 }
 
-std::string number(double v) { return number(ordered_json(v)); }
-
 /// A wall time: "12.3 s".
 std::string seconds(double s) {
   char buf[32];

@@ -9,6 +9,7 @@
 #include "../support/test_support.h"
 #include "gaitlab/experiments/fig4_3.h"
 #include "gaitlab/experiments/fig4_6.h"
+#include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/io/viewer.h"
 
 namespace gaitlab::experiments {
@@ -86,6 +87,31 @@ TEST(WalkerAnimation, CompassGaitKeepsAStanceFootOnTheRamp) {
   }
   EXPECT_LT(worst, 1e-9) << "no foot on the ramp in some frame";
   EXPECT_GT(a["poses"].back()[0][0].get<double>(), a["poses"][0][0][0].get<double>() + 0.5);
+  std::filesystem::remove_all(run.dir);
+}
+
+TEST(WalkerAnimation, CurvedFootRollsOnItsStanceSole) {
+  auto run = run_experiment_kept(&run_fig4_8, "fig4-8",
+                                 "[gait]\nsteps = 20\n[rs_sweep]\npoints = 3\n[basin]\n"
+                                 "points = 2\nsteps = 5\n");
+  const auto a = read_animation(run.dir);
+  ASSERT_NO_THROW(io::validate_animation_json(a));
+  const double slope = a["ramp_slope"];
+  const double l = 0.36, rs = 0.25;  // the defaults: leg length, sole radius [m]
+  ASSERT_EQ(a["bodies"].size(), 3u);
+  // The stance sole's arc centre, l − Rs down the leg from the hip, stays Rs above the ramp
+  // (rolling without slipping keeps the contact below it).
+  double worst = 0;
+  for (const auto& frame : a["poses"]) {
+    double nearest = 1e9;
+    for (int leg = 1; leg <= 2; ++leg) {
+      const double h = above_ramp(world_xz(frame[leg], 0, -(l - rs)), slope);
+      nearest = std::min(nearest, std::abs(h - rs));
+    }
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(a["poses"].back()[0][0].get<double>(), a["poses"][0][0][0].get<double>() + 0.3);
   std::filesystem::remove_all(run.dir);
 }
 

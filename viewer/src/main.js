@@ -14,6 +14,8 @@ import {
   CapsuleGeometry,
   Color,
   CylinderGeometry,
+  DoubleSide,
+  FrontSide,
   DirectionalLight,
   GridHelper,
   Group,
@@ -228,6 +230,7 @@ function main() {
           transparent: a < 1,
           opacity: a,
           roughness: 0.6,
+          side: s.kind === 'mesh' ? DoubleSide : FrontSide, // a mesh's winding is not checked
         }),
       );
       m.position.set(...s.position);
