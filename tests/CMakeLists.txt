@@ -7,5 +7,8 @@ add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES})
 target_link_libraries(gaitlab_tests PRIVATE gaitlab_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>")
 add_dependencies(gaitlab_tests gaitlab)
+if(TARGET gaitlab_viewer)
+  add_dependencies(gaitlab_tests gaitlab_viewer)  # the report and animate tests inline it
+endif()
 gtest_discover_tests(gaitlab_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600)

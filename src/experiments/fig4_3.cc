@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -43,8 +44,10 @@ io::Animation wheel_animation(const RimlessWheel& w,
                               const sim::SimulationResult<RimlessWheel::State>& run) {
   const double l = w.p.leg_length, a = w.p.half_angle, g = w.p.slope;
   io::Animation anim;
-  anim.title = "Rimless wheel (thesis Fig. 4-3): α = " + std::to_string(a) +
-               " rad, γ = " + std::to_string(g) + " rad";
+  char title[96];
+  std::snprintf(title, sizeof title, "Rimless wheel (thesis Fig. 4-3): α = %.4g rad, γ = %.4g rad",
+                a, g);
+  anim.title = title;
   anim.ramp_slope = g;
   io::AnimationBody wheel{"wheel", {}};
   const int spokes = std::max(3, static_cast<int>(std::lround(std::numbers::pi / a)));

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -34,7 +35,10 @@ io::Animation walk_animation(const CompassGait& w,
                              const sim::SimulationResult<CompassGait::State>& run) {
   const double l = w.p.leg_length;
   io::Animation anim;
-  anim.title = "Compass gait (thesis Fig. 4-6): slope " + std::to_string(w.p.slope / kDeg) + "°";
+  char title[64];
+  std::snprintf(title, sizeof title, "Compass gait (thesis Fig. 4-6): slope %.4g°",
+                w.p.slope / kDeg);
+  anim.title = title;
   anim.ramp_slope = w.p.slope;
   io::AnimationShape hip;
   hip.kind = io::AnimationShape::Kind::kSphere;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "gaitlab/analysis/basin.h"
@@ -70,7 +71,10 @@ io::Animation walk_animation(const models::CurvedFoot& model,
   const double l = model.p.leg_length, rs = model.p.foot_radius, g = model.p.slope;
   const double len = l - rs;  // hip to the sole's arc centre, along the leg [m]
   io::Animation anim;
-  anim.title = "Curved-foot walker (thesis Fig. 4-8): Rs = " + std::to_string(rs) + " m";
+  char title[80];
+  std::snprintf(title, sizeof title,
+                "Curved-foot walker (thesis Fig. 4-8): Rs = %.4g m, γ = %.4g rad", rs, g);
+  anim.title = title;
   anim.ramp_slope = g;
   io::AnimationShape hip;
   hip.kind = io::AnimationShape::Kind::kSphere;

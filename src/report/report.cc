@@ -192,8 +192,21 @@ std::string agreement_cell(const Run& run) {
   if (run.row.status == "failed") {
     out += "<span class=\"disagree\">run failed</span><br>";
   }
+  if (!run.record.is_object()) return out + "<span class=\"none\">no metrics.json</span>";
   if (run.row.compared == 0) {
-    return out + "<span class=\"none\">no thesis value or reference with a tolerance</span>";
+    // Values beside ours but no tolerance: not judged; the metrics' notes say why.
+    std::string uncompared;
+    for (const auto& [name, m] : run.record["metrics"].items()) {
+      const bool beside = (m.contains("thesis") && m["thesis"].is_number()) ||
+                          (m.contains("reference") && m["reference"].is_number());
+      const std::string note = string_field(m, "note");
+      if (beside && !note.empty())
+        uncompared += "<br>" + html_escape(name) + ": " + html_escape(note);
+    }
+    if (uncompared.empty()) {
+      return out + "<span class=\"none\">no thesis value or reference with a tolerance</span>";
+    }
+    return out + "<span class=\"none\">not judged: no tolerance stated</span>" + uncompared;
   }
   if (run.row.disagreeing == 0) {
     return out + "<span class=\"agree\">agrees: " + std::to_string(run.row.agreeing) + " of " +
