@@ -4,10 +4,12 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -28,6 +30,8 @@ struct AnimateArgs {
   std::string out;  // empty: RUN_DIR/animation.html
   std::string mp4, gif, strip;
   double fps = 30;
+  int strip_frames = 10;
+  std::optional<double> start, end;  // s; the animation's first and last times by default
   std::string python = "/usr/bin/python3";
   std::string script = GAITLAB_SOURCE_DIR "/scripts/render_animation.py";
 };
@@ -48,8 +52,9 @@ int execute_animate(const AnimateArgs& args) {
   const fs::path json_path = fs::path(args.run_dir) / "animation.json";
   std::error_code ec;
   if (!fs::is_regular_file(json_path, ec)) {
-    throw UsageError("RUN_DIR " + args.run_dir +
-                     ": no animation.json (the walking experiments fig4-3 and fig4-6 write one)");
+    throw UsageError(
+        "RUN_DIR " + args.run_dir +
+        ": no animation.json (the walking experiments fig4-3, fig4-6 and fig4-8 write one)");
   }
   nlohmann::json animation;
   try {
@@ -58,6 +63,13 @@ int execute_animate(const AnimateArgs& args) {
     io::validate_animation_json(animation);
   } catch (const std::exception& e) {
     throw UsageError(json_path.string() + ": " + e.what());
+  }
+  const double first = animation["times"].front(), last = animation["times"].back();
+  const double start = args.start.value_or(first), end = args.end.value_or(last);
+  if (!(first <= start && start < end && end <= last)) {
+    throw UsageError("--start " + std::to_string(start) + " / --end " + std::to_string(end) +
+                     ": allowed " + std::to_string(first) +
+                     " <= start < end <= " + std::to_string(last) + " s (the animation's times)");
   }
   const bool video = !args.mp4.empty() || !args.gif.empty() || !args.strip.empty();
   if (!args.out.empty() || !video) {
@@ -76,7 +88,17 @@ int execute_animate(const AnimateArgs& args) {
                                      std::to_string(args.fps)};
     if (!args.mp4.empty()) argv.insert(argv.end(), {"--mp4", args.mp4});
     if (!args.gif.empty()) argv.insert(argv.end(), {"--gif", args.gif});
-    if (!args.strip.empty()) argv.insert(argv.end(), {"--strip", args.strip});
+    if (!args.strip.empty()) {
+      argv.insert(argv.end(),
+                  {"--strip", args.strip, "--strip-frames", std::to_string(args.strip_frames)});
+    }
+    auto exact = [](double v) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", v);
+      return std::string(text);
+    };
+    if (args.start) argv.insert(argv.end(), {"--start", exact(*args.start)});
+    if (args.end) argv.insert(argv.end(), {"--end", exact(*args.end)});
     const int code = run_and_wait(argv);
     if (code != 0) {
       throw std::runtime_error("rendering failed (" + args.script + " exited with " +
@@ -103,6 +125,11 @@ Command add_animate_command(CLI::App& parent) {
   cmd->add_option("--fps", args->fps, "Frames per second of MP4 and GIF, in [1, 120]")
       ->check(CLI::Range(1.0, 120.0))
       ->capture_default_str();
+  cmd->add_option("--strip-frames", args->strip_frames, "Frames in the strip, in [2, 100]")
+      ->check(CLI::Range(2, 100))
+      ->capture_default_str();
+  cmd->add_option("--start", args->start, "First time of MP4, GIF and strip [s]");
+  cmd->add_option("--end", args->end, "Last time of MP4, GIF and strip [s]");
   cmd->footer(
       "The page is self-contained (three.js inlined): play/pause, speed, time slider, camera "
       "following the robot, traces with a time cursor.\nExit code 2 for a missing or malformed "

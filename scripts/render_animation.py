@@ -6,7 +6,7 @@ ffmpeg needs no browser or GPU, uses only Debian's packages, and gives the same 
 machine. Each shape is drawn as the convex outline of its projection (spheres as circles).
 
 Usage: /usr/bin/python3 scripts/render_animation.py ANIMATION.json [--mp4 F] [--gif F]
-       [--strip F.png] [--fps N] [--strip-frames N]
+       [--strip F.png] [--fps N] [--strip-frames N] [--start S] [--end S]
 (`gaitlab animate RUN_DIR --mp4 F --gif F --strip F` calls it.)
 """
 import argparse
@@ -151,7 +151,7 @@ def start_ffmpeg(args_out, size, fps):
                              "-i", "-", "-an"] + args_out, stdin=subprocess.PIPE)
 
 
-def render_video(scene, mp4, gif, fps):
+def render_video(scene, mp4, gif, fps, t0, t1):
     """Renders the trajectory at `fps` frames per second of simulated time into the MP4
     and/or GIF, with the view following the bodies."""
     fig = plt.figure(figsize=(8, 4.5), dpi=100)
@@ -167,7 +167,6 @@ def render_video(scene, mp4, gif, fps):
                                    "-loop", "0", gif], (w, h), fps))
     half_w = 3.0 * scene.scale
     half_h = half_w * h / w
-    t0, t1 = scene.times[0], scene.times[-1]
     n = max(2, int(math.floor((t1 - t0) * fps)) + 1)
     title = scene.anim.get("title", "")
     for i in range(n):
@@ -195,10 +194,9 @@ def render_video(scene, mp4, gif, fps):
             raise SystemExit("ffmpeg failed (exit %d)" % p.returncode)
 
 
-def render_strip(scene, path, count):
-    """Frames at `count` evenly spaced times over the whole trajectory, drawn over one another
-    on one axis, shaded from light (early) to dark (late), as in thesis Fig. 6-2."""
-    t0, t1 = scene.times[0], scene.times[-1]
+def render_strip(scene, path, count, t0, t1):
+    """Frames at `count` evenly spaced times in [t0, t1], drawn over one another on one axis,
+    shaded from light (early) to dark (late), as in thesis Fig. 6-2."""
     ts = np.linspace(t0, t1, count)
     frames = [scene.pose_at(t) for t in ts]
     outlines = [scene.outlines(p) for p in frames]
@@ -210,8 +208,8 @@ def render_strip(scene, path, count):
     x0, x1, z0, z1 = min(xs) - pad, max(xs) + pad, min(zs) - pad, max(zs) + pad
     z0 = min(z0, -x1 * math.tan(scene.slope) - pad)
     aspect = (x1 - x0) / max(z1 - z0, 1e-9)
-    width = float(np.clip(3.0 * aspect, 4, 16))
-    fig, ax = plt.subplots(figsize=(width, max(2.0, width / aspect + 0.6)))
+    width = float(np.clip(3.0 * aspect, 6, 16))
+    fig, ax = plt.subplots(figsize=(width, max(2.5, width / aspect + 0.9)))
     draw_ground(ax, x0, x1, scene.slope)
     for k, o in enumerate(outlines):
         shade = 0.85 - 0.85 * k / max(count - 1, 1)  # light grey early, black late
@@ -221,7 +219,7 @@ def render_strip(scene, path, count):
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
-    ax.set_title("%s: %d frames, t = %.2f … %.2f s (light to dark)"
+    ax.set_title("%s\n%d frames, t = %.2f … %.2f s, light to dark"
                  % (scene.anim.get("title", ""), count, t0, t1), fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -236,6 +234,8 @@ def main():
     p.add_argument("--strip")
     p.add_argument("--fps", type=float, default=30.0)
     p.add_argument("--strip-frames", type=int, default=10)
+    p.add_argument("--start", type=float, help="first time drawn [s] (default: the first frame)")
+    p.add_argument("--end", type=float, help="last time drawn [s] (default: the last frame)")
     a = p.parse_args()
     if not (1 <= a.fps <= 120):
         raise SystemExit("--fps must be in [1, 120], got %g" % a.fps)
@@ -243,13 +243,19 @@ def main():
         raise SystemExit("--strip-frames must be in [2, 100], got %d" % a.strip_frames)
     with open(a.animation) as f:
         scene = Scene(json.load(f))
+    first, last = float(scene.times[0]), float(scene.times[-1])
+    t0 = first if a.start is None else a.start
+    t1 = last if a.end is None else a.end
+    if not (first <= t0 < t1 <= last):
+        raise SystemExit("--start %g and --end %g must satisfy %g <= start < end <= %g (the "
+                         "animation's times)" % (t0, t1, first, last))
     if a.mp4 or a.gif:
-        render_video(scene, a.mp4, a.gif, a.fps)
+        render_video(scene, a.mp4, a.gif, a.fps, t0, t1)
         for out in (a.mp4, a.gif):
             if out:
                 print("animate: wrote %s" % out)
     if a.strip:
-        render_strip(scene, a.strip, a.strip_frames)
+        render_strip(scene, a.strip, a.strip_frames, t0, t1)
         print("animate: wrote %s" % a.strip)
 
 

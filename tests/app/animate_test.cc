@@ -53,10 +53,11 @@ TEST(AnimateCommand, WritesPageMp4GifAndStrip) {
   write_swing(tmp.path());
   const fs::path log = tmp.path() / "log.txt";
   const std::string d = tmp.path().string();
-  ASSERT_EQ(gaitlab("animate '" + d + "' --fps 10 --out '" + d + "/a.html' --mp4 '" + d +
-                        "/a.mp4' --gif '" + d + "/a.gif' --strip '" + d + "/a.png'",
-                    log),
-            0)
+  ASSERT_EQ(
+      gaitlab("animate '" + d + "' --fps 10 --out '" + d + "/a.html' --mp4 '" + d +
+                  "/a.mp4' --gif '" + d + "/a.gif' --strip '" + d + "/a.png' --strip-frames 5",
+              log),
+      0)
       << read_file(log);
   const std::string page = read_file(tmp.path() / "a.html");
   EXPECT_NE(page.find("id=\"gaitlab-animation\""), std::string::npos);
@@ -86,6 +87,9 @@ TEST(AnimateCommand, BadInputExitsTwoAndAMissingBundleOne) {
   EXPECT_EQ(gaitlab("animate '" + d + "'", log, "GAITLAB_VIEWER_JS=/nonexistent/viewer.js"), 1);
   EXPECT_NE(read_file(log).find("viewer bundle"), std::string::npos) << read_file(log);
   EXPECT_FALSE(fs::exists(tmp.path() / "animation.html")) << "nothing half-written";
+  EXPECT_EQ(gaitlab("animate '" + d + "' --strip '" + d + "/s.png' --start 0.8 --end 0.5", log), 2);
+  EXPECT_NE(read_file(log).find("--start"), std::string::npos) << read_file(log);
+  EXPECT_FALSE(fs::exists(tmp.path() / "s.png"));
   EXPECT_EQ(gaitlab("report '" + d + "/missing'", log), 2);
 }
 
