@@ -170,6 +170,12 @@ h1 { font-size: 17px; margin: 4px 0 8px; }
 #view { width: 100%; height: 62vh; min-height: 260px; background: #f4f6f8; }
 #traces { width: 100%; height: 24vh; min-height: 120px; display: block; }
 #clock { font-variant-numeric: tabular-nums; min-width: 15em; }
+body.embed { padding: 4px 6px; overflow: hidden; }
+body.embed h1 { font-size: 12px; margin: 0 0 4px; white-space: nowrap; overflow: hidden; }
+body.embed #bar { gap: 6px; margin-bottom: 3px; font-size: 12px; }
+body.embed #clock { min-width: 10em; }
+body.embed #view { height: calc(72vh - 50px); min-height: 120px; }
+body.embed #traces { height: 26vh; min-height: 60px; }
 </style>
 </head>
 <body>

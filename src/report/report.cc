@@ -115,26 +115,46 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: now
 figure { display: inline-block; margin: 6px; vertical-align: top; }
 figure img { max-width: 560px; border: 1px solid #ddd; }
 figcaption { font-size: 12px; color: #555; }
+iframe.walker { width: 560px; height: 430px; border: 1px solid #ddd; }
 pre { background: #f6f8fa; padding: 8px; overflow-x: auto; font-size: 12px; }
 code { background: #f6f8fa; padding: 1px 4px; }
 .warn { background: #fff4e5; border: 1px solid #f0b35a; padding: 6px 10px; }
 </style>
 )";
 
-/// The self-test hook: with "#selftest" in the URL, once loaded, the page writes
-/// {ok, errors, images, broken} into <pre id="gaitlab-selftest"> (broken: images that did not
-/// decode).
+/// The self-test hook: with "#selftest" in the URL, once loaded and once every embedded
+/// animation has reported (io/viewer.h, "#embed"; at most 5 s), the page writes
+/// {ok, errors, images, broken, animations} into <pre id="gaitlab-selftest"> (broken: images
+/// that did not decode; animations: what each embedded viewer reported).
 const char* kSelfTest = R"(<script>
+window.gaitlabAnimations = [];
+window.addEventListener('message', function (e) {
+  if (e.data && e.data.type === 'gaitlab-viewer') window.gaitlabAnimations.push(e.data);
+});
 window.addEventListener('load', function () {
   if (location.hash.indexOf('selftest') < 0) return;
-  var imgs = Array.prototype.slice.call(document.images);
-  var broken = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); })
-                   .map(function (i) { return i.getAttribute('src'); });
-  var out = document.createElement('pre');
-  out.id = 'gaitlab-selftest';
-  out.textContent = JSON.stringify({ ok: window.gaitlabErrors.length === 0 && broken.length === 0,
-    errors: window.gaitlabErrors, images: imgs.length, broken: broken });
-  document.body.appendChild(out);
+  var frames = document.querySelectorAll('iframe.walker').length;
+  var waited = 0;
+  function finish() {
+    if (window.gaitlabAnimations.length < frames && waited < 5000) {
+      waited += 100;
+      setTimeout(finish, 100);
+      return;
+    }
+    var imgs = Array.prototype.slice.call(document.images);
+    var broken = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); })
+                     .map(function (i) { return i.getAttribute('src'); });
+    var anims = window.gaitlabAnimations;
+    var out = document.createElement('pre');
+    out.id = 'gaitlab-selftest';
+    out.textContent = JSON.stringify({
+      ok: window.gaitlabErrors.length === 0 && broken.length === 0 && anims.length === frames &&
+          anims.every(function (a) { return a.ok; }),
+      errors: window.gaitlabErrors, images: imgs.length, broken: broken, iframes: frames,
+      animations: anims });
+    document.body.appendChild(out);
+  }
+  finish();
 });
 </script>
 )";
@@ -430,6 +450,21 @@ ReportResult write_report(const fs::path& out_dir, const ReportOptions& options)
             (r.wall_time_s ? seconds(*r.wall_time_s) : std::string("—")) + "</td></tr>\n";
   }
   page += "</table>\n";
+
+  // The walkers moving: every animation page, embedded; each plays at once ("#embed").
+  bool any_animation = false;
+  for (const auto& run : runs) any_animation = any_animation || run.row.animation.has_value();
+  if (any_animation) {
+    page += "<h2 id=\"walkers\">The walkers, simulated</h2>\n";
+    for (const auto& run : runs) {
+      if (!run.row.animation) continue;
+      const std::string href = html_escape(*run.row.animation);
+      page += "<figure><iframe class=\"walker\" src=\"" + href + "#embed\" title=\"" +
+              html_escape(run.row.name) + "\"></iframe><figcaption>" +
+              html_escape(run.row.thesis_ref) + " · " + html_escape(run.row.name) +
+              " · <a href=\"" + href + "\">full page</a></figcaption></figure>\n";
+    }
+  }
 
   for (const auto& run : runs) {
     const ReportRow& r = run.row;

@@ -1,6 +1,7 @@
-// The report and an animation of a quick reproduce, opened in Debian's headless Chromium: the
-// pages load with no console errors, every image decodes, the animation advances when played.
-// Screenshots are kept in <build>/test-screenshots/ (the tests run in the build folder).
+// The report of a quick reproduce, with fig4-3's animation embedded, opened in Debian's headless
+// Chromium: the pages load with no console errors, every image decodes, the animation advances
+// when played. The screenshot is kept in <build>/test-screenshots/ (tests run in the build
+// folder).
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -28,27 +29,28 @@ nlohmann::json expect_clean(const testing_support::BrowserRun& run) {
   return j;
 }
 
-TEST(Browser, ReportAndAnimationLoadCleanlyAndTheAnimationPlays) {
+TEST(Browser, ReportAndItsEmbeddedAnimationLoadCleanlyAndTheAnimationPlays) {
   ASSERT_TRUE(fs::exists("/usr/bin/chromium"))
       << "install Debian's chromium (scripts/install-deps)";
   TempDir tmp("gaitlab-browser");
   const fs::path out = tmp.path() / "out";
   ASSERT_EQ(testing_support::reproduce_quick(out), 0) << read_file(out.string() + ".log");
 
+  // One browser run: the report embeds fig4-3's animation page (#embed), which plays at once
+  // and reports to the report's self-test whether it advanced.
   const auto report =
       open_in_chromium(out / "index.html", "test-screenshots/report.png", tmp.path());
   const auto r = expect_clean(report);
   EXPECT_GE(r.value("images", 0), 2) << "fig3-2's and fig4-3's figures";
   EXPECT_TRUE(r["broken"].empty()) << r.dump();
   EXPECT_GT(fs::file_size("test-screenshots/report.png"), 10000u);
-
-  const auto anim = open_in_chromium(out / "fig4-3" / "animation.html",
-                                     "test-screenshots/animation.png", tmp.path());
-  const auto a = expect_clean(anim);
+  ASSERT_EQ(r.value("iframes", 0), 1) << "fig4-3's animation embedded";
+  ASSERT_EQ(r["animations"].size(), 1u) << "the embedded animation did not report: " << r.dump();
+  const auto& a = r["animations"][0];
+  EXPECT_TRUE(a["errors"].empty()) << a.dump();
   EXPECT_TRUE(a.value("webgl", false)) << "the 3D view did not get a WebGL context";
   EXPECT_GT(a.value("t_last", 0.0), a.value("t_first", 0.0)) << "the animation did not advance";
   EXPECT_GT(a.value("frames", 0), 1);
-  EXPECT_GT(fs::file_size("test-screenshots/animation.png"), 10000u);
 }
 
 }  // namespace

@@ -54,7 +54,8 @@ std::vector<std::string> referenced_files(const std::string& page) {
   static const std::regex ref(R"re((?:src|href)="([^"#][^"]*)")re");
   for (auto it = std::sregex_iterator(page.begin(), page.end(), ref); it != std::sregex_iterator();
        ++it) {
-    const std::string target = (*it)[1];
+    std::string target = (*it)[1];
+    target = target.substr(0, target.find('#'));  // "fig4-3/animation.html#embed"
     if (target.find("://") == std::string::npos) out.push_back(target);
   }
   return out;
@@ -118,6 +119,9 @@ TEST(Report, SummaryTableOfAQuickReproduceMatchesItsMetricsFiles) {
   // Figures and the animation page are referenced relatively and exist.
   const auto refs = referenced_files(page);
   EXPECT_NE(std::find(refs.begin(), refs.end(), "fig4-3/animation.html"), refs.end());
+  EXPECT_NE(page.find("<iframe class=\"walker\" src=\"fig4-3/animation.html#embed\""),
+            std::string::npos)
+      << "the walker embedded in the report";
   int pngs = 0;
   for (const auto& r : refs) {
     EXPECT_TRUE(fs::is_regular_file(out / r)) << r;

@@ -45,7 +45,7 @@ struct BrowserRun {
 
 /// Opens `page` in Debian's headless Chromium with the flags of shared/notes/platform.md (plus
 /// --enable-unsafe-swiftshader, the software WebGL that --disable-gpu now needs opting into),
-/// lets 4 s of virtual time pass, dumps the DOM and saves a screenshot.
+/// lets 8 s of virtual time pass, dumps the DOM and saves a screenshot.
 inline BrowserRun open_in_chromium(const std::filesystem::path& page,
                                    const std::filesystem::path& screenshot,
                                    const std::filesystem::path& scratch) {
@@ -56,7 +56,7 @@ inline BrowserRun open_in_chromium(const std::filesystem::path& page,
       "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu "
       "--disable-background-networking --disable-component-update --disable-sync --no-first-run "
       "--enable-unsafe-swiftshader --enable-logging=stderr --v=0 --user-data-dir='" +
-      (scratch / "profile").string() + "' --window-size=1280,1000 --virtual-time-budget=4000 " +
+      (scratch / "profile").string() + "' --window-size=1280,1500 --virtual-time-budget=8000 " +
       "--screenshot='" + std::filesystem::absolute(screenshot).string() + "' --dump-dom 'file://" +
       std::filesystem::absolute(page).string() + "#selftest' > '" + dom.string() + "' 2> '" +
       log.string() + "'";

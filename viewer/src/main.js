@@ -5,7 +5,8 @@
 //
 // Self-test hook (used by the headless-Chromium test): open the page with "#selftest" and it
 // plays itself, then writes {ok, errors, webgl, t_first, t_last, frames} as JSON into
-// <pre id="gaitlab-selftest">.
+// <pre id="gaitlab-selftest">; with "#embed" (in an iframe of the report) it plays at once and
+// posts the same object to the embedding page.
 import {
   AmbientLight,
   BoxGeometry,
@@ -341,21 +342,36 @@ function main() {
     frames: () => frames,
   };
 
-  if (location.hash.includes('selftest')) {
+  // Self-test ("#selftest": the result goes into the page) and embedding ("#embed": the page
+  // plays at once and reports the same result to the page embedding it, e.g. the report).
+  const selftest = location.hash.includes('selftest');
+  const embedded = location.hash.includes('embed');
+  if (embedded) {
+    document.body.classList.add('embed'); // compact layout (io::animation_page's CSS)
+    resize();
+    render();
+  }
+  if (selftest || embedded) {
     const first = t;
     setPlaying(true);
     setTimeout(() => {
-      const out = document.getElementById('gaitlab-selftest') || document.createElement('pre');
-      out.id = 'gaitlab-selftest';
-      out.textContent = JSON.stringify({
+      const result = {
+        type: 'gaitlab-viewer',
+        title: anim.title,
         ok: errors.length === 0 && t !== first,
         errors,
         webgl,
         t_first: first,
         t_last: t,
         frames,
-      });
-      document.body.appendChild(out);
+      };
+      if (selftest) {
+        const out = document.getElementById('gaitlab-selftest') || document.createElement('pre');
+        out.id = 'gaitlab-selftest';
+        out.textContent = JSON.stringify(result);
+        document.body.appendChild(out);
+      }
+      if (embedded && window.parent !== window) window.parent.postMessage(result, '*');
     }, 1500);
   }
 }
@@ -366,7 +382,9 @@ try {
   errors.push(String(e && e.message ? e.message : e));
   const out = document.createElement('pre');
   out.id = 'gaitlab-selftest';
-  out.textContent = JSON.stringify({ ok: false, errors });
+  const result = { type: 'gaitlab-viewer', ok: false, errors };
+  out.textContent = JSON.stringify(result);
   document.body.appendChild(out);
+  if (window.parent !== window) window.parent.postMessage(result, '*');
   throw e;
 }
