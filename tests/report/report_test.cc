@@ -3,6 +3,7 @@
 // did not run. Headless-Chromium checks of the same pages are in browser_test.cc.
 #include "gaitlab/report/report.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -12,6 +13,7 @@
 
 #include "../support/test_support.h"
 #include "gaitlab/experiments/experiment.h"
+#include "gaitlab/io/animation.h"
 #include "gaitlab/io/results.h"
 #include "report_test_support.h"
 
@@ -196,6 +198,33 @@ TEST(Report, FailedRunsFromTheSummaryAreShownAsFailed) {
   EXPECT_EQ(rows.at(name).at("data-status"), "failed");
   EXPECT_EQ(std::stod(rows.at(name).at("data-wall-time")), 0.25);
   EXPECT_NE(page.find("a &lt;b&gt;bad&lt;/b&gt; config"), std::string::npos) << "escaped";
+}
+
+TEST(Report, SaysSoWhenTheViewerBundleIsMissing) {
+  TempDir tmp("gaitlab-report");
+  io::Metrics m;
+  m.add("steps", 3);
+  synthetic_run(tmp.path(), "zz-walker", m, {});
+  io::Animation a;
+  a.bodies.push_back({"b", {io::AnimationShape{}}});
+  a.add_frame(0, {io::Pose{}});
+  a.add_frame(1, {io::Pose{}});
+  io::write_file_atomically(tmp.path() / "zz-walker" / "animation.json", a.to_json().dump());
+  ::setenv("GAITLAB_VIEWER_JS", (tmp.path() / "none.js").c_str(), 1);
+  const auto result = write_report(tmp.path());
+  ::unsetenv("GAITLAB_VIEWER_JS");
+  ASSERT_EQ(result.warnings.size(), 1u);
+  EXPECT_NE(result.warnings[0].find("viewer bundle"), std::string::npos) << result.warnings[0];
+  EXPECT_FALSE(fs::exists(tmp.path() / "zz-walker" / "animation.html"));
+  const std::string page = read_file(result.index);
+  EXPECT_NE(page.find("animations not written"), std::string::npos);
+  EXPECT_EQ(page.find("<iframe"), std::string::npos);
+  // With the bundle, the same folder gets its animation page, embedded and linked.
+  const auto again = write_report(tmp.path());
+  EXPECT_TRUE(again.warnings.empty());
+  EXPECT_TRUE(fs::is_regular_file(tmp.path() / "zz-walker" / "animation.html"));
+  EXPECT_NE(read_file(again.index).find("src=\"zz-walker/animation.html#embed\""),
+            std::string::npos);
 }
 
 TEST(Report, RejectsAMissingFolderAndBrokenJson) {
