@@ -259,7 +259,6 @@ function main() {
   let t = t0;
   let playing = false;
   let frames = 0;
-  let last = null;
 
   function pose(tt) {
     const k = frameIndex(times, tt);
@@ -300,24 +299,41 @@ function main() {
     frames += 1;
   }
 
-  function tick(now) {
-    if (last !== null && playing) {
-      const dt = Math.min((now - last) / 1000, 0.1);
-      t += dt * Number(speedSelect.value);
-      if (t > t1) t = t0 + ((t - t0) % Math.max(t1 - t0, 1e-12));
-    }
-    last = now;
+  // The playback clock: while playing, t runs at `speed` times the wall clock from an anchor
+  // (re-set on play, seek and speed change), looping over [t0, t1]; frames only draw it, so a
+  // slow renderer drops frames instead of slowing the walker down.
+  let anchorWall = 0;
+  let anchorT = t0;
+  function anchor() {
+    anchorWall = performance.now();
+    anchorT = t;
+  }
+  function clock() {
+    if (!playing) return t;
+    const run = ((performance.now() - anchorWall) / 1000) * Number(speedSelect.value);
+    const span = Math.max(t1 - t0, 1e-12);
+    return t0 + ((anchorT - t0 + run) % span);
+  }
+
+  function tick() {
+    t = clock();
     render();
     requestAnimationFrame(tick);
   }
 
   function setPlaying(on) {
+    if (on && !playing) anchor();
+    if (!on && playing) t = clock();
     playing = on;
     playButton.textContent = on ? 'Pause' : 'Play';
   }
-  playButton.addEventListener('click', () => setPlaying(!playing));
+  speedSelect.addEventListener('change', () => {
+    t = clock();
+    anchor();
+  });
   slider.addEventListener('input', () => {
     t = t0 + (Number(slider.value) / 1000) * (t1 - t0);
+    anchor();
     render();
   });
   window.addEventListener('resize', () => {
@@ -355,10 +371,12 @@ function main() {
     const first = t;
     setPlaying(true);
     setTimeout(() => {
+      t = clock();
+      render();
       const result = {
         type: 'gaitlab-viewer',
         title: anim.title,
-        ok: errors.length === 0 && t !== first,
+        ok: errors.length === 0 && t !== first && frames > 2,
         errors,
         webgl,
         t_first: first,
