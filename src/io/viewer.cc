@@ -170,6 +170,7 @@ h1 { font-size: 17px; margin: 4px 0 8px; }
 #view { width: 100%; height: 62vh; min-height: 260px; background: #f4f6f8; }
 #traces { width: 100%; height: 24vh; min-height: 120px; display: block; }
 #clock { font-variant-numeric: tabular-nums; min-width: 15em; }
+#gaitlab-selftest { white-space: pre-wrap; word-break: break-all; font-size: 11px; }
 body.embed { padding: 4px 6px; overflow: hidden; }
 body.embed h1 { font-size: 12px; margin: 0 0 4px; white-space: nowrap; overflow: hidden; }
 body.embed #bar { gap: 6px; margin-bottom: 3px; font-size: 12px; }

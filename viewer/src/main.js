@@ -255,7 +255,7 @@ function main() {
   const qa = new Quaternion();
   const qb = new Quaternion();
   const target = new Vector3();
-  const offset = new Vector3(0.6 * scale, -5 * scale, 1.4 * scale);
+  const offset = new Vector3(0.4 * scale, -3.4 * scale, 0.9 * scale); // side view, a little above
   let t = t0;
   let playing = false;
   let frames = 0;
