@@ -1,7 +1,7 @@
-// The report of a quick reproduce, with fig4-3's animation embedded, opened in Debian's headless
-// Chromium: the pages load with no console errors, every image decodes, the animation advances
-// when played. The screenshot is kept in <build>/test-screenshots/ (tests run in the build
-// folder).
+// The report of a quick reproduce: its summary table checked against the metrics files it
+// summarises, then the page, with fig4-3's animation embedded, opened in Debian's headless
+// Chromium: no console errors, every image decodes, the animation advances when played. The
+// screenshot is kept in <build>/test-screenshots/ (tests run in the build folder).
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -29,12 +29,17 @@ nlohmann::json expect_clean(const testing_support::BrowserRun& run) {
   return j;
 }
 
-TEST(Browser, ReportAndItsEmbeddedAnimationLoadCleanlyAndTheAnimationPlays) {
-  ASSERT_TRUE(fs::exists("/usr/bin/chromium"))
-      << "install Debian's chromium (scripts/install-deps)";
+// One quick reproduce serves both checks (it is the slow part).
+TEST(ReportOfAQuickReproduce, MatchesItsMetricsFilesAndRendersInChromiumWithTheWalkerPlaying) {
   TempDir tmp("gaitlab-browser");
   const fs::path out = tmp.path() / "out";
   ASSERT_EQ(testing_support::reproduce_quick(out), 0) << read_file(out.string() + ".log");
+  {
+    SCOPED_TRACE("summary table against metrics.json");
+    testing_support::expect_report_matches_metrics(out);
+  }
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium"))
+      << "install Debian's chromium (scripts/install-deps)";
 
   // One browser run: the report embeds fig4-3's animation page (#embed), which plays at once
   // and reports to the report's self-test whether it advanced.

@@ -1,6 +1,6 @@
-// The reproduction report (report/report.h): its summary table says what the metrics files
-// say, every file it references exists, and it is honest about runs that disagree, failed or
-// did not run. Headless-Chromium checks of the same pages are in browser_test.cc.
+// The reproduction report (report/report.h) on synthetic run folders: honest about runs that
+// disagree, failed or did not run, and about a missing viewer bundle. The report of a real
+// quick reproduce is checked against its metrics files, and in Chromium, in browser_test.cc.
 #include "gaitlab/report/report.h"
 
 #include <cstdlib>
@@ -21,117 +21,10 @@ namespace gaitlab::report {
 namespace {
 
 namespace fs = std::filesystem;
-using testing_support::attributes;
 using testing_support::read_file;
+using testing_support::referenced_files;
+using testing_support::summary_rows;
 using testing_support::TempDir;
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
-/// The start tags of the summary table's rows, by experiment name.
-std::map<std::string, std::map<std::string, std::string>> summary_rows(const std::string& page) {
-  std::map<std::string, std::map<std::string, std::string>> rows;
-  static const std::regex tr(R"re(<tr class="(run|notrun)"[^>]*>)re");
-  for (auto it = std::sregex_iterator(page.begin(), page.end(), tr); it != std::sregex_iterator();
-       ++it) {
-    auto a = attributes(it->str());
-    rows[a["data-name"]] = a;
-  }
-  return rows;
-}
-
-/// The section of the page about one experiment.
-std::string section(const std::string& page, const std::string& name) {
-  const auto begin = page.find("<h2 id=\"exp-" + name + "\"");
-  if (begin == std::string::npos) return "";
-  const auto end = page.find("<h2 ", begin + 1);
-  return page.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-}
-
-/// Every src= and href= of the page that is a relative file path.
-std::vector<std::string> referenced_files(const std::string& page) {
-  std::vector<std::string> out;
-  static const std::regex ref(R"re((?:src|href)="([^"#][^"]*)")re");
-  for (auto it = std::sregex_iterator(page.begin(), page.end(), ref); it != std::sregex_iterator();
-       ++it) {
-    std::string target = (*it)[1];
-    target = target.substr(0, target.find('#'));  // "fig4-3/animation.html#embed"
-    if (target.find("://") == std::string::npos) out.push_back(target);
-  }
-  return out;
-}
-
-TEST(Report, SummaryTableOfAQuickReproduceMatchesItsMetricsFiles) {
-  TempDir tmp("gaitlab-report");
-  const fs::path out = tmp.path() / "out";
-  ASSERT_EQ(testing_support::reproduce_quick(out), 0) << read_file(out.string() + ".log");
-  const std::string page = read_file(out / "index.html");
-  ASSERT_FALSE(page.empty()) << "reproduce wrote no index.html";
-  const auto rows = summary_rows(page);
-  // One row per registered experiment (thesis figure or table), the unrun ones marked so.
-  EXPECT_EQ(rows.size(), experiments::registry().size());
-  const auto summary = read_json(out / "summary.json");
-  ASSERT_EQ(summary.size(), 2u);
-  for (const auto& entry : summary) {
-    const std::string name = entry["name"];
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(rows.count(name));
-    const auto& row = rows.at(name);
-    const auto record = read_json(out / name / "metrics.json");
-    int compared = 0, agree = 0, disagree = 0;
-    for (const auto& [metric, m] : record["metrics"].items()) {
-      if (m["agrees"].is_boolean()) {
-        ++compared;
-        (m["agrees"].get<bool>() ? agree : disagree) += 1;
-      }
-    }
-    EXPECT_GT(compared, 0);
-    EXPECT_EQ(row.at("data-status"), entry["status"].get<std::string>());
-    EXPECT_EQ(std::stoi(row.at("data-compared")), compared);
-    EXPECT_EQ(std::stoi(row.at("data-agree")), agree);
-    EXPECT_EQ(std::stoi(row.at("data-disagree")), disagree);
-    EXPECT_EQ(std::stod(row.at("data-wall-time")), entry["wall_time_s"].get<double>());
-    // Every metric of the run is in its section with the value of metrics.json.
-    const std::string sec = section(page, name);
-    std::set<std::string> shown;
-    static const std::regex tr(R"re(<tr data-metric="[^"]*"[^>]*>)re");
-    for (auto it = std::sregex_iterator(sec.begin(), sec.end(), tr); it != std::sregex_iterator();
-         ++it) {
-      auto a = attributes(it->str());
-      shown.insert(a["data-metric"]);
-      const auto& m = record["metrics"][a["data-metric"]];
-      if (m["value"].is_number()) {
-        EXPECT_EQ(std::stod(a.at("data-value")), m["value"].get<double>()) << a["data-metric"];
-      }
-    }
-    EXPECT_EQ(shown.size(), record["metrics"].size());
-    EXPECT_NE(
-        sec.find("run experiments/" + name + ".toml --seed " + record["seed"].dump() + " --quick"),
-        std::string::npos)
-        << "the reproducing command";
-    EXPECT_NE(sec.find(record["version"].get<std::string>()), std::string::npos);
-  }
-  for (const auto& e : experiments::registry()) {
-    if (e.name != "fig3-2" && e.name != "fig4-3") {
-      EXPECT_EQ(rows.at(std::string(e.name)).at("data-status"), "not run") << e.name;
-    }
-  }
-  // Figures and the animation page are referenced relatively and exist.
-  const auto refs = referenced_files(page);
-  EXPECT_NE(std::find(refs.begin(), refs.end(), "fig4-3/animation.html"), refs.end());
-  EXPECT_NE(page.find("<iframe class=\"walker\" src=\"fig4-3/animation.html#embed\""),
-            std::string::npos)
-      << "the walker embedded in the report";
-  int pngs = 0;
-  for (const auto& r : refs) {
-    EXPECT_TRUE(fs::is_regular_file(out / r)) << r;
-    pngs += r.size() > 4 && r.substr(r.size() - 4) == ".png";
-  }
-  EXPECT_GE(pngs, 2) << "fig3-2 and fig4-3 draw figures";
-  EXPECT_NE(page.find("id=\"environment\""), std::string::npos);
-}
 
 /// A run folder written like the runner does, with the given metrics and figure names.
 void synthetic_run(const fs::path& out, const std::string& name, const io::Metrics& metrics,
