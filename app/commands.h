@@ -49,5 +49,7 @@ Command add_run_command(CLI::App& parent);
 Command add_reproduce_command(CLI::App& parent);
 /// `gaitlab design-feet`: foot radii for a target gait (thesis 4.3–4.5) and the foot's STL.
 Command add_design_feet_command(CLI::App& parent);
+/// `gaitlab model toddler|passive --out FILE.xml`: the MJCF of a 3D walker (thesis 4.5, 5.1).
+Command add_model_command(CLI::App& parent);
 
 }  // namespace gaitlab::app

@@ -44,9 +44,9 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "No progress lines on stderr");
   app.require_subcommand(1);
 
-  std::vector<app::Command> commands = {app::add_list_command(app), app::add_run_command(app),
-                                        app::add_reproduce_command(app),
-                                        app::add_design_feet_command(app)};
+  std::vector<app::Command> commands = {
+      app::add_list_command(app), app::add_run_command(app), app::add_reproduce_command(app),
+      app::add_design_feet_command(app), app::add_model_command(app)};
   // Set after the subcommands exist, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
       "  gaitlab run experiments/fig3-2.toml --out out/fig3-2 --seed 7\n"
       "  gaitlab reproduce --quick\n"
       "  gaitlab design-feet --step-frequency 1.4 --step-length 0.065 --out out/feet\n"
+      "  gaitlab model toddler --out toddler.xml\n"
       "\n"
       "Exit codes: 0 success, 1 a run failed, 2 bad command line or configuration.");
   try {
