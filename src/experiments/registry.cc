@@ -11,6 +11,7 @@
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/experiments/frontal_plane.h"
+#include "gaitlab/experiments/walker3d.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -38,6 +39,17 @@ constexpr std::array kRegistry{
     Experiment{"frontal-plane", "Sec. 4.4",
                "Frontal-plane rocking: frequency against Rf, energy lost per impact",
                "frontal-plane.py", &run_frontal_plane},
+    Experiment{"fig4-10", "Fig. 4-10",
+               "The 3D passive walker in MuJoCo: traces, roll limit cycle, return-map "
+               "eigenvalues, domain of attraction",
+               "fig4-10.py", &run_fig4_10},
+    Experiment{"fig5-2", "Fig. 5-2", "Toddler's limit cycle under the feed-forward controller",
+               "fig5-2.py", &run_fig5_2},
+    Experiment{"fig5-3", "Fig. 5-3", "Toddler's limit cycle under the feedback controller",
+               "fig5-3.py", &run_fig5_3},
+    Experiment{"table5-7", "Table 5.7",
+               "Return-map eigenvalues of Toddler: passive, feed-forward, feedback (and learned)",
+               "table5-7.py", &run_table5_7},
 };
 
 }  // namespace

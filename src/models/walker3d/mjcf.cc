@@ -26,6 +26,27 @@ FootSurface surface_of(const Params& p) {
   return FootSurface(s);
 }
 
+// The foot's principal moments about its COM (roll, pitch, yaw) [kg m²].
+const Eigen::Vector3d kFootInertia(3e-4, 3e-4, 4e-4);
+
+// A rigid part: mass [kg], COM [m] and inertia about the COM [kg m²], in one body frame.
+struct PointInertia {
+  double mass;
+  Eigen::Vector3d com;
+  Eigen::Matrix3d inertia;
+};
+
+// Two rigid parts as one (parallel-axis theorem about the combined COM).
+PointInertia combine(const PointInertia& a, const PointInertia& b) {
+  const double m = a.mass + b.mass;
+  const Eigen::Vector3d c = (a.mass * a.com + b.mass * b.com) / m;
+  const auto shift = [](double mass, const Eigen::Vector3d& r) {
+    return Eigen::Matrix3d(mass *
+                           (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+  };
+  return {m, c, a.inertia + shift(a.mass, a.com - c) + b.inertia + shift(b.mass, b.com - c)};
+}
+
 struct Xml {
   std::ostringstream out;
   Xml() { out << std::setprecision(10); }
@@ -115,10 +136,23 @@ std::string make_mjcf(const Params& p) {
     const double side = left ? 1 : -1;
     const char* n = left ? "left" : "right";
     // The leg: a box frame from the ankle to leg_top_above_hip above the hip.
-    const double leg_mass = p.leg_mass + (p.actuated ? 0 : p.foot_mass);
-    x << "      <inertial pos=\"" << vec3(0, side * w, -p.leg_com_below_hip) << "\" mass=\""
-      << leg_mass << "\" diaginertia=\""
-      << vec3(p.leg_inertia_roll, p.leg_inertia_pitch, p.leg_inertia_yaw) << "\"/>\n";
+    // Toddler: the leg alone. Passive walker (ankles locked, no computer joint): the foot and
+    // half the computer are rigid parts of the leg, combined by the parallel-axis theorem.
+    PointInertia leg{
+        p.leg_mass, Eigen::Vector3d(0, side * w, -p.leg_com_below_hip),
+        Eigen::Vector3d(p.leg_inertia_roll, p.leg_inertia_pitch, p.leg_inertia_yaw).asDiagonal()};
+    if (!p.actuated) {
+      leg = combine(leg, {p.foot_mass, Eigen::Vector3d(0, side * w, -(hh - ha / 2)),
+                          kFootInertia.asDiagonal()});
+      if (p.computer_mass > 0) {
+        leg = combine(leg, {p.computer_mass / 2, Eigen::Vector3d(0, 0, -p.computer_com_below_hip),
+                            Eigen::Vector3d::Constant(p.computer_inertia / 2).asDiagonal()});
+      }
+    }
+    const Eigen::Matrix3d& i = leg.inertia;
+    x << "      <inertial pos=\"" << vec3(leg.com.x(), leg.com.y(), leg.com.z()) << "\" mass=\""
+      << leg.mass << "\" fullinertia=\"" << vec3(i(0, 0), i(1, 1), i(2, 2)) << ' '
+      << vec3(i(0, 1), i(0, 2), i(1, 2)) << "\"/>\n";
     const double top = p.leg_top_above_hip, bottom = -(hh - ha);
     x << "      <geom name=\"" << n << "_leg_frame\" type=\"box\" size=\""
       << vec3(0.012, 0.012, (top - bottom) / 2) << "\" pos=\""
@@ -135,7 +169,8 @@ std::string make_mjcf(const Params& p) {
         << "        <joint name=\"" << n << "_ankle_pitch\" type=\"hinge\" axis=\"0 1 0\" "
         << "limited=\"true\" range=\"" << -p.ankle_range << ' ' << p.ankle_range << "\"/>\n"
         << "        <inertial pos=\"" << vec3(0, 0, -ha / 2) << "\" mass=\"" << p.foot_mass
-        << "\" diaginertia=\"" << vec3(3e-4, 3e-4, 4e-4) << "\"/>\n"
+        << "\" diaginertia=\"" << vec3(kFootInertia.x(), kFootInertia.y(), kFootInertia.z())
+        << "\"/>\n"
         << "  " << sole << p.sole_friction << ' ' << p.torsional_friction << " 0.0001\"/>\n"
         << "      </body>\n";
     } else {

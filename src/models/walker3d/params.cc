@@ -66,9 +66,7 @@ void Params::validate() const {
                            "noslip_iterations", noslip_iterations, "[0, 100]");
 }
 
-double Params::total_mass() const {
-  return 2 * (leg_mass + foot_mass + arm_mass) + (actuated ? computer_mass : 0);
-}
+double Params::total_mass() const { return 2 * (leg_mass + foot_mass + arm_mass) + computer_mass; }
 
 double Params::inner_edge_lateral() const { return frontal_radius * std::sin(inner_edge_angle); }
 
@@ -78,9 +76,8 @@ Params passive_walker() {
   Params p;
   p.name = "passive_walker";
   p.actuated = false;
-  // No separate computer: its mass is carried by the legs (the 4.5 robot has one hip joint).
-  p.leg_mass += p.computer_mass / 2;
-  p.computer_mass = 0;
+  // Fig. 4-10 was recorded on Toddler with its ankles locked: the same masses, with the feet
+  // and (half each) the computer rigid parts of the legs, so one hip pin joint remains.
   p.ramp_slope = 0.027;
   return p;
 }

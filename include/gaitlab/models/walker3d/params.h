@@ -31,7 +31,8 @@ struct Params {
   double arm_mass = 0.25;                // each arm (batteries) [kg], >= 0 (0: no arms)
   double arm_com_below_hip = 0.10;       // the arms hang below the hip axis [m], > 0
   double arm_lateral_offset = 0.04;      // outside the leg's centreline [m], >= 0
-  double computer_mass = 0.50;           // Toddler's body, hanging from the hip [kg], >= 0
+  double computer_mass = 0.50;           // Toddler's body, hanging from the hip (passive: rigid,
+                                         // half on each leg) [kg], >= 0
   double computer_com_below_hip = 0.06;  // [m], > 0
   double computer_inertia = 0.002;       // about its COM, each axis [kg m²], > 0
 

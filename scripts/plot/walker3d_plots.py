@@ -1,0 +1,30 @@
+"""Shared drawing of the 3D walker experiments (fig4-10, fig5-2, fig5-3): the roll trace and
+the filtered roll limit cycle (Butterworth 8 Hz, computed by gaitlab)."""
+from common import plt
+
+
+def roll_traces(ax, traj):
+    """Raw roll, pitch and yaw against time (the top panel of Fig. 4-10)."""
+    ax.plot(traj["t"], traj["roll"], lw=0.8, label="roll")
+    ax.plot(traj["t"], traj["left_pitch"], lw=0.8, label="left leg pitch")
+    ax.plot(traj["t"], traj["yaw"], lw=0.8, label="yaw")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("[rad]")
+    ax.legend(fontsize=8)
+
+
+def limit_cycle(ax, filtered, title):
+    """The filtered roll phase portrait."""
+    ax.plot(filtered["roll"], filtered["roll_rate"], color="k", lw=0.7)
+    ax.set_xlabel("θ_roll [rad]")
+    ax.set_ylabel("dθ_roll/dt [rad/s]")
+    ax.set_title(title)
+
+
+def eigenvalue_bars(ax, eig, label, color, offset):
+    """Eigenvalue moduli with their bootstrap intervals, by rank."""
+    ranks = [r + offset for r in eig["rank"]]
+    low = [m - lo for m, lo in zip(eig["modulus"], eig["modulus_low"])]
+    high = [hi - m for m, hi in zip(eig["modulus"], eig["modulus_high"])]
+    ax.errorbar(ranks, eig["modulus"], yerr=[[max(0, v) for v in low], [max(0, v) for v in high]],
+                fmt="o", color=color, ms=4, capsize=2, label=label)

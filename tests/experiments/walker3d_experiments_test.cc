@@ -1,0 +1,69 @@
+// fig4-10, fig5-2, fig5-3 and table5-7 end to end at small settings: their files are written,
+// animation.json holds the robot, and the numbers are in the expected places.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "gaitlab/experiments/walker3d.h"
+
+#include "../support/test_support.h"
+
+namespace gaitlab::experiments {
+namespace {
+
+using testing_support::read_file;
+using testing_support::run_experiment_kept;
+using testing_support::run_experiment_quick;
+
+TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
+  const auto m = run_experiment_quick(
+      &run_fig4_10, "fig4-10",
+      "[trajectory]\nduration = 6.0\n[stability]\ntrials = 3\nduration = 8.0\nresamples = 10\n"
+      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\n",
+      {"trajectory.csv", "roll_filtered.csv", "basin.csv", "eigenvalues_slope_0_027.csv",
+       "eigenvalues_slope_0_035.csv", "animation.json"});
+  ASSERT_NE(m.find("trajectory_fell"), nullptr);
+  EXPECT_EQ(m.find("trajectory_fell")->value, 0);
+  EXPECT_GE(m.find("trajectory_footfalls")->value, 6);
+  EXPECT_EQ(m.find("basin_stands_below")->value, 0);  // at rest upright, it stays
+  EXPECT_EQ(m.find("basin_stands_below")->thesis, std::optional<double>(1.25 * 0.03));
+  EXPECT_NE(m.find("slope_0_027_largest_eigenvalue"), nullptr);
+}
+
+TEST(Fig52, FeedForwardCycleAndAnimation) {
+  auto run = run_experiment_kept(&run_fig5_2, "fig5-2", "[trajectory]\nduration = 4.0\n");
+  EXPECT_EQ(run.metrics.find("cycle_fell")->value, 0);
+  const auto json = nlohmann::json::parse(read_file(run.dir / "animation.json"));
+  EXPECT_EQ(json["format"], "gaitlab-animation");
+  EXPECT_EQ(json["ramp_slope"], 0.0);
+  bool mesh_with_faces = false;
+  for (const auto& body : json["bodies"]) {
+    for (const auto& shape : body["shapes"]) {
+      if (shape["kind"] == "mesh" && !shape["faces"].empty()) mesh_with_faces = true;
+    }
+  }
+  EXPECT_TRUE(mesh_with_faces);  // the soles, as MuJoCo's convex hulls
+  EXPECT_NEAR(static_cast<double>(json["times"].size()), 4.0 * 25, 2);
+  std::filesystem::remove_all(run.dir);
+}
+
+TEST(Fig53, FeedbackTrajectoryIsWritten) {
+  const auto m = run_experiment_quick(&run_fig5_3, "fig5-3", "[trajectory]\nduration = 4.0\n",
+                                      {"trajectory.csv", "roll_filtered.csv", "animation.json"});
+  EXPECT_NE(m.find("cycle_roll_amplitude"), nullptr);
+}
+
+TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
+  const auto m = run_experiment_quick(
+      &run_table5_7, "table5-7", "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n",
+      {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv", "eigenvalues_feedback.csv"});
+  for (const char* key : {"passive_trials", "feed_forward_trials", "feedback_trials"}) {
+    ASSERT_NE(m.find(key), nullptr) << key;
+    EXPECT_EQ(m.find(key)->value, 3) << key;
+  }
+  ASSERT_NE(m.find("learned_row"), nullptr);
+  EXPECT_EQ(m.find("learned_row")->value, 0);
+}
+
+}  // namespace
+}  // namespace gaitlab::experiments
