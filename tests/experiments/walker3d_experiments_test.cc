@@ -63,6 +63,15 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   }
   ASSERT_NE(m.find("learned_row"), nullptr);
   EXPECT_EQ(m.find("learned_row")->value, 0);
+  // The same seed on one thread: the same trials, so the same fit (any thread count).
+  const auto one = run_experiment_quick(
+      &run_table5_7, "table5-7", "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n", {},
+      /*threads=*/1);
+  for (const char* key :
+       {"passive_crossings", "feedback_crossings", "passive_largest_eigenvalue"}) {
+    ASSERT_NE(one.find(key), nullptr) << key;
+    EXPECT_EQ(one.find(key)->value, m.find(key)->value) << key;
+  }
 }
 
 }  // namespace

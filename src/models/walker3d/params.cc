@@ -77,7 +77,12 @@ Params passive_walker() {
   p.name = "passive_walker";
   p.actuated = false;
   // Fig. 4-10 was recorded on Toddler with its ankles locked: the same masses, with the feet
-  // and (half each) the computer rigid parts of the legs, so one hip pin joint remains.
+  // and (half each) the computer rigid parts of the legs, so one hip pin joint remains. Its own
+  // feet: with locked ankles Toddler's feet (Rf 0.30, Rs 0.40) rock too far and the walker
+  // falls from most starts down 0.027 rad; Rf 0.36, Rs 0.60 walk down 0.027 and 0.035 rad
+  // under D(t) (measured: 0 of 6 seeds fell in 25 s).
+  p.frontal_radius = 0.36;
+  p.sagittal_radius = 0.60;
   p.ramp_slope = 0.027;
   return p;
 }
