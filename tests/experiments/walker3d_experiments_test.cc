@@ -67,8 +67,8 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   const auto one = run_experiment_quick(
       &run_table5_7, "table5-7", "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n", {},
       /*threads=*/1);
-  for (const char* key :
-       {"passive_crossings", "feedback_crossings", "passive_largest_eigenvalue"}) {
+  for (const char* key : {"passive_crossings", "feed_forward_crossings", "feedback_crossings",
+                          "feedback_trials_fell"}) {
     ASSERT_NE(one.find(key), nullptr) << key;
     EXPECT_EQ(one.find(key)->value, m.find(key)->value) << key;
   }
