@@ -79,3 +79,60 @@ TEST(ToddlerControllers, FeedForwardAndFeedbackInjectRollEnergyOnFlatGround) {
 
 }  // namespace
 }  // namespace gaitlab::control
+
+namespace gaitlab::control {
+namespace {
+
+struct FlatRun {
+  double forward = 0, yaw = 0;
+  bool fell = false;
+};
+
+FlatRun walk_flat(models::walker3d::Controller* c, double seconds) {
+  auto p = models::walker3d::toddler();
+  p.ramp_slope = 0;
+  EnvironmentOptions o;
+  Environment env(p, o, 4);
+  env.reset(0.15, 0.0);
+  FlatRun r;
+  r.fell = !env.run(seconds, c);
+  r.forward = env.coordinates().forward;
+  r.yaw = env.coordinates().yaw;
+  return r;
+}
+
+TEST(ToddlerControllers, VelocityControlWalksForwardOnFlatGround) {
+  // 5.3.3: the roll oscillation alone rocks in place; leaning through the ankle pitch makes
+  // the same robot walk forward on flat ground.
+  FeedForwardController in_place({0.08, 0.55, 0});
+  const FlatRun rocking = walk_flat(&in_place, 15);
+  FeedForwardController roll({0.08, 0.55, 0});
+  VelocityController forward({0.1, 0.3, 0.3, 1.0, 0.15, 0}, roll);
+  const FlatRun walking = walk_flat(&forward, 15);
+  std::cout << "forward distance in 15 s: rocking " << rocking.forward << " m, velocity control "
+            << walking.forward << " m\n";
+  ASSERT_FALSE(rocking.fell);
+  ASSERT_FALSE(walking.fell);
+  EXPECT_LT(std::abs(rocking.forward), 0.05);
+  EXPECT_GT(walking.forward, 0.1);
+}
+
+TEST(ToddlerControllers, DifferentialAnklePitchSteers) {
+  // 5.3.3: differential actuation of the ankles turns the walker; opposite commands turn it
+  // opposite ways.
+  double yaw[2];
+  for (int k = 0; k < 2; ++k) {
+    FeedForwardController roll({0.08, 0.55, 0});
+    VelocityController steer({0.1, 0.3, 0.3, 1.0, 0.15, k == 0 ? 0.05 : -0.05}, roll);
+    const FlatRun r = walk_flat(&steer, 15);
+    ASSERT_FALSE(r.fell);
+    yaw[k] = r.yaw;
+  }
+  std::cout << "yaw after 15 s: turn +0.05 -> " << yaw[0] << " rad, turn -0.05 -> " << yaw[1]
+            << " rad\n";
+  EXPECT_GT(std::abs(yaw[0] - yaw[1]), 0.1);
+  EXPECT_LT(yaw[0] * yaw[1], 0);
+}
+
+}  // namespace
+}  // namespace gaitlab::control
