@@ -30,8 +30,8 @@ void Walker::reset(double roll, double roll_rate, double yaw) {
   mjData* d = data_.get();
   mj_resetData(m, d);
   // The frontal arc's centre is on the midline, Rf above the ground; rolling without slipping
-  // keeps it at height Rf. Root frame origin = hip midpoint, Rf − hip_height above the centre
-  // in the body frame: p = c + R (0, 0, hip_height − Rf).
+  // keeps it at height Rf. The root frame's origin is the hip midpoint, hip_height − Rf above
+  // the centre in the body frame: p = c + R (0, 0, hip_height − Rf).
   const double rf = params_.frontal_radius, hh = params_.hip_height;
   const double cr = std::cos(roll), sr = std::sin(roll), cy = std::cos(yaw), sy = std::sin(yaw);
   const double lever = hh - rf;
@@ -55,8 +55,7 @@ void Walker::reset(double roll, double roll_rate, double yaw) {
   v[0] = wy * rz;
   v[1] = -wx * rz;
   v[2] = wx * ry - wy * rx;
-  // The free joint's angular velocity is in the body frame: ω_body = Rᵀ ω_world = (roll_rate, 0,
-  // 0).
+  // The free joint's angular velocity is in the body frame: Rᵀ ω_world = roll_rate x̂.
   v[3] = roll_rate;
   v[4] = 0;
   v[5] = 0;
