@@ -456,6 +456,9 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
       3000000, ctx.threads, "table5-7 feedback");
   report_eigenvalues(ctx, "feedback", "Toddler, feedback state machine, flat ground", feedback,
                      spec, {0.78, 0.69, 0.69, 0.36, 0.25, 0.20, 0.20, 0.01}, 23);
+  // One passive trajectory down the ramp for animation.json.
+  const Recording rec = record(ramp, env, nullptr, 0.15, 0, 10, ctx.seed, 5000000);
+  write_recording(ctx, ramp, rec, "Toddler, servos at zero, down the ramp (Table 5.7)", "");
   io::Metrics& m = *ctx.metrics;
   if (learned.empty() || !g_learned_loader) {
     m.add("learned_row", 0).note =

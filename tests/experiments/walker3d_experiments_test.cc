@@ -54,9 +54,10 @@ TEST(Fig53, FeedbackTrajectoryIsWritten) {
 }
 
 TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
-  const auto m = run_experiment_quick(
-      &run_table5_7, "table5-7", "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n",
-      {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv", "eigenvalues_feedback.csv"});
+  const auto m = run_experiment_quick(&run_table5_7, "table5-7",
+                                      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n",
+                                      {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv",
+                                       "eigenvalues_feedback.csv", "animation.json"});
   for (const char* key : {"passive_trials", "feed_forward_trials", "feedback_trials"}) {
     ASSERT_NE(m.find(key), nullptr) << key;
     EXPECT_EQ(m.find(key)->value, 3) << key;
