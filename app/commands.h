@@ -57,5 +57,7 @@ Command add_animate_command(CLI::App& parent);
 
 /// Writes OUTDIR/index.html with report::write_report, printing its path and warnings.
 int write_report_and_tell(const std::filesystem::path& out_dir);
+/// `gaitlab model toddler|passive --out FILE.xml`: the MJCF of a 3D walker (thesis 4.5, 5.1).
+Command add_model_command(CLI::App& parent);
 
 }  // namespace gaitlab::app

@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   std::vector<app::Command> commands = {
       app::add_list_command(app),      app::add_run_command(app),
       app::add_reproduce_command(app), app::add_design_feet_command(app),
-      app::add_report_command(app),    app::add_animate_command(app)};
+      app::add_report_command(app),    app::add_animate_command(app),
+      app::add_model_command(app)};
   // Set after the subcommands exist, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
       "  gaitlab design-feet --step-frequency 1.4 --step-length 0.065 --out out/feet\n"
       "  gaitlab report out\n"
       "  gaitlab animate out/fig4-6 --mp4 walk.mp4 --strip walk.png\n"
+      "  gaitlab model toddler --out toddler.xml\n"
       "\n"
       "Exit codes: 0 success, 1 a run failed, 2 bad command line or configuration.");
   try {
