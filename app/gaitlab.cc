@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "gaitlab/io/config.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/parallel/mpi.h"
 #include "gaitlab/version.h"
 
 namespace gaitlab::app {
@@ -34,6 +35,8 @@ void add_run_flags(CLI::App& cmd, RunFlags& flags) {
 
 int main(int argc, char** argv) {
   using namespace gaitlab;
+  // MPI only when launched by mpirun; the plain program runs without it.
+  parallel::MpiSession mpi(&argc, &argv);
   CLI::App app{
       "gaitlab: reproduces the experiments of Tedrake's 2004 thesis on the control of legged "
       "locomotion.\nEach experiment is configured by a TOML file under experiments/; results "
@@ -63,7 +66,8 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\nRun with --help for more information.\n";
     return app::kExitUsage;
   }
-  if (quiet) io::Progress::set_default_mode(io::Progress::Mode::kNever);
+  if (quiet || parallel::mpi_rank() != 0)
+    io::Progress::set_default_mode(io::Progress::Mode::kNever);
 
   try {
     for (const auto& command : commands) {
@@ -78,6 +82,8 @@ int main(int argc, char** argv) {
     return app::kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
+    // The other ranks may be waiting in a collective for this one: stop them all.
+    if (parallel::mpi_size() > 1) parallel::mpi_abort(app::kExitFailure);
     return app::kExitFailure;
   }
 }

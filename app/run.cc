@@ -1,10 +1,13 @@
 /// `gaitlab run FILE.toml`: one experiment into one folder (default out/<experiment>).
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "gaitlab/experiments/runner.h"
+#include "gaitlab/parallel/mpi.h"
 
 namespace gaitlab::app {
 namespace {
@@ -13,6 +16,7 @@ struct RunArgs {
   std::string file;
   std::string out;
   RunFlags flags;
+  bool resume = false;
 };
 
 int execute_run(const RunArgs& args) {
@@ -26,6 +30,16 @@ int execute_run(const RunArgs& args) {
   if (args.flags.seed_given) options.seed = args.flags.seed;
   options.threads = args.flags.threads;
   options.quick = args.flags.quick;
+  options.resume = args.resume;
+  // Under mpirun every rank runs the experiment in lockstep; rank 0 alone writes the results
+  // (the others write into a scratch folder that is removed, and draw no figures).
+  const int rank = parallel::mpi_rank();
+  if (rank != 0) {
+    std::string scratch = "gaitlab-rank";
+    scratch += std::to_string(rank) + "-" + std::to_string(::getpid());
+    options.out_dir = std::filesystem::temp_directory_path() / scratch;
+    options.plot = false;
+  }
 
   experiments::RunOutcome outcome;
   try {
@@ -34,6 +48,10 @@ int execute_run(const RunArgs& args) {
     throw;
   } catch (const std::exception& e) {
     throw std::runtime_error("experiment " + name + " failed: " + e.what());
+  }
+  if (rank != 0) {
+    std::filesystem::remove_all(options.out_dir);
+    return kExitOk;
   }
   char seconds[32];
   std::snprintf(seconds, sizeof seconds, "%.3g", outcome.wall_time_s);
@@ -58,6 +76,9 @@ Command add_run_command(CLI::App& parent) {
   cmd->add_option("FILE", args->file, "Experiment file, e.g. experiments/fig3-2.toml")->required();
   cmd->add_option("-o,--out", args->out, "Output folder (default out/<experiment>)");
   add_run_flags(*cmd, args->flags);
+  cmd->add_flag("--resume", args->resume,
+                "Continue an interrupted run from its checkpoints (experiments that write them, "
+                "e.g. hopper-search); the result equals an uninterrupted run's");
   return {cmd, [args] { return execute_run(*args); }};
 }
 

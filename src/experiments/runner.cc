@@ -186,6 +186,7 @@ RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
   ctx.seed = seed;
   ctx.threads = options.threads;
   ctx.quick = options.quick;
+  ctx.resume = options.resume;
   ctx.writer = &writer;
   ctx.metrics = &outcome.metrics;
   ctx.config = &config;

@@ -22,6 +22,7 @@ struct RunContext {
   io::RunWriter* writer = nullptr;
   io::Metrics* metrics = nullptr;
   io::Config* config = nullptr;  // the run's configuration, for parameters_read()
+  bool resume = false;  // continue an interrupted run from its checkpoints (where it has any)
 
   /// Called by an experiment once it has read all its keys and before any heavy work: rejects
   /// unknown keys at once, so a typo does not cost a whole run.

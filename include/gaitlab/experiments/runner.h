@@ -22,6 +22,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;  // overrides the config's `seed` key; < 2^63
   int threads = 1;                    // >= 1
   bool quick = false;                 // passed to the experiment as ctx.quick
+  bool resume = false;                // passed to the experiment as ctx.resume
   bool plot = true;                   // run the experiment's plot script
   std::filesystem::path plot_dir = GAITLAB_SOURCE_DIR "/scripts/plot";
   std::filesystem::path python = "/usr/bin/python3";

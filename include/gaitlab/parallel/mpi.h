@@ -1,0 +1,59 @@
+#pragma once
+/// MPI (OpenMPI) for evaluating one objective across processes and machines.
+///
+/// The program initialises MPI only when it was launched by mpirun (OMPI_COMM_WORLD_SIZE in the
+/// environment), so the plain `gaitlab` binary, the tests and the benchmarks run without it.
+/// When MPI is not initialised every function here behaves as a world of one rank: rank 0 of
+/// size 1, collectives are copies. All calls are made from the main thread (MPI_THREAD_FUNNELED).
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace gaitlab::parallel {
+
+/// Initialises MPI for the life of the object when launched by mpirun, and finalises it at
+/// the end. At most one should exist, in main().
+class MpiSession {
+ public:
+  MpiSession(int* argc, char*** argv);
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  ~MpiSession();
+
+  /// Whether this process was started by mpirun (OMPI_COMM_WORLD_SIZE is set).
+  static bool launched_by_mpirun();
+
+ private:
+  bool initialised_ = false;
+};
+
+/// Whether MPI is initialised and not finalised.
+bool mpi_active();
+/// This process's rank in MPI_COMM_WORLD (0 without MPI).
+int mpi_rank();
+/// The number of ranks in MPI_COMM_WORLD (1 without MPI).
+int mpi_size();
+/// Aborts every rank with `code` (std::exit(code) without MPI). Used when one rank fails, so
+/// the others do not wait forever in a collective.
+[[noreturn]] void mpi_abort(int code);
+
+/// The half-open block [begin, end) of [0, n) that `rank` of `size` evaluates: contiguous,
+/// sizes differing by at most one, in rank order.
+struct Block {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+};
+Block block_of(std::size_t n, int rank, int size);
+
+/// Collective: every rank passes its block (block_of(n, rank, size)) of `n` values; rank 0
+/// receives all n in index order (other ranks get an empty vector).
+std::vector<double> gather_blocks(std::span<const double> mine, std::size_t n);
+/// Collective: rank 0's `value` on every rank.
+double broadcast(double value);
+/// Collective: rank 0's `text` on every rank.
+std::string broadcast(const std::string& text);
+/// Collective: rank 0's vector on every rank (the other ranks' input is ignored).
+std::vector<double> broadcast(std::vector<double> values);
+
+}  // namespace gaitlab::parallel

@@ -1,0 +1,109 @@
+#include "gaitlab/parallel/mpi.h"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace gaitlab::parallel {
+namespace {
+
+void check(int rc, const char* what) {
+  if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+}  // namespace
+
+bool MpiSession::launched_by_mpirun() { return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr; }
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  if (!launched_by_mpirun() || mpi_active()) return;
+  int provided = 0;
+  check(MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  initialised_ = true;
+}
+
+MpiSession::~MpiSession() {
+  if (initialised_ && mpi_active()) MPI_Finalize();
+}
+
+bool mpi_active() {
+  int initialised = 0;
+  int finalised = 0;
+  MPI_Initialized(&initialised);
+  MPI_Finalized(&finalised);
+  return initialised && !finalised;
+}
+
+int mpi_rank() {
+  if (!mpi_active()) return 0;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+int mpi_size() {
+  if (!mpi_active()) return 1;
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
+void mpi_abort(int code) {
+  if (mpi_active()) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+Block block_of(std::size_t n, int rank, int size) {
+  const auto r = static_cast<std::size_t>(rank);
+  const auto s = static_cast<std::size_t>(size);
+  return {n * r / s, n * (r + 1) / s};
+}
+
+std::vector<double> gather_blocks(std::span<const double> mine, std::size_t n) {
+  const int size = mpi_size();
+  if (size == 1) return {mine.begin(), mine.end()};
+  const int rank = mpi_rank();
+  std::vector<int> counts(size), displs(size);
+  for (int r = 0; r < size; ++r) {
+    const Block b = block_of(n, r, size);
+    counts[r] = static_cast<int>(b.end - b.begin);
+    displs[r] = static_cast<int>(b.begin);
+  }
+  if (static_cast<int>(mine.size()) != counts[rank]) {
+    throw std::logic_error("gather_blocks: this rank's block has the wrong size");
+  }
+  std::vector<double> all(rank == 0 ? n : 0);
+  check(MPI_Gatherv(mine.data(), counts[rank], MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                    MPI_DOUBLE, 0, MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  return all;
+}
+
+double broadcast(double value) {
+  if (mpi_size() == 1) return value;
+  check(MPI_Bcast(&value, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  return value;
+}
+
+std::string broadcast(const std::string& text) {
+  if (mpi_size() == 1) return text;
+  std::uint64_t length = text.size();
+  check(MPI_Bcast(&length, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  std::string out = mpi_rank() == 0 ? text : std::string(length, '\0');
+  check(MPI_Bcast(out.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  return out;
+}
+
+std::vector<double> broadcast(std::vector<double> values) {
+  if (mpi_size() == 1) return values;
+  std::uint64_t length = values.size();
+  check(MPI_Bcast(&length, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  values.resize(length);
+  check(MPI_Bcast(values.data(), static_cast<int>(length), MPI_DOUBLE, 0, MPI_COMM_WORLD),
+        "MPI_Bcast");
+  return values;
+}
+
+}  // namespace gaitlab::parallel
