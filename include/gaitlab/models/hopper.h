@@ -1,0 +1,293 @@
+#pragma once
+/// Raibert's planar one-leg hopper (thesis 6.1; Raibert 1986, parameters of p. 172 as in
+/// Tedrake's reimplementation): a body (mass m, inertia J) on a hip joint, a telescoping leg
+/// (mass m_l, inertia J_l) with a massless point foot, a passive leg spring, a stiff leg stop
+/// at full extension, and a piecewise-linear spring–damper ground.
+///
+/// Coordinates q = (x_ft, z_ft, θ, φ, r): foot position [m] (z up), leg angle θ and body angle
+/// φ from the vertical [rad], positive when the hip / the body's top lean toward +x (a
+/// clockwise rotation in the x–z plane), and leg length r [m] (foot to hip). Then
+///
+///   leg COM  p_l = (x_ft + l1 sin θ,  z_ft + l1 cos θ)
+///   hip      p_h = (x_ft + r sin θ,   z_ft + r cos θ)
+///   body COM p_b = p_h + l2 (sin φ, cos φ)              (the body's COM sits above the hip)
+///
+/// Derivation (Lagrangian): with the 2×5 Jacobians J_l = ∂p_l/∂q, J_b = ∂p_b/∂q,
+/// T = ½ m_l |J_l q̇|² + ½ m |J_b q̇|² + ½ J_l θ̇² + ½ J φ̇², V = g(m_l z_l + m z_b), so
+///   M(q) q̈ = Q − m_l J_lᵀ (J̇_l q̇) − m J_bᵀ (J̇_b q̇) − g J_lᵀ(0, m_l) − g J_bᵀ(0, m),
+///   M = m_l J_lᵀJ_l + m J_bᵀJ_b + diag(0, 0, J_l, J, 0),
+///   J̇_l q̇ = −l1 θ̇² (sin θ, cos θ),
+///   J̇_b q̇ = (2ṙθ̇ cos θ − rθ̇² sin θ − l2 φ̇² sin φ,  −2ṙθ̇ sin θ − rθ̇² cos θ − l2 φ̇² cos φ),
+/// with generalized forces Q = (F_x, F_z, τ, −τ, F_r): the ground force at the foot, the hip
+/// torque τ acting on the leg (+θ) with its reaction on the body (−φ), and the total force
+/// along the leg F_r = k_l (r_s0 − r) + F_leg + F_stop pushing hip and foot apart. M is 5×5
+/// symmetric positive definite for every q (the foot is massless but fixed to the leg), and is
+/// solved by a fixed-size LDLᵀ. The thesis's printed 6.1 rows are Raibert's force-balance form
+/// of the same dynamics; tests/models/hopper_test.cc evaluates them on our accelerations and
+/// records which rows hold (see the discrepancy list in README.md, "Planar one-leg hopper").
+///
+/// Ground (6.1 with its signs corrected, so the spring pushes back): while z_ft < 0,
+///   F_x = −k_g (x_ft − x_td) − b_g ẋ_ft,   F_z = max(0, −k_g z_ft − b_g ż_ft),
+/// x_td being the touchdown point (state component 10, set by the touchdown reset of the
+/// closed loop). The clamp F_z >= 0 keeps the damper from gluing the foot to the ground; the
+/// thesis prints F_x = k_g(x_ft − x_td) − b_g ẋ_ft and F_y = k_g y_ft − b_g ẏ_ft, whose springs
+/// pull the foot further in. Leg stop: F_stop = −k_stop (r − r_s0) − b_stop ṙ for r > r_s0.
+///
+/// Every kink of the vector field lies on a zero of one of the functions in HopperKinks
+/// (z_ft, the clamp's argument, r − r_s0), so a closed loop can declare them as guards.
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "gaitlab/models/require_parameter.h"
+#include "gaitlab/sim/state.h"
+
+namespace gaitlab::models {
+
+/// Physical constants of the hopper (Raibert 1986, p. 172). Validated by validate().
+struct HopperParameters {
+  double body_mass = 10;          // m [kg], > 0
+  double body_inertia = 10;       // J about the body COM [kg m²], > 0
+  double leg_mass = 1;            // m_l [kg], > 0
+  double leg_inertia = 1;         // J_l about the leg COM [kg m²], > 0
+  double gravity = 9.8;           // g [m/s²], >= 0
+  double foot_to_leg_com = 0.5;   // l1 [m], > 0
+  double hip_to_body_com = 0.4;   // l2 [m], >= 0
+  double leg_stiffness = 1e3;     // k_l [N/m], >= 0
+  double leg_rest_length = 1;     // r_s0 [m], > l1
+  double stop_stiffness = 1e5;    // k_stop [N/m], >= 0
+  double stop_damping = 1e3;      // b_stop [N s/m], >= 0
+  double ground_stiffness = 1e4;  // k_g [N/m], >= 0
+  double ground_damping = 300;    // b_g [N s/m], >= 0
+  double body_radius = 0.2;       // envelope of the hip and the body about their points [m],
+                                  // >= 0: the fall check (our choice; the thesis gives none)
+  bool ground = true;             // false removes the ground (free flight), for tests
+
+  /// Throws std::invalid_argument naming the first parameter out of its range.
+  void validate() const {
+    constexpr std::string_view kName = "Hopper";
+    require_finite_parameter(body_mass > 0, kName, "body_mass", body_mass, "(0, inf)");
+    require_finite_parameter(body_inertia > 0, kName, "body_inertia", body_inertia, "(0, inf)");
+    require_finite_parameter(leg_mass > 0, kName, "leg_mass", leg_mass, "(0, inf)");
+    require_finite_parameter(leg_inertia > 0, kName, "leg_inertia", leg_inertia, "(0, inf)");
+    require_finite_parameter(gravity >= 0, kName, "gravity", gravity, "[0, inf)");
+    require_finite_parameter(foot_to_leg_com > 0, kName, "foot_to_leg_com", foot_to_leg_com,
+                             "(0, inf)");
+    require_finite_parameter(hip_to_body_com >= 0, kName, "hip_to_body_com", hip_to_body_com,
+                             "[0, inf)");
+    require_finite_parameter(leg_stiffness >= 0, kName, "leg_stiffness", leg_stiffness, "[0, inf)");
+    require_finite_parameter(leg_rest_length > foot_to_leg_com, kName, "leg_rest_length",
+                             leg_rest_length, "(foot_to_leg_com, inf)");
+    require_finite_parameter(stop_stiffness >= 0, kName, "stop_stiffness", stop_stiffness,
+                             "[0, inf)");
+    require_finite_parameter(stop_damping >= 0, kName, "stop_damping", stop_damping, "[0, inf)");
+    require_finite_parameter(ground_stiffness >= 0, kName, "ground_stiffness", ground_stiffness,
+                             "[0, inf)");
+    require_finite_parameter(ground_damping >= 0, kName, "ground_damping", ground_damping,
+                             "[0, inf)");
+    require_finite_parameter(body_radius >= 0 && body_radius < leg_rest_length, kName,
+                             "body_radius", body_radius, "[0, leg_rest_length)");
+  }
+  /// m + m_l [kg].
+  double total_mass() const { return body_mass + leg_mass; }
+};
+
+/// Positions of the hopper's points in the world (x, z) [m].
+struct HopperPoints {
+  Eigen::Vector2d foot, leg_com, hip, body_com;
+};
+
+/// The hopper as a control::ControlledModel: ẋ = f(x, u), u = (τ [N m], F_leg [N]).
+class Hopper {
+ public:
+  /// The ten mechanical states and the ground spring's anchor x_td (constant in the flow).
+  struct State : sim::StateVector<11> {
+    using StateVector::StateVector;
+    double foot_x() const { return (*this)[0]; }      // x_ft [m]
+    double foot_z() const { return (*this)[1]; }      // z_ft [m] (the thesis's y_ft)
+    double leg_angle() const { return (*this)[2]; }   // θ [rad]
+    double body_angle() const { return (*this)[3]; }  // φ [rad]
+    double leg_length() const { return (*this)[4]; }  // r [m]
+    double foot_x_rate() const { return (*this)[5]; }
+    double foot_z_rate() const { return (*this)[6]; }
+    double leg_angle_rate() const { return (*this)[7]; }
+    double body_angle_rate() const { return (*this)[8]; }
+    double leg_length_rate() const { return (*this)[9]; }
+    double touchdown_x() const { return (*this)[10]; }  // x_td [m]
+    double& touchdown_x() { return (*this)[10]; }
+    Eigen::Matrix<double, 5, 1> q() const { return this->template head<5>(); }
+    Eigen::Matrix<double, 5, 1> qdot() const { return this->template segment<5>(5); }
+  };
+  /// (τ_hip [N m] on the leg, +θ; F_leg [N] along the leg, + lengthens it).
+  using Input = Eigen::Matrix<double, 2, 1>;
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
+  using Mat5 = Eigen::Matrix<double, 5, 5>;
+
+  Hopper() : Hopper(HopperParameters{}) {}
+  /// Throws std::invalid_argument for parameters out of range (HopperParameters::validate).
+  explicit Hopper(const HopperParameters& p) : p_(p) { p_.validate(); }
+  const HopperParameters& parameters() const { return p_; }
+
+  /// Ground reaction (F_x, F_z) [N] at the foot (zero above the ground).
+  Eigen::Vector2d ground_force(const State& x) const {
+    if (!p_.ground || x.foot_z() >= 0) return Eigen::Vector2d::Zero();
+    const double fz =
+        std::max(0.0, -p_.ground_stiffness * x.foot_z() - p_.ground_damping * x.foot_z_rate());
+    const double fx =
+        -p_.ground_stiffness * (x.foot_x() - x.touchdown_x()) - p_.ground_damping * x.foot_x_rate();
+    return {fx, fz};
+  }
+  /// Passive force along the leg [N]: spring plus stop (positive pushes the hip away).
+  double passive_leg_force(const State& x) const {
+    const double stretch = x.leg_length() - p_.leg_rest_length;
+    double f = -p_.leg_stiffness * stretch;
+    if (stretch > 0) f += -p_.stop_stiffness * stretch - p_.stop_damping * x.leg_length_rate();
+    return f;
+  }
+
+  /// Mass matrix M(q) and the right-hand side Q − bias − gravity of M q̈ = rhs.
+  void dynamics_terms(const State& x, const Input& u, Mat5& m, Vec5& rhs) const {
+    const double th = x.leg_angle(), ph = x.body_angle(), r = x.leg_length();
+    const double st = std::sin(th), ct = std::cos(th), sp = std::sin(ph), cp = std::cos(ph);
+    const double l1 = p_.foot_to_leg_com, l2 = p_.hip_to_body_com;
+    Eigen::Matrix<double, 2, 5> jl, jb;
+    jl << 1, 0, l1 * ct, 0, 0, 0, 1, -l1 * st, 0, 0;
+    jb << 1, 0, r * ct, l2 * cp, st, 0, 1, -r * st, -l2 * sp, ct;
+    const double td = x.leg_angle_rate(), pd = x.body_angle_rate(), rd = x.leg_length_rate();
+    const Eigen::Vector2d bias_l(-l1 * td * td * st, -l1 * td * td * ct);
+    const Eigen::Vector2d bias_b(2 * rd * td * ct - r * td * td * st - l2 * pd * pd * sp,
+                                 -2 * rd * td * st - r * td * td * ct - l2 * pd * pd * cp);
+    const double ml = p_.leg_mass, mb = p_.body_mass, g = p_.gravity;
+    m.noalias() = ml * jl.transpose() * jl;
+    m.noalias() += mb * jb.transpose() * jb;
+    m(2, 2) += p_.leg_inertia;
+    m(3, 3) += p_.body_inertia;
+    const Eigen::Vector2d fl(-ml * bias_l.x(), -ml * (bias_l.y() + g));
+    const Eigen::Vector2d fb(-mb * bias_b.x(), -mb * (bias_b.y() + g));
+    rhs.noalias() = jl.transpose() * fl;
+    rhs.noalias() += jb.transpose() * fb;
+    const Eigen::Vector2d fg = ground_force(x);
+    rhs[0] += fg.x();
+    rhs[1] += fg.y();
+    rhs[2] += u[0];
+    rhs[3] -= u[0];
+    rhs[4] += passive_leg_force(x) + u[1];
+  }
+
+  /// q̈ (5 accelerations) at state x under input u.
+  Vec5 accelerations(const State& x, const Input& u) const {
+    Mat5 m;
+    Vec5 rhs;
+    dynamics_terms(x, u, m, rhs);
+    return m.ldlt().solve(rhs);
+  }
+
+  /// ẋ = f(x, u); the anchor x_td has zero rate.
+  State derivative(double /*t*/, const State& x, const Input& u) const {
+    State d;
+    d.template head<5>() = x.template segment<5>(5);
+    d.template segment<5>(5) = accelerations(x, u);
+    d[10] = 0;
+    return d;
+  }
+
+  /// World positions of foot, leg COM, hip and body COM.
+  HopperPoints points(const State& x) const {
+    const double st = std::sin(x.leg_angle()), ct = std::cos(x.leg_angle());
+    const Eigen::Vector2d foot(x.foot_x(), x.foot_z());
+    const Eigen::Vector2d hip = foot + x.leg_length() * Eigen::Vector2d(st, ct);
+    return {foot, foot + p_.foot_to_leg_com * Eigen::Vector2d(st, ct), hip,
+            hip + p_.hip_to_body_com *
+                      Eigen::Vector2d(std::sin(x.body_angle()), std::cos(x.body_angle()))};
+  }
+  /// Velocity of the body COM (ẋ_b, ż_b) [m/s].
+  Eigen::Vector2d body_velocity(const State& x) const {
+    const double st = std::sin(x.leg_angle()), ct = std::cos(x.leg_angle());
+    const double r = x.leg_length(), td = x.leg_angle_rate(), rd = x.leg_length_rate();
+    const double l2 = p_.hip_to_body_com, pd = x.body_angle_rate();
+    return {x.foot_x_rate() + rd * st + r * ct * td + l2 * std::cos(x.body_angle()) * pd,
+            x.foot_z_rate() + rd * ct - r * st * td - l2 * std::sin(x.body_angle()) * pd};
+  }
+  /// Velocity of the leg COM [m/s].
+  Eigen::Vector2d leg_velocity(const State& x) const {
+    const double l1 = p_.foot_to_leg_com, td = x.leg_angle_rate();
+    return {x.foot_x_rate() + l1 * std::cos(x.leg_angle()) * td,
+            x.foot_z_rate() - l1 * std::sin(x.leg_angle()) * td};
+  }
+  /// Whole-robot COM position [m].
+  Eigen::Vector2d center_of_mass(const State& x) const {
+    const auto pts = points(x);
+    return (p_.leg_mass * pts.leg_com + p_.body_mass * pts.body_com) / p_.total_mass();
+  }
+  /// Linear momentum (p_x, p_z) [kg m/s].
+  Eigen::Vector2d linear_momentum(const State& x) const {
+    return p_.leg_mass * leg_velocity(x) + p_.body_mass * body_velocity(x);
+  }
+  /// Angular momentum about the world origin, positive in the +θ (clockwise) sense [kg m²/s].
+  double angular_momentum(const State& x) const {
+    const auto pts = points(x);
+    auto cw = [](const Eigen::Vector2d& p, const Eigen::Vector2d& v) {
+      return p.y() * v.x() - p.x() * v.y();  // clockwise moment of momentum in x–z
+    };
+    return p_.leg_mass * cw(pts.leg_com, leg_velocity(x)) +
+           p_.body_mass * cw(pts.body_com, body_velocity(x)) + p_.leg_inertia * x.leg_angle_rate() +
+           p_.body_inertia * x.body_angle_rate();
+  }
+  /// Kinetic + gravitational + leg-spring + stop-spring + ground-spring energy [J]. Conserved
+  /// with the ground off (or undamped), b_stop = 0 and u = 0.
+  double energy(const State& x) const {
+    const Vec5 qd = x.qdot();
+    Mat5 m;
+    Vec5 rhs;
+    dynamics_terms(x, Input::Zero(), m, rhs);
+    const auto pts = points(x);
+    const double stretch = x.leg_length() - p_.leg_rest_length;
+    double e = 0.5 * qd.dot(m * qd) +
+               p_.gravity * (p_.leg_mass * pts.leg_com.y() + p_.body_mass * pts.body_com.y()) +
+               0.5 * p_.leg_stiffness * stretch * stretch;
+    if (stretch > 0) e += 0.5 * p_.stop_stiffness * stretch * stretch;
+    if (p_.ground && x.foot_z() < 0) {
+      const double dx = x.foot_x() - x.touchdown_x();
+      e += 0.5 * p_.ground_stiffness * (x.foot_z() * x.foot_z() + dx * dx);
+    }
+    return e;
+  }
+
+  /// A state at rest with the given angles and leg length r, placed so that the whole-robot
+  /// COM is at (com_x, com_z) (thesis 6.4's drop: COM stationary at (0, 2.5 m)).
+  State at_rest_with_com(double body_angle, double leg_angle, double leg_length, double com_x,
+                         double com_z) const {
+    State s;
+    s[2] = leg_angle;
+    s[3] = body_angle;
+    s[4] = leg_length;
+    const Eigen::Vector2d c = center_of_mass(s);  // foot at the origin
+    s[0] = com_x - c.x();
+    s[1] = com_z - c.y();
+    s[10] = s[0];
+    return s;
+  }
+
+ private:
+  HopperParameters p_;
+};
+
+/// Functions whose zeros hold every kink of Hopper's vector field (guards for a closed loop).
+struct HopperKinks {
+  /// z_ft: contact begins / ends.
+  static double contact(const Hopper::State& x) { return x.foot_z(); }
+  /// The normal force's clamp: −k_g min(z_ft, 0) − b_g ż_ft. Continuous, equal to the clamp's
+  /// argument in contact, so its zero in contact is where F_z reaches 0.
+  static double normal_force_clamp(const HopperParameters& p, const Hopper::State& x) {
+    return -p.ground_stiffness * std::min(x.foot_z(), 0.0) - p.ground_damping * x.foot_z_rate();
+  }
+  /// r − r_s0: the leg stop engages / releases.
+  static double leg_stop(const HopperParameters& p, const Hopper::State& x) {
+    return x.leg_length() - p.leg_rest_length;
+  }
+};
+
+}  // namespace gaitlab::models

@@ -1,0 +1,168 @@
+// The planar one-leg hopper's physics (thesis 6.1): energy and momentum conservation, mirror
+// symmetry, a ground that pushes back, and parameter validation.
+#include "gaitlab/models/hopper.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "gaitlab/control/controlled_model.h"
+#include "gaitlab/sim/simulate.h"
+
+namespace gaitlab::models {
+namespace {
+
+static_assert(control::ControlledModel<Hopper>);
+
+// A state in flight with every rate non-zero and the leg beyond its rest length, so that the
+// leg spring and the stop both act.
+Hopper::State tumbling_state() {
+  Hopper::State s;
+  s << 0.3, 1.5, 0.4, -0.7, 1.02, 0.5, 1.2, -2.0, 3.0, 0.8, 0.0;
+  return s;
+}
+
+sim::SimulationOptions tight(double t_final) {
+  sim::SimulationOptions o;
+  o.t_final = t_final;
+  o.integrator.rtol = o.integrator.atol = 1e-11;
+  o.record_events = false;
+  return o;
+}
+
+TEST(Hopper, EnergyIsConservedWithoutGroundActuatorsOrStopDamping) {
+  HopperParameters p;
+  p.ground = false;
+  p.stop_damping = 0;
+  const Hopper h(p);
+  const control::ClosedLoop loop{
+      h, [](double, const Hopper::State&) { return Hopper::Input::Zero().eval(); }};
+  const Hopper::State x0 = tumbling_state();
+  const double e0 = h.energy(x0);
+  const auto r = sim::simulate(loop, x0, 0.0, tight(2.0));
+  ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
+  // The stop engages and releases many times (a kink in the force, none in the energy).
+  EXPECT_NE(x0.leg_length(), r.x.leg_length());
+  EXPECT_NEAR(h.energy(r.x), e0, 1e-7 * std::abs(e0));
+  // With the stop's damper the energy must fall: the test above can fail.
+  p.stop_damping = 1e3;
+  const Hopper damped(p);
+  const control::ClosedLoop damped_loop{
+      damped, [](double, const Hopper::State&) { return Hopper::Input::Zero().eval(); }};
+  const auto rd = sim::simulate(damped_loop, x0, 0.0, tight(2.0));
+  EXPECT_LT(damped.energy(rd.x), e0 - 1e-3);
+}
+
+TEST(Hopper, MomentumIsConservedInFlightWithoutGravityUnderInternalActuation) {
+  HopperParameters p;
+  p.ground = false;
+  p.gravity = 0;
+  const Hopper h(p);
+  // Hip torque and leg force act between leg and body: internal, so they change neither
+  // linear nor angular momentum.
+  const control::ClosedLoop loop{
+      h, [](double t, const Hopper::State&) { return Hopper::Input(20 * std::sin(5 * t), 150.0); }};
+  const Hopper::State x0 = tumbling_state();
+  const auto r = sim::simulate(loop, x0, 0.0, tight(1.5));
+  ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
+  const Eigen::Vector2d p0 = h.linear_momentum(x0), p1 = h.linear_momentum(r.x);
+  EXPECT_NEAR(p1.x(), p0.x(), 1e-8);
+  EXPECT_NEAR(p1.y(), p0.y(), 1e-8);
+  EXPECT_NEAR(h.angular_momentum(r.x), h.angular_momentum(x0), 1e-8);
+  // The body did turn: the actuation is not trivially zero.
+  EXPECT_GT(std::abs(r.x.body_angle() - x0.body_angle()), 0.1);
+}
+
+TEST(Hopper, GravityAcceleratesTheCentreOfMassAtG) {
+  HopperParameters p;
+  p.ground = false;
+  const Hopper h(p);
+  const Hopper::State x = tumbling_state();
+  const auto qdd = h.accelerations(x, Hopper::Input(7.0, -40.0));
+  // Total momentum rate = external force = −(m + m_l) g ẑ: check by a central difference of
+  // the second-order Taylor expansions of the state about x.
+  const double dt = 1e-5;
+  Hopper::State xp = x, xm = x;
+  xp.template head<5>() += dt * x.qdot() + 0.5 * dt * dt * qdd;
+  xp.template segment<5>(5) += dt * qdd;
+  xm.template head<5>() += -dt * x.qdot() + 0.5 * dt * dt * qdd;
+  xm.template segment<5>(5) -= dt * qdd;
+  const Eigen::Vector2d dp = (h.linear_momentum(xp) - h.linear_momentum(xm)) / (2 * dt);
+  EXPECT_NEAR(dp.x(), 0.0, 1e-3);
+  EXPECT_NEAR(dp.y(), -p.total_mass() * p.gravity, 1e-3);
+}
+
+TEST(Hopper, MirroringXMirrorsTheDynamics) {
+  const Hopper h;
+  Hopper::State x = tumbling_state();
+  x[1] = -0.01;  // in contact, so the ground acts too
+  x[10] = 0.25;
+  Hopper::State m = x;
+  for (int i : {0, 2, 3, 5, 7, 8, 10}) m[i] = -x[i];
+  const Hopper::Input u(12.0, 30.0), um(-12.0, 30.0);
+  const auto d = h.derivative(0, x, u), dm = h.derivative(0, m, um);
+  for (int i = 0; i < 11; ++i) {
+    const double sign =
+        (i == 0 || i == 2 || i == 3 || i == 5 || i == 7 || i == 8 || i == 10) ? -1.0 : 1.0;
+    EXPECT_NEAR(dm[i], sign * d[i], 1e-9 * (1 + std::abs(d[i]))) << i;
+  }
+}
+
+TEST(Hopper, TheGroundPushesBack) {
+  const Hopper h;
+  Hopper::State x = h.at_rest_with_com(0, 0, 1.0, 0, 1.0);
+  x[1] = -0.01;  // 1 cm into the ground, at rest
+  x[10] = x[0];
+  EXPECT_GT(h.ground_force(x).y(), 0);
+  EXPECT_NEAR(h.ground_force(x).y(), 1e4 * 0.01, 1e-9);
+  x[0] = x[10] + 0.02;  // dragged 2 cm in +x from where it landed
+  EXPECT_LT(h.ground_force(x).x(), 0);
+  x[6] = 5;  // leaving fast: the damper may not pull it back in
+  EXPECT_EQ(h.ground_force(x).y(), 0);
+  x[1] = 0.01;  // above the ground: no force
+  EXPECT_EQ(h.ground_force(x).norm(), 0);
+  // A foot in the ground accelerates upward.
+  Hopper::State y = h.at_rest_with_com(0, 0, 1.0, 0, 1.0);
+  y[1] = -0.05;
+  y[10] = y[0];
+  EXPECT_GT(h.accelerations(y, Hopper::Input::Zero())[1], 0);
+}
+
+TEST(Hopper, LegStopPushesTheLegBackIn) {
+  const Hopper h;
+  Hopper::State x = tumbling_state();
+  x[4] = 1.01;
+  x[9] = 0;
+  EXPECT_NEAR(h.passive_leg_force(x), -1e3 * 0.01 - 1e5 * 0.01, 1e-9);
+  x[4] = 0.9;
+  EXPECT_NEAR(h.passive_leg_force(x), 1e3 * 0.1, 1e-9);
+}
+
+TEST(Hopper, DropIsAtRestWithTheComWhereAsked) {
+  const Hopper h;
+  const auto s = h.at_rest_with_com(0.8, -0.3, 1.0, 0.0, 2.5);
+  const Eigen::Vector2d c = h.center_of_mass(s);
+  EXPECT_NEAR(c.x(), 0.0, 1e-12);
+  EXPECT_NEAR(c.y(), 2.5, 1e-12);
+  EXPECT_EQ(s.qdot().norm(), 0);
+  EXPECT_EQ(s.body_angle(), 0.8);
+  EXPECT_EQ(s.leg_angle(), -0.3);
+}
+
+TEST(Hopper, RejectsParametersOutOfRangeByName) {
+  HopperParameters p;
+  p.leg_mass = -1;
+  try {
+    const Hopper h(p);
+    FAIL() << "accepted a negative leg mass";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("leg_mass"), std::string::npos) << e.what();
+  }
+  p = HopperParameters{};
+  p.leg_rest_length = 0.4;  // shorter than foot-to-leg-COM
+  EXPECT_THROW(Hopper{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitlab::models
