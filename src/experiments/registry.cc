@@ -11,6 +11,7 @@
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/experiments/frontal_plane.h"
+#include "gaitlab/experiments/hopper_search.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -38,6 +39,9 @@ constexpr std::array kRegistry{
     Experiment{"frontal-plane", "Sec. 4.4",
                "Frontal-plane rocking: frequency against Rf, energy lost per impact",
                "frontal-plane.py", &run_frontal_plane},
+    Experiment{"hopper-search", "Sec. 6.4",
+               "Policy search for the hopper: simplex vs CMA-ES vs SPSA-Adam on one budget",
+               "hopper-search.py", &run_hopper_search},
 };
 
 }  // namespace
