@@ -11,6 +11,7 @@
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/experiments/frontal_plane.h"
+#include "gaitlab/experiments/hopper_experiments.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -38,6 +39,12 @@ constexpr std::array kRegistry{
     Experiment{"frontal-plane", "Sec. 4.4",
                "Frontal-plane rocking: frequency against Rf, energy lost per impact",
                "frontal-plane.py", &run_frontal_plane},
+    Experiment{"fig6-2", "Fig. 6-2",
+               "Raibert's hopper controller falls from a large body angle; its steady gait",
+               "fig6-2.py", &run_fig6_2},
+    Experiment{"fig6-4", "Fig. 6-4",
+               "Regions of stability of the Raibert and the augmented hopper controllers",
+               "fig6-4.py", &run_fig6_4},
 };
 
 }  // namespace

@@ -48,6 +48,7 @@ Gait steady_gait(const HopperTask& task, const HopperTrace& tr, int hops) {
 TEST(HopperTask, RaibertControllerHopsSteadilyBelowTheCommandedSpeed) {
   HopperTaskOptions o;
   o.horizon = 20;
+  o.tolerance = 1e-6;  // the figures' tolerance (the search's 1e-4 perturbs the gait by ~5 cm)
   const HopperTask task(o);
   const auto tr = task.trace({}, {0.0, 0.0, 1.8}, 0.01);
   ASSERT_FALSE(tr.rollout.fell);

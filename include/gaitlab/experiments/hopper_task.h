@@ -51,9 +51,11 @@ struct HopperTaskOptions {
   models::RaibertGains gains;
   models::RaibertForm form = models::RaibertForm::kAutonomous;
   models::HopperCost cost;
-  models::HopperNetwork network;    // π_w's shape and output scales
-  double horizon = 5;               // T [s], > 0
-  double tolerance = 1e-6;          // Dormand–Prince rtol = atol, in [1e-13, 1e-2]
+  models::HopperNetwork network;  // π_w's shape and output scales
+  double horizon = 5;             // T [s], > 0
+  // Dormand–Prince rtol = atol, in [1e-13, 1e-2]. At 1e-4, over 400 drops of 6.4 against
+  // 1e-10: the same fall / no-fall outcome for all, cost error mean 1.4e-3, max 0.05.
+  double tolerance = 1e-4;
   double event_tolerance = 1e-9;    // event location [s], in [1e-13, 1e-3]
   std::int64_t max_steps = 200000;  // step budget per rollout, >= 1
   double drop_height = 2.5;         // COM height of sample_initial_conditions' drops [m], > 0

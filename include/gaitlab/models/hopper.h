@@ -100,6 +100,13 @@ struct HopperPoints {
   Eigen::Vector2d foot, leg_com, hip, body_com;
 };
 
+/// sin and cos of the leg and body angles, computed once per evaluation and shared by the
+/// dynamics, the kinematics, the controller and the cost.
+struct HopperTrig {
+  double st, ct;  // sin θ, cos θ
+  double sp, cp;  // sin φ, cos φ
+};
+
 /// The hopper as a control::ControlledModel: ẋ = f(x, u), u = (τ [N m], F_leg [N]).
 class Hopper {
  public:
@@ -148,10 +155,21 @@ class Hopper {
     return f;
   }
 
+  /// sin and cos of θ and φ at x.
+  static HopperTrig trig(const State& x) {
+    return {std::sin(x.leg_angle()), std::cos(x.leg_angle()), std::sin(x.body_angle()),
+            std::cos(x.body_angle())};
+  }
+
   /// Mass matrix M(q) and the right-hand side Q − bias − gravity of M q̈ = rhs.
   void dynamics_terms(const State& x, const Input& u, Mat5& m, Vec5& rhs) const {
-    const double th = x.leg_angle(), ph = x.body_angle(), r = x.leg_length();
-    const double st = std::sin(th), ct = std::cos(th), sp = std::sin(ph), cp = std::cos(ph);
+    dynamics_terms(x, trig(x), u, m, rhs);
+  }
+  /// As above with the angles' sin and cos given (tr == trig(x)).
+  void dynamics_terms(const State& x, const HopperTrig& tr, const Input& u, Mat5& m,
+                      Vec5& rhs) const {
+    const double r = x.leg_length();
+    const double st = tr.st, ct = tr.ct, sp = tr.sp, cp = tr.cp;
     const double l1 = p_.foot_to_leg_com, l2 = p_.hip_to_body_com;
     Eigen::Matrix<double, 2, 5> jl, jb;
     jl << 1, 0, l1 * ct, 0, 0, 0, 1, -l1 * st, 0, 0;
@@ -178,38 +196,45 @@ class Hopper {
   }
 
   /// q̈ (5 accelerations) at state x under input u.
-  Vec5 accelerations(const State& x, const Input& u) const {
+  Vec5 accelerations(const State& x, const Input& u) const { return accelerations(x, trig(x), u); }
+  /// As above with tr == trig(x).
+  Vec5 accelerations(const State& x, const HopperTrig& tr, const Input& u) const {
     Mat5 m;
     Vec5 rhs;
-    dynamics_terms(x, u, m, rhs);
+    dynamics_terms(x, tr, u, m, rhs);
     return m.ldlt().solve(rhs);
   }
 
   /// ẋ = f(x, u); the anchor x_td has zero rate.
   State derivative(double /*t*/, const State& x, const Input& u) const {
+    return derivative(x, trig(x), u);
+  }
+  /// As above with tr == trig(x).
+  State derivative(const State& x, const HopperTrig& tr, const Input& u) const {
     State d;
     d.template head<5>() = x.template segment<5>(5);
-    d.template segment<5>(5) = accelerations(x, u);
+    d.template segment<5>(5) = accelerations(x, tr, u);
     d[10] = 0;
     return d;
   }
 
   /// World positions of foot, leg COM, hip and body COM.
-  HopperPoints points(const State& x) const {
-    const double st = std::sin(x.leg_angle()), ct = std::cos(x.leg_angle());
+  HopperPoints points(const State& x) const { return points(x, trig(x)); }
+  /// As above with tr == trig(x).
+  HopperPoints points(const State& x, const HopperTrig& tr) const {
     const Eigen::Vector2d foot(x.foot_x(), x.foot_z());
-    const Eigen::Vector2d hip = foot + x.leg_length() * Eigen::Vector2d(st, ct);
-    return {foot, foot + p_.foot_to_leg_com * Eigen::Vector2d(st, ct), hip,
-            hip + p_.hip_to_body_com *
-                      Eigen::Vector2d(std::sin(x.body_angle()), std::cos(x.body_angle()))};
+    const Eigen::Vector2d hip = foot + x.leg_length() * Eigen::Vector2d(tr.st, tr.ct);
+    return {foot, foot + p_.foot_to_leg_com * Eigen::Vector2d(tr.st, tr.ct), hip,
+            hip + p_.hip_to_body_com * Eigen::Vector2d(tr.sp, tr.cp)};
   }
   /// Velocity of the body COM (ẋ_b, ż_b) [m/s].
-  Eigen::Vector2d body_velocity(const State& x) const {
-    const double st = std::sin(x.leg_angle()), ct = std::cos(x.leg_angle());
+  Eigen::Vector2d body_velocity(const State& x) const { return body_velocity(x, trig(x)); }
+  /// As above with tr == trig(x).
+  Eigen::Vector2d body_velocity(const State& x, const HopperTrig& tr) const {
     const double r = x.leg_length(), td = x.leg_angle_rate(), rd = x.leg_length_rate();
     const double l2 = p_.hip_to_body_com, pd = x.body_angle_rate();
-    return {x.foot_x_rate() + rd * st + r * ct * td + l2 * std::cos(x.body_angle()) * pd,
-            x.foot_z_rate() + rd * ct - r * st * td - l2 * std::sin(x.body_angle()) * pd};
+    return {x.foot_x_rate() + rd * tr.st + r * tr.ct * td + l2 * tr.cp * pd,
+            x.foot_z_rate() + rd * tr.ct - r * tr.st * td - l2 * tr.sp * pd};
   }
   /// Velocity of the leg COM [m/s].
   Eigen::Vector2d leg_velocity(const State& x) const {

@@ -95,11 +95,15 @@ struct HopperCost {
   double body_angle = 0;  // φ_d [rad]
   double speed = 0.5;     // ẋ_d [m/s]
 
+  /// g for body COM height y [m], body angle φ [rad] and body COM forward speed ẋ [m/s].
+  double running(double y, double phi, double xdot) const {
+    const double dy = y - height;
+    const double dv = xdot - speed;
+    return 0.5 * dy * dy + (1 - std::cos(phi - body_angle)) + 0.5 * dv * dv;
+  }
   /// g(x) for the plant state x.
   double running(const Hopper& hopper, const Hopper::State& x) const {
-    const double dy = hopper.points(x).body_com.y() - height;
-    const double dv = hopper.body_velocity(x).x() - speed;
-    return 0.5 * dy * dy + (1 - std::cos(x.body_angle() - body_angle)) + 0.5 * dv * dv;
+    return running(hopper.points(x).body_com.y(), x.body_angle(), hopper.body_velocity(x).x());
   }
 };
 
@@ -166,25 +170,29 @@ class HopperLoop {
   /// u = π_raibert(x) + π_w(x).
   Hopper::Input control(const State& x) const {
     const Hopper::State p = x.plant();
-    const double ts = form_ == RaibertForm::kAutonomous ? gains_.stance_time : x.stance_time();
-    Hopper::Input u = raibert_control(gains_, hopper_, phase(x), ts, p);
-    if (!weights_.empty()) u += net_(weights_, p);
-    return u;
+    return control(x, p, hopper_.body_velocity(p).x());
   }
 
-  State derivative(double t, const State& x) const {
+  /// ẋ: the plant under u, the cost's integrand, and zero for the controller's memory. The
+  /// angles' sin and cos are taken once and shared by dynamics, controller and cost.
+  State derivative(double /*t*/, const State& x) const {
     const Hopper::State p = x.plant();
+    const HopperTrig tr = Hopper::trig(p);
+    const Eigen::Vector2d v = hopper_.body_velocity(p, tr);
+    const double y =
+        p.foot_z() + p.leg_length() * tr.ct + hopper_.parameters().hip_to_body_com * tr.cp;
     State d;
-    d.template head<11>() = hopper_.derivative(t, p, control(x));
-    d[11] = cost_.alpha * cost_.running(hopper_, p) - 1;
+    d.template head<11>() = hopper_.derivative(p, tr, control(x, p, v.x()));
+    d[11] = cost_.alpha * cost_.running(y, p.body_angle(), v.x()) - 1;
     return d;
   }
 
   /// Height of the lowest of the hip and the body COM above body_radius [m]: the fall guard's
   /// value (<= 0: the hip or the body touches the ground).
   double clearance(const State& x) const {
-    const auto pts = hopper_.points(x.plant());
-    return std::min(pts.hip.y(), pts.body_com.y()) - hopper_.parameters().body_radius;
+    const double hip = x[1] + x[4] * std::cos(x[2]);
+    const double body = hip + hopper_.parameters().hip_to_body_com * std::cos(x[3]);
+    return std::min(hip, body) - hopper_.parameters().body_radius;
   }
 
   /// Rate at which the leg-rate guards move away from zero in flight [1/s]: ṙ ± K·max(z_ft, 0)
@@ -274,6 +282,13 @@ class HopperLoop {
   }
 
  private:
+  Hopper::Input control(const State& x, const Hopper::State& p, double speed) const {
+    const double ts = form_ == RaibertForm::kAutonomous ? gains_.stance_time : x.stance_time();
+    Hopper::Input u = raibert_control(gains_, hopper_, phase(x), ts, p, speed);
+    if (!weights_.empty()) u += net_(weights_, p);
+    return u;
+  }
+
   Hopper hopper_;
   RaibertGains gains_;
   RaibertForm form_;

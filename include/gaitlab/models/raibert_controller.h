@@ -80,13 +80,13 @@ inline HopperPhase autonomous_phase(const HopperParameters& p, const Hopper::Sta
   return HopperPhase::kNeutral;
 }
 
-/// Raibert's control law in phase `phase` with stance duration `stance_time` [s].
+/// Raibert's control law in phase `phase` with stance duration `stance_time` [s]; `speed` is
+/// the body COM's forward speed ẋ [m/s] (hopper.body_velocity(x).x()).
 inline Hopper::Input raibert_control(const RaibertGains& k, const Hopper& hopper, HopperPhase phase,
-                                     double stance_time, const Hopper::State& x) {
+                                     double stance_time, const Hopper::State& x, double speed) {
   const HopperParameters& p = hopper.parameters();
   Hopper::Input u = Hopper::Input::Zero();
   if (phase == HopperPhase::kFlight) {
-    const double speed = hopper.body_velocity(x).x();
     const double reach =
         (speed * stance_time / 2 + k.k_x * (speed - k.desired_speed)) / x.leg_length();
     const double theta_d = -std::asin(std::clamp(reach, -1.0, 1.0));
@@ -98,6 +98,11 @@ inline Hopper::Input raibert_control(const RaibertGains& k, const Hopper& hopper
     if (phase == HopperPhase::kThrust) u[1] = p.leg_stiffness * k.thrust;
   }
   return u;
+}
+/// As above, computing ẋ from x.
+inline Hopper::Input raibert_control(const RaibertGains& k, const Hopper& hopper, HopperPhase phase,
+                                     double stance_time, const Hopper::State& x) {
+  return raibert_control(k, hopper, phase, stance_time, x, hopper.body_velocity(x).x());
 }
 
 /// The autonomous law as a control::Policy of Hopper: u = π_raibert(x).
