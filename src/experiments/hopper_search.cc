@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gaitlab/experiments/hopper_experiments.h"
 #include "gaitlab/experiments/hopper_task.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/optimization/sampled_objective.h"
@@ -65,18 +66,6 @@ std::vector<MethodPlan> read_methods(io::Config& config) {
   return plans;
 }
 
-/// The hopper task's settings from the [task] and [network] tables (defaults: HopperTaskOptions).
-HopperTaskOptions read_task_options(io::Config& config) {
-  HopperTaskOptions o;
-  io::Config& t = config.table("task");
-  o.horizon = t.number("horizon", o.horizon, io::Range::greater_than(0));
-  o.tolerance = t.number("tolerance", o.tolerance, io::Range::closed(1e-13, 1e-2));
-  o.max_steps = t.integer("max_steps", o.max_steps, 1, std::int64_t{1} << 40);
-  io::Config& n = config.table("network");
-  o.network.hidden = static_cast<int>(n.integer("hidden", o.network.hidden, 1, 10000));
-  return o;
-}
-
 /// The network π_w as recorded in weights.json.
 nlohmann::ordered_json network_json(const models::HopperNetwork& n) {
   nlohmann::ordered_json j;
@@ -112,7 +101,7 @@ std::string checkpoint_name(Method m) {
 }  // namespace
 
 void run_hopper_search(io::Config& config, RunContext& ctx) {
-  const HopperTask task = HopperTask(read_task_options(config));
+  const HopperTask task = HopperTask(read_hopper_task_options(config));
   io::Config& s = config.table("search");
   const auto n_ic = static_cast<std::size_t>(s.integer("initial_conditions", 75, 1, 100000));
   const auto budget =
@@ -235,6 +224,10 @@ void run_hopper_search(io::Config& config, RunContext& ctx) {
     nlohmann::ordered_json w;
     w["weights"] = o.result.best_w;
     w["network"] = network_json(task.options().network);
+    // The keys fig6-4's reader takes at the top level.
+    w["hidden"] = task.options().network.hidden;
+    w["torque_scale"] = task.options().network.torque_scale;
+    w["force_scale"] = task.options().network.force_scale;
     w["method"] = std::string(optimization::method_name(o.plan.method));
     w["seed"] = ctx.seed;
     w["cost"] = o.result.best_cost;

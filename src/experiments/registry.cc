@@ -10,6 +10,7 @@
 #include "gaitlab/experiments/fig4_4.h"
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/experiments/fig4_8.h"
+#include "gaitlab/experiments/fig6_3.h"
 #include "gaitlab/experiments/frontal_plane.h"
 #include "gaitlab/experiments/hopper_experiments.h"
 #include "gaitlab/experiments/hopper_search.h"
@@ -46,6 +47,9 @@ constexpr std::array kRegistry{
     Experiment{"hopper-search", "Sec. 6.4",
                "Policy search for the hopper: simplex vs CMA-ES vs SPSA-Adam on one budget",
                "hopper-search.py", &run_hopper_search},
+    Experiment{"fig6-3", "Fig. 6-3",
+               "The augmented hopper controller from the start where Raibert's falls", "fig6-3.py",
+               &run_fig6_3},
     Experiment{"fig6-4", "Fig. 6-4",
                "Regions of stability of the Raibert and the augmented hopper controllers",
                "fig6-4.py", &run_fig6_4},

@@ -56,7 +56,7 @@ Result gaitlab_run(const fs::path& config, const fs::path& out, const std::strin
 /// A small search: 3 initial conditions, 1.5 s rollouts, 32 evaluations per method.
 constexpr const char* kConfig = R"(experiment = "hopper-search"
 seed = 3
-[task]
+[rollout]
 horizon = 1.5
 [search]
 initial_conditions = 3
