@@ -24,7 +24,7 @@ left.legend(fontsize=8)
 
 idx = per_ic["index"]
 right.bar([i - 0.2 for i in idx], per_ic["baseline_cost"], width=0.4, color="0.6",
-          label="Raibert alone (w = 0)")
+          label="Raibert alone (π_w = 0)")
 right.bar([i + 0.2 for i in idx], per_ic["learned_cost"], width=0.4, color="tab:red",
           label="Raibert + learned network")
 for i, fell in zip(idx, per_ic["baseline_fell"]):
