@@ -161,6 +161,8 @@ BENCHMARK(BM_HopperMujoco)
     ->Arg(10)
     ->Arg(50)
     ->Arg(100)
+    ->Arg(200)
+    ->Arg(300)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

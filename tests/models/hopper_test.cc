@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -148,6 +149,57 @@ TEST(Hopper, DropIsAtRestWithTheComWhereAsked) {
   EXPECT_EQ(s.qdot().norm(), 0);
   EXPECT_EQ(s.body_angle(), 0.8);
   EXPECT_EQ(s.leg_angle(), -0.3);
+}
+
+// The five rows of thesis 6.1 (Raibert's form, "with corrections") evaluated on our
+// accelerations, with F_x, F_y the ground force at the foot, F_leg the total force along the
+// leg and τ_hip = −τ (the thesis's hip torque acts on the body). Returns the residuals; `fixed`
+// uses the corrected first row (see README, "Planar one-leg hopper").
+std::array<double, 5> printed_residuals(const Hopper& h, const Hopper::State& x, double tau,
+                                        double leg_force, bool fixed) {
+  const auto& p = h.parameters();
+  const auto qdd = h.accelerations(x, Hopper::Input(tau, leg_force));
+  const double xdd = qdd[0], ydd = qdd[1], thdd = qdd[2], phdd = qdd[3], rdd = qdd[4];
+  const double th = x[2], ph = x[3], r = x[4], thd = x[7], phd = x[8], rd = x[9];
+  const double l1 = p.foot_to_leg_com, l2 = p.hip_to_body_com, m = p.body_mass;
+  const double ml = p.leg_mass, J = p.body_inertia, Jl = p.leg_inertia, g = p.gravity;
+  const double R = r - l1;
+  const Eigen::Vector2d f = h.ground_force(x);
+  const double fx = f.x(), fy = f.y(), fleg = h.passive_leg_force(x) + leg_force, t = -tau;
+  const double s = std::sin(th), c = std::cos(th), sp = std::sin(ph), cp = std::cos(ph);
+  const double a = l1 * fy * s - l1 * fx * c - t;
+  const double spin = (fixed ? 1.0 : -1.0) * ml * l1 * thd * thd * s;
+  return {(Jl - ml * R * l1) * thdd * c - ml * R * xdd - (c * a - R * (fx - fleg * s + spin)),
+          (Jl - ml * R * l1) * thdd * s + ml * R * ydd -
+              (s * a + R * (ml * l1 * thd * thd * c + fy - fleg * c - ml * g)),
+          (Jl + m * R * r) * thdd * c + m * R * xdd + m * R * rdd * s + m * R * l2 * phdd * cp -
+              (c * a + R * fleg * s +
+               m * R * (r * thd * thd * s + l2 * phd * phd * sp - 2 * rd * thd * c)),
+          (Jl + m * R * r) * thdd * s - m * R * ydd - m * R * rdd * c + m * R * l2 * phdd * sp -
+              (s * a - R * (fleg * c - m * g) -
+               m * R * (2 * rd * thd * s + r * thd * thd * c + l2 * phd * phd * cp)),
+          Jl * l2 * thdd * std::cos(th - ph) - J * R * phdd -
+              (l2 * std::cos(th - ph) * a - R * (l2 * fleg * std::sin(ph - th) + t))};
+}
+
+TEST(Hopper, PrintedEquationsHoldExceptTheFirstRowsSpinTerm) {
+  const Hopper h;
+  Hopper::State x = tumbling_state();
+  x[1] = -0.01;  // in contact: the ground forces enter every row
+  x[4] = 0.92;
+  x[10] = 0.28;
+  for (double scale : {1.0, -0.5, 2.0}) {
+    Hopper::State y = x;
+    y.template segment<5>(5) *= scale;
+    y[2] *= scale;
+    const auto as_printed = printed_residuals(h, y, 13.0, 40.0, false);
+    const auto fixed = printed_residuals(h, y, 13.0, 40.0, true);
+    for (int i = 1; i < 5; ++i) EXPECT_NEAR(as_printed[i], 0.0, 1e-9) << "row " << i + 1;
+    // Row 1 as printed, −R(F_x − F_leg sin θ − m_l l1 θ̇² sin θ), is off by 2 R m_l l1 θ̇² sin θ;
+    // with +m_l l1 θ̇² sin θ it holds.
+    EXPECT_GT(std::abs(as_printed[0]), 1e-3);
+    for (int i = 0; i < 5; ++i) EXPECT_NEAR(fixed[i], 0.0, 1e-9) << "row " << i + 1;
+  }
 }
 
 TEST(Hopper, RejectsParametersOutOfRangeByName) {
