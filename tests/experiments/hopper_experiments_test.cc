@@ -22,7 +22,7 @@ TEST(Fig62, RaibertFallsFromALargeBodyAngleAndTracksSpeedOnlyWhenRetuned) {
   const auto m =
       run_experiment_quick(&run_fig6_2, "fig6-2",
                            "[controller]\nform = \"state-machine\"\n[fall]\nbody_angle = 1.0\n"
-                           "[gait]\nduration = 20.0\n[rollout]\ntolerance = 1e-6\n",
+                           "[gait]\nduration = 40.0\n[rollout]\ntolerance = 1e-6\n",
                            {"trajectory.csv", "frames.csv", "animation.json"});
   EXPECT_EQ(m.find("fell")->value, 1.0);
   EXPECT_LT(m.find("fall_time")->value, 5.0);
