@@ -10,8 +10,11 @@
 #include "gaitlab/experiments/fig4_4.h"
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/experiments/fig4_8.h"
+#include "gaitlab/experiments/fig6_3.h"
 #include "gaitlab/experiments/frontal_plane.h"
 #include "gaitlab/experiments/walker3d.h"
+#include "gaitlab/experiments/hopper_experiments.h"
+#include "gaitlab/experiments/hopper_search.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -50,6 +53,18 @@ constexpr std::array kRegistry{
     Experiment{"table5-7", "Table 5.7",
                "Return-map eigenvalues of Toddler: passive, feed-forward, feedback (and learned)",
                "table5-7.py", &run_table5_7},
+    Experiment{"fig6-2", "Fig. 6-2",
+               "Raibert's hopper controller falls from a large body angle; its steady gait",
+               "fig6-2.py", &run_fig6_2},
+    Experiment{"hopper-search", "Sec. 6.4",
+               "Policy search for the hopper: simplex vs CMA-ES vs SPSA-Adam on one budget",
+               "hopper-search.py", &run_hopper_search},
+    Experiment{"fig6-3", "Fig. 6-3",
+               "The augmented hopper controller from the start where Raibert's falls", "fig6-3.py",
+               &run_fig6_3},
+    Experiment{"fig6-4", "Fig. 6-4",
+               "Regions of stability of the Raibert and the augmented hopper controllers",
+               "fig6-4.py", &run_fig6_4},
 };
 
 }  // namespace
