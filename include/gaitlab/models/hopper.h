@@ -202,7 +202,7 @@ class Hopper {
     Mat5 m;
     Vec5 rhs;
     dynamics_terms(x, tr, u, m, rhs);
-    return m.ldlt().solve(rhs);
+    return m.llt().solve(rhs);  // M is SPD: Cholesky without pivoting
   }
 
   /// ẋ = f(x, u); the anchor x_td has zero rate.

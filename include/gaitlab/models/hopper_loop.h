@@ -97,9 +97,13 @@ struct HopperCost {
 
   /// g for body COM height y [m], body angle φ [rad] and body COM forward speed ẋ [m/s].
   double running(double y, double phi, double xdot) const {
+    return running_given_cos(y, std::cos(phi - body_angle), xdot);
+  }
+  /// As above with cos(φ − φ_d) given.
+  double running_given_cos(double y, double cos_attitude_error, double xdot) const {
     const double dy = y - height;
     const double dv = xdot - speed;
-    return 0.5 * dy * dy + (1 - std::cos(phi - body_angle)) + 0.5 * dv * dv;
+    return 0.5 * dy * dy + (1 - cos_attitude_error) + 0.5 * dv * dv;
   }
   /// g(x) for the plant state x.
   double running(const Hopper& hopper, const Hopper::State& x) const {
@@ -183,7 +187,9 @@ class HopperLoop {
         p.foot_z() + p.leg_length() * tr.ct + hopper_.parameters().hip_to_body_com * tr.cp;
     State d;
     d.template head<11>() = hopper_.derivative(p, tr, control(x, p, v.x()));
-    d[11] = cost_.alpha * cost_.running(y, p.body_angle(), v.x()) - 1;
+    const double cos_error =  // cos(φ − φ_d), free from cos φ when φ_d = 0
+        cost_.body_angle == 0 ? tr.cp : std::cos(p.body_angle() - cost_.body_angle);
+    d[11] = cost_.alpha * cost_.running_given_cos(y, cos_error, v.x()) - 1;
     return d;
   }
 
