@@ -11,6 +11,7 @@
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/experiments/frontal_plane.h"
+#include "gaitlab/experiments/toddler_learning.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -38,6 +39,14 @@ constexpr std::array kRegistry{
     Experiment{"frontal-plane", "Sec. 4.4",
                "Frontal-plane rocking: frequency against Rf, energy lost per impact",
                "frontal-plane.py", &run_frontal_plane},
+    Experiment{"fig5-4", "Figs. 5-4 to 5-7",
+               "Toddler learns to walk: learning curve, roll from standing, learned policy, "
+               "return maps, steps to converge over seeds",
+               "fig5-4.py", &run_fig5_4},
+    Experiment{"toddler-adaptation", "Sec. 5.7-5.8",
+               "A learned Toddler policy under a mid-run change of slope or sole friction; "
+               "learning again with the value estimate kept",
+               "toddler-adaptation.py", &run_toddler_adaptation},
 };
 
 }  // namespace

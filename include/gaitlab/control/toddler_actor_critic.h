@@ -237,8 +237,9 @@ class ToddlerLearner {
   Tick tick(double t, double roll, double roll_rate);
   /// The robot fell (the environment's fall detector): a terminal update and a reset request.
   Tick fallen(double t);
-  /// The reset the learner would ask for now (used for the very first trial).
-  double choose_reset() { return resets_.choose(); }
+  /// The reset the learner would ask for now (used for the very first trial): a draw of the
+  /// exploration histogram, at least min_reset_rate.
+  double choose_reset() { return reset_rate(); }
 
   ToddlerActorCritic& core() { return core_; }
   const ToddlerActorCritic& core() const { return core_; }

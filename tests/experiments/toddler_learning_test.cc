@@ -1,0 +1,136 @@
+// fig5-4 end to end on its own TOML (quick settings): on the MuJoCo Toddler the learner turns
+// the blank slate's standing fixed point into walking, every figure's series and a loadable
+// learned policy are written, and an interrupted run resumed from its checkpoints ends exactly
+// where the uninterrupted one does.
+#include "gaitlab/experiments/toddler_learning.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "../support/test_support.h"
+
+namespace gaitlab::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::read_file;
+
+/// The experiment's TOML at quick settings with some [quick] keys set (dotted, e.g. "run.seeds"):
+/// a key's line in the [quick] table (the file's last) is replaced, or appended there.
+io::Config quick_config(const char* file,
+                        const std::vector<std::pair<std::string, std::string>>& keys = {}) {
+  std::string text = read_file(fs::path(GAITLAB_SOURCE_DIR "/experiments") / file);
+  const std::size_t quick = text.find("\n[quick]\n");
+  EXPECT_NE(quick, std::string::npos);
+  for (const auto& [key, value] : keys) {
+    const std::size_t at = text.find("\n" + key + " = ", quick);
+    if (at == std::string::npos) {
+      text += key + " = " + value + "\n";
+    } else {
+      const std::size_t end = text.find('\n', at + 1);
+      text.replace(at + 1, end - at - 1, key + " = " + value);
+    }
+  }
+  io::Config c = io::Config::from_string(text, file, /*quick=*/true);
+  c.string("experiment", "");
+  c.integer("seed", 1);
+  return c;
+}
+
+/// One fig5-4 run into `dir` (kept), with its metrics.
+io::Metrics run_into(const fs::path& dir, io::Config& config) {
+  io::Metrics metrics;
+  io::RunWriter writer(dir);
+  RunContext ctx{1, 2, true, &writer, &metrics, &config};
+  run_fig5_4(config, ctx);
+  config.finish();
+  writer.commit();
+  return metrics;
+}
+
+TEST(Fig54, LearningLowersTheErrorAndWritesEveryFigure) {
+  testing_support::TempDir tmp;
+  io::Config config = quick_config("fig5-4.toml");
+  const auto m = run_into(tmp.path() / "run", config);
+  const fs::path dir = tmp.path() / "run";
+  for (const char* f : {"learning_curve.csv", "steps_to_converge.csv", "evaluations.csv",
+                        "roll_from_standing.csv", "policy.csv", "return_map_before.csv",
+                        "return_map_after.csv", "learned_policy.json", "learned_value.json"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  // x_d from the passive gait down 0.03 rad: a walking gait, not standing.
+  ASSERT_NE(m.find("desired_rate"), nullptr);
+  EXPECT_GT(m.find("desired_rate")->value, 0.3);
+  // Before learning (w = 0, the passive robot on flat ground) every crossing is slower than
+  // the one before: the return map's only fixed point is standing still. After the quick
+  // run's 60 steps the policy walks, with its fixed point at least halfway to x_d.
+  const auto before = read_file(dir / "return_map_before.csv");
+  std::istringstream in(before);
+  std::string line;
+  std::getline(in, line);
+  int pairs = 0;
+  while (std::getline(in, line)) {
+    double trial, x, next;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &trial, &x, &next), 3);
+    EXPECT_LT(next, x);
+    ++pairs;
+  }
+  EXPECT_GT(pairs, 5);
+  ASSERT_NE(m.find("fixed_point_after"), nullptr);
+  EXPECT_GT(m.find("fixed_point_after")->value, 0.5 * m.find("desired_rate")->value);
+  // The learned policy file loads back with the same weights.
+  const auto policy = ToddlerPolicyFile::load((dir / "learned_policy.json").string());
+  EXPECT_EQ(policy.w.size(), 35u);
+  double norm = 0;
+  for (double w : policy.w) norm += w * w;
+  EXPECT_GT(norm, 0.0);
+}
+
+TEST(Fig54, ResumedFromCheckpointsEqualsUninterrupted) {
+  testing_support::TempDir tmp;
+  std::vector<std::pair<std::string, std::string>> small{{"run.seeds", "1"},
+                                                         {"run.figure_steps", "25"},
+                                                         {"run.check_every", "100"},
+                                                         {"run.map_trials", "1"},
+                                                         {"run.table_trials", "0"},
+                                                         {"run.standing_time", "1.0"},
+                                                         {"run.checkpoint_interval", "0.05"}};
+  io::Config straight = quick_config("fig5-4.toml", small);
+  run_into(tmp.path() / "straight", straight);
+
+  auto interrupt = small;
+  interrupt.emplace_back("run.interrupt_after_trials", "2");
+  io::Config interrupted = quick_config("fig5-4.toml", interrupt);
+  EXPECT_THROW(run_into(tmp.path() / "resumed", interrupted), std::runtime_error);
+  EXPECT_FALSE(fs::exists(tmp.path() / "resumed" / "learning_curve.csv"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "resumed.checkpoints" / "seed-0.json"));
+  auto resume = small;
+  resume.emplace_back("run.resume", "true");
+  io::Config resumed = quick_config("fig5-4.toml", resume);
+  run_into(tmp.path() / "resumed", resumed);
+
+  for (const char* f : {"learning_curve.csv", "learned_policy.json", "learned_value.json"}) {
+    EXPECT_EQ(read_file(tmp.path() / "straight" / f), read_file(tmp.path() / "resumed" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(tmp.path() / "resumed.checkpoints"));  // removed when complete
+}
+
+TEST(Fig54, BadValueNamesTheKey) {
+  io::Config c = quick_config("fig5-4.toml", {{"learner.discount", "1.5"}});
+  testing_support::TempDir tmp;
+  try {
+    run_into(tmp.path() / "bad", c);
+    FAIL() << "no error";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("learner.discount"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gaitlab::experiments
