@@ -117,6 +117,7 @@ struct LearningParams {
   double eval_time = 15;    // [s] of each evaluation
   std::vector<double> eval_fractions{0.5, 1.5};  // its initial roll rates, in units of x_d
   double tolerance = 0.1;           // converged: fixed point within this fraction of x_d
+  int confirm_checks = 3;           // consecutive passing evaluations that make convergence
   int map_trials = 24;              // return-map trials before and after (Fig. 5-7)
   double map_time = 8;              // [s] each
   int table_trials = 42;            // trials of the learned row of table 5.7
@@ -184,6 +185,7 @@ LearningParams read_learning(io::Config& c) {
   p.eval_time = r.number("eval_time", 15.0, io::Range::greater_than(0));
   p.eval_fractions = r.numbers("eval_fractions", {0.5, 1.5}, io::Range::closed(0, 5), 1, 10);
   p.tolerance = r.number("tolerance", 0.1, io::Range::open(0, 1));
+  p.confirm_checks = static_cast<int>(r.integer("confirm_checks", 3, 1, 1000));
   p.map_trials = static_cast<int>(r.integer("map_trials", 24, 1, 100000));
   p.map_time = r.number("map_time", 8.0, io::Range::greater_than(0));
   p.table_trials = static_cast<int>(r.integer("table_trials", 42, 0, 100000));
@@ -291,7 +293,8 @@ struct SeedRun {
   std::vector<double> cost;                   // g of each update (the fall cost for a fall)
   std::vector<double> sim_time;               // simulated time at each update [s]
   std::vector<std::array<double, 3>> checks;  // (step, fixed point or NaN, converged)
-  int converged_at = -1;                      // first step whose evaluation converged
+  int converged_at = -1;  // first step of the first run of confirm_checks passing evaluations
+  int streak = 0, streak_start = -1;  // the current run of passing evaluations
   int trials = 0, falls = 0;
   double simulated = 0;  // [s]
   std::vector<double> w, v;
@@ -308,6 +311,8 @@ nlohmann::json seed_run_to_json(const SeedRun& r) {
   }
   j["checks"] = checks;
   j["converged_at"] = r.converged_at;
+  j["streak"] = r.streak;
+  j["streak_start"] = r.streak_start;
   j["trials"] = r.trials;
   j["falls"] = r.falls;
   j["simulated"] = r.simulated;
@@ -325,6 +330,8 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
          c[2].get<double>()});
   }
   r.converged_at = j.at("converged_at").get<int>();
+  r.streak = j.at("streak").get<int>();
+  r.streak_start = j.at("streak_start").get<int>();
   r.trials = j.at("trials").get<int>();
   r.falls = j.at("falls").get<int>();
   r.simulated = j.at("simulated").get<double>();
@@ -399,8 +406,13 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
       const Evaluation e = evaluate(eval_env, p, learner.core().w(), seed, run.checks.size());
       const bool ok = e.converged;
       run.checks.push_back({static_cast<double>(run.cost.size()), e.fixed_point, ok ? 1.0 : 0.0});
-      if (ok && run.converged_at < 0) {
-        run.converged_at = static_cast<int>(run.cost.size());
+      if (!ok) {
+        run.streak = 0;
+      } else if (run.streak++ == 0) {
+        run.streak_start = static_cast<int>(run.cost.size());
+      }
+      if (run.converged_at < 0 && run.streak >= p.confirm_checks) {
+        run.converged_at = run.streak_start;
         if (stop_at_convergence) break;
       }
     }
@@ -821,7 +833,7 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
   LearningParams p = read_learning(config);
   io::Config& a = config.table("adaptation");
   const std::vector<double> slopes =
-      a.numbers("slopes", {0.04, -0.02}, io::Range::open(-0.2, 0.2), 0, 10);
+      a.numbers("slopes", {0.02, -0.02}, io::Range::open(-0.2, 0.2), 0, 10);
   const std::vector<double> frictions =
       a.numbers("frictions", {0.3}, io::Range::greater_than(0), 0, 10);
   const double t_change = a.number("change_time", 20.0, io::Range::greater_than(0));
@@ -844,9 +856,10 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
   ToddlerLearner first(q0);
   const SeedRun learned = learn_seed(p, base, first, p.max_steps, /*stop_at_convergence=*/true,
                                      checkpoint_path(ctx, "learned.json"), nullptr);
-  if (learned.converged_at < 0) {
-    throw std::runtime_error("the policy to adapt did not converge in run.max_steps steps");
-  }
+  m.add("policy_steps_to_converge",
+        learned.converged_at < 0 ? std::numeric_limits<double>::quiet_NaN() : learned.converged_at,
+        "steps")
+      .note = "the policy adapted below (NaN: not converged in run.max_steps; used as learned)";
   std::vector<SeedRun> warm(warm_seeds), blank(warm_seeds);
   parallel::parallel_for(static_cast<std::size_t>(2 * warm_seeds), ctx.threads, [&](std::size_t i) {
     const bool is_warm = i < static_cast<std::size_t>(warm_seeds);

@@ -1,7 +1,7 @@
 // fig5-4 end to end on its own TOML (quick settings): on the MuJoCo Toddler the learner turns
 // the blank slate's standing fixed point into walking, every figure's series and a loadable
 // learned policy are written, and an interrupted run resumed from its checkpoints ends exactly
-// where the uninterrupted one does.
+// where the uninterrupted one does. toddler-adaptation's quick form walks through a slope change.
 #include "gaitlab/experiments/toddler_learning.h"
 
 #include <cstdio>
@@ -130,6 +130,46 @@ TEST(Fig54, BadValueNamesTheKey) {
   } catch (const io::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("learner.discount"), std::string::npos) << e.what();
   }
+}
+
+// The learned policy committed for table 5.7 loads, and walks Toddler on flat ground from a
+// small push (the passive robot would stop within a few steps).
+TEST(ToddlerPolicyFile, CommittedPolicyWalksOnFlatGround) {
+  const auto policy =
+      ToddlerPolicyFile::load(GAITLAB_SOURCE_DIR "/experiments/data/toddler-learned-policy.json");
+  ASSERT_EQ(policy.w.size(), 35u);
+  ToddlerPolicyController controller(policy);
+  models::walker3d::Params robot = models::walker3d::toddler();
+  robot.ramp_slope = 0;
+  models::walker3d::Environment env(robot, {}, 1);
+  env.reset(0, 0.4);
+  ASSERT_TRUE(env.run(15.0, &controller));
+  const auto& c = env.crossings();
+  ASSERT_GE(c.size(), 10u);
+  EXPECT_GT(c.back().at.time, 12.0);  // still walking at the end
+  EXPECT_GT(c.back().at.roll_rate, 0.5);
+  EXPECT_THROW(ToddlerPolicyFile::load("/nonexistent/policy.json"), std::runtime_error);
+}
+
+// toddler-adaptation at quick settings: a learned policy keeps walking through a change of the
+// ramp slope mid-walk (frozen and learning), and the warm-start comparison is written.
+TEST(ToddlerAdaptation, LearnedPolicyWalksThroughASlopeChange) {
+  io::Config config = quick_config("toddler-adaptation.toml");
+  testing_support::TempDir tmp;
+  io::Metrics m;
+  io::RunWriter writer(tmp.path() / "run");
+  RunContext ctx{1, 2, true, &writer, &m, &config};
+  run_toddler_adaptation(config, ctx);
+  config.finish();
+  writer.commit();
+  for (const char* f : {"adaptation.csv", "adaptation_trace.csv", "warm_start.csv"}) {
+    EXPECT_TRUE(fs::exists(tmp.path() / "run" / f)) << f;
+  }
+  for (const char* k : {"scenario_0_frozen_walking_at_end", "scenario_0_learning_walking_at_end"}) {
+    ASSERT_NE(m.find(k), nullptr) << k;
+    EXPECT_EQ(m.find(k)->value, 1.0) << k;
+  }
+  ASSERT_NE(m.find("median_steps_value_kept"), nullptr);
 }
 
 }  // namespace
