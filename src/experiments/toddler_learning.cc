@@ -762,8 +762,8 @@ struct ChangeWalk {
 
 ChangeWalk walk_through_change(const LearningParams& p, const w3::Params& changed,
                                std::span<const double> w, std::span<const double> v, bool learn,
-                               double t_change, double t_end, std::uint64_t seed,
-                               std::uint64_t stream) {
+                               const control::VelocityController::Params& sagittal, double t_change,
+                               double t_end, std::uint64_t seed, std::uint64_t stream) {
   ToddlerLearnerParams q = p.learner;
   q.learn = learn;
   q.learner.seed = seed * 7919 + stream;
@@ -782,12 +782,15 @@ ChangeWalk walk_through_change(const LearningParams& p, const w3::Params& change
   before.reset(0, xd);
   learner.start_trial(0, estimate);
   ChangeWalk out;
-  out.fell = !before.run(t_change, &loop);
+  // The sagittal plane under the velocity controller of 5.3.3 (walking in place for speed 0),
+  // as in the thesis's learning runs (5.6): on a slope the robot would otherwise drift off.
+  control::VelocityController robot_controller(sagittal, loop);
+  out.fell = !before.run(t_change, &robot_controller);
   for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
   out.crossings_before = static_cast<int>(out.crossings.size());
   if (!out.fell) {
     transfer_state(before, after);
-    out.fell = !after.run(t_end - t_change, &loop);
+    out.fell = !after.run(t_end - t_change, &robot_controller);
     for (const auto& c : after.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
   }
   out.walking_at_end = !out.fell && !out.crossings.empty() && t_end - out.crossings.back()[0] < 3.0;
@@ -842,6 +845,10 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
     throw io::ConfigError(config.source() + ": key 'adaptation.end_time' must be > change_time");
   }
   const int warm_seeds = static_cast<int>(a.integer("warm_seeds", 3, 1, 100));
+  control::VelocityController::Params sagittal;
+  sagittal.speed = a.number("speed", 0.0, io::Range::closed(-0.5, 0.5));
+  sagittal.gain = a.number("speed_gain", sagittal.gain, io::Range::at_least(0));
+  sagittal.feedback = a.number("speed_feedback", sagittal.feedback, io::Range::at_least(0));
   ctx.parameters_read();
   io::Metrics& m = *ctx.metrics;
   if (p.measure_desired) p.learner.learner.desired_rate = passive_desired_rate(p, ctx.seed);
@@ -911,8 +918,8 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
   std::vector<ChangeWalk> walks(2 * scenarios.size());
   parallel::parallel_for(walks.size(), ctx.threads, [&](std::size_t i) {
     const bool learn = i % 2 == 1;
-    walks[i] = walk_through_change(p, scenarios[i / 2].robot, learned.w, learned.v, learn, t_change,
-                                   t_end, ctx.seed, i);
+    walks[i] = walk_through_change(p, scenarios[i / 2].robot, learned.w, learned.v, learn, sagittal,
+                                   t_change, t_end, ctx.seed, i);
   });
   io::CsvTable trace{{"scenario", "learning", "time", "rate"}, {}};
   io::CsvTable summary{{"scenario", "learning", "slope", "friction", "fell", "walking_at_end",
