@@ -127,7 +127,9 @@ struct LearningParams {
   double standing_time = 15;        // [s] of Fig. 5-5
   double checkpoint_interval = 60;  // simulated seconds between checkpoints [s]
   bool resume = false;              // continue from the checkpoints of an interrupted run
-  int interrupt_after_trials = 0;   // > 0: stop (throw) after this many trials (tests resume)
+  // The sagittal plane under 5.3.3's velocity controller (thesis 5.6 learns with it on).
+  std::optional<control::VelocityController::Params> sagittal;
+  int interrupt_after_trials = 0;  // > 0: stop (throw) after this many trials (tests resume)
 };
 
 w3::Params read_robot(io::Config& c) {
@@ -196,6 +198,13 @@ LearningParams read_learning(io::Config& c) {
   p.checkpoint_interval = r.number("checkpoint_interval", 60.0, io::Range::greater_than(0));
   p.resume = r.boolean("resume", false);
   p.interrupt_after_trials = static_cast<int>(r.integer("interrupt_after_trials", 0, 0, 100000000));
+  io::Config& sg = c.table("sagittal");
+  control::VelocityController::Params v;
+  const bool enabled = sg.boolean("enabled", false);
+  v.speed = sg.number("speed", 0.0, io::Range::closed(-0.5, 0.5));
+  v.gain = sg.number("gain", v.gain, io::Range::at_least(0));
+  v.feedback = sg.number("feedback", v.feedback, io::Range::at_least(0));
+  if (enabled) p.sagittal = v;
   p.learner.validate();
   return p;
 }
@@ -229,7 +238,10 @@ PolicyRun run_policy(w3::Environment& env, const LearningParams& p, std::span<co
   env.reset(0, rate);
   learner->start_trial(0, estimate);
   PolicyRun out;
-  out.fell = !env.run(duration, &loop, observer);
+  std::optional<control::VelocityController> sagittal;
+  if (p.sagittal) sagittal.emplace(*p.sagittal, loop);
+  w3::Controller* controller = sagittal ? static_cast<w3::Controller*>(&*sagittal) : &loop;
+  out.fell = !env.run(duration, controller, observer);
   out.crossings = env.crossings();
   return out;
 }
@@ -347,6 +359,9 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   w3::Environment env(p.robot, plain_options(p.robot), seed, 0);
   w3::Environment eval_env(p.robot, plain_options(p.robot), seed, 1);
   LearnerLoop loop(learner, p.loop, seed);
+  std::optional<control::VelocityController> sagittal;
+  if (p.sagittal) sagittal.emplace(*p.sagittal, loop);
+  w3::Controller* controller = sagittal ? static_cast<w3::Controller*>(&*sagittal) : &loop;
   SeedRun run;
   double since_checkpoint = 0;
   std::optional<double> first_rate;
@@ -384,7 +399,7 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   const double chunk = 0.1;  // [s] of simulation between looks at the learner
 
   while (static_cast<int>(run.cost.size()) < max_steps) {
-    const bool up = env.run(chunk, &loop);
+    const bool up = env.run(chunk, controller);
     run.simulated += chunk;
     since_checkpoint += chunk;
     if (!up && !learner.waiting_for_reset()) {
@@ -762,8 +777,8 @@ struct ChangeWalk {
 
 ChangeWalk walk_through_change(const LearningParams& p, const w3::Params& changed,
                                std::span<const double> w, std::span<const double> v, bool learn,
-                               const control::VelocityController::Params& sagittal, double t_change,
-                               double t_end, std::uint64_t seed, std::uint64_t stream) {
+                               double t_change, double t_end, std::uint64_t seed,
+                               std::uint64_t stream) {
   ToddlerLearnerParams q = p.learner;
   q.learn = learn;
   q.learner.seed = seed * 7919 + stream;
@@ -782,15 +797,15 @@ ChangeWalk walk_through_change(const LearningParams& p, const w3::Params& change
   before.reset(0, xd);
   learner.start_trial(0, estimate);
   ChangeWalk out;
-  // The sagittal plane under the velocity controller of 5.3.3 (walking in place for speed 0),
-  // as in the thesis's learning runs (5.6): on a slope the robot would otherwise drift off.
-  control::VelocityController robot_controller(sagittal, loop);
-  out.fell = !before.run(t_change, &robot_controller);
+  std::optional<control::VelocityController> sagittal;
+  if (p.sagittal) sagittal.emplace(*p.sagittal, loop);
+  w3::Controller* robot_controller = sagittal ? static_cast<w3::Controller*>(&*sagittal) : &loop;
+  out.fell = !before.run(t_change, robot_controller);
   for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
   out.crossings_before = static_cast<int>(out.crossings.size());
   if (!out.fell) {
     transfer_state(before, after);
-    out.fell = !after.run(t_end - t_change, &robot_controller);
+    out.fell = !after.run(t_end - t_change, robot_controller);
     for (const auto& c : after.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
   }
   out.walking_at_end = !out.fell && !out.crossings.empty() && t_end - out.crossings.back()[0] < 3.0;
@@ -845,10 +860,6 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
     throw io::ConfigError(config.source() + ": key 'adaptation.end_time' must be > change_time");
   }
   const int warm_seeds = static_cast<int>(a.integer("warm_seeds", 3, 1, 100));
-  control::VelocityController::Params sagittal;
-  sagittal.speed = a.number("speed", 0.0, io::Range::closed(-0.5, 0.5));
-  sagittal.gain = a.number("speed_gain", sagittal.gain, io::Range::at_least(0));
-  sagittal.feedback = a.number("speed_feedback", sagittal.feedback, io::Range::at_least(0));
   ctx.parameters_read();
   io::Metrics& m = *ctx.metrics;
   if (p.measure_desired) p.learner.learner.desired_rate = passive_desired_rate(p, ctx.seed);
@@ -918,8 +929,8 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
   std::vector<ChangeWalk> walks(2 * scenarios.size());
   parallel::parallel_for(walks.size(), ctx.threads, [&](std::size_t i) {
     const bool learn = i % 2 == 1;
-    walks[i] = walk_through_change(p, scenarios[i / 2].robot, learned.w, learned.v, learn, sagittal,
-                                   t_change, t_end, ctx.seed, i);
+    walks[i] = walk_through_change(p, scenarios[i / 2].robot, learned.w, learned.v, learn, t_change,
+                                   t_end, ctx.seed, i);
   });
   io::CsvTable trace{{"scenario", "learning", "time", "rate"}, {}};
   io::CsvTable summary{{"scenario", "learning", "slope", "friction", "fell", "walking_at_end",

@@ -100,7 +100,9 @@ TEST(Fig54, ResumedFromCheckpointsEqualsUninterrupted) {
                                                          {"run.map_trials", "1"},
                                                          {"run.table_trials", "0"},
                                                          {"run.standing_time", "1.0"},
-                                                         {"run.checkpoint_interval", "0.05"}};
+                                                         {"run.checkpoint_interval", "0.05"},
+                                                         {"learner.measure_desired", "false"},
+                                                         {"learner.desired_rate", "0.8"}};
   io::Config straight = quick_config("fig5-4.toml", small);
   run_into(tmp.path() / "straight", straight);
 
