@@ -13,6 +13,7 @@
 
 #include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/control/toddler_controllers.h"
+#include "gaitlab/experiments/walker3d.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/util/random.h"
@@ -563,6 +564,16 @@ ToddlerPolicyFile ToddlerPolicyFile::load(const std::string& path) {
   }
   return f;
 }
+
+namespace {
+
+// table5-7's learned row (experiments/walker3d.h) loads its `learned.policy` file through this.
+std::unique_ptr<w3::Controller> load_learned_policy(const std::string& path) {
+  return std::make_unique<ToddlerPolicyController>(ToddlerPolicyFile::load(path));
+}
+const bool kLearnedPolicyLoaderRegistered = (set_learned_policy_loader(&load_learned_policy), true);
+
+}  // namespace
 
 ToddlerPolicyController::ToddlerPolicyController(const ToddlerPolicyFile& policy)
     : policy_(policy.params) {
