@@ -883,8 +883,10 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
   ToddlerLearnerParams q0 = p.learner;
   q0.learner.seed = base;
   ToddlerLearner first(q0);
+  io::Progress progress("toddler-adaptation learning steps",
+                        static_cast<std::size_t>(1 + 2 * warm_seeds) * p.max_steps);
   const SeedRun learned = learn_seed(p, base, first, p.max_steps, /*stop_at_convergence=*/true,
-                                     checkpoint_path(ctx, "learned.json"), nullptr);
+                                     checkpoint_path(ctx, "learned.json"), &progress);
   m.add("policy_steps_to_converge",
         learned.converged_at < 0 ? std::numeric_limits<double>::quiet_NaN() : learned.converged_at,
         "steps")
@@ -900,7 +902,7 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
     const std::string name =
         std::string(is_warm ? "warm-" : "blank-") + std::to_string(k) + ".json";
     (is_warm ? warm : blank)[k] =
-        learn_seed(p, q.learner.seed, l, p.max_steps, true, checkpoint_path(ctx, name), nullptr);
+        learn_seed(p, q.learner.seed, l, p.max_steps, true, checkpoint_path(ctx, name), &progress);
   });
   io::CsvTable starts{{"seed", "value_kept", "steps_to_converge"}, {}};
   std::vector<double> warm_steps, blank_steps;
