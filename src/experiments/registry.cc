@@ -12,6 +12,7 @@
 #include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/experiments/fig6_3.h"
 #include "gaitlab/experiments/frontal_plane.h"
+#include "gaitlab/experiments/toddler_learning.h"
 #include "gaitlab/experiments/walker3d.h"
 #include "gaitlab/experiments/hopper_experiments.h"
 #include "gaitlab/experiments/hopper_search.h"
@@ -50,9 +51,17 @@ constexpr std::array kRegistry{
                "fig5-2.py", &run_fig5_2},
     Experiment{"fig5-3", "Fig. 5-3", "Toddler's limit cycle under the feedback controller",
                "fig5-3.py", &run_fig5_3},
+    Experiment{"fig5-4", "Figs. 5-4 to 5-7",
+               "Toddler learns to walk: learning curve, roll from standing, learned policy, "
+               "return maps, steps to converge over seeds",
+               "fig5-4.py", &run_fig5_4},
     Experiment{"table5-7", "Table 5.7",
                "Return-map eigenvalues of Toddler: passive, feed-forward, feedback (and learned)",
                "table5-7.py", &run_table5_7},
+    Experiment{"toddler-adaptation", "Sec. 5.7-5.8",
+               "A learned Toddler policy under a mid-run change of slope or sole friction; "
+               "learning again with the value estimate kept",
+               "toddler-adaptation.py", &run_toddler_adaptation},
     Experiment{"fig6-2", "Fig. 6-2",
                "Raibert's hopper controller falls from a large body angle; its steady gait",
                "fig6-2.py", &run_fig6_2},
