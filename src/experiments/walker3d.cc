@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 #include <stdexcept>
@@ -435,7 +436,18 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const TrialSpec spec = read_trials(config.table("trials"), defaults);
   const auto ff = read_feed_forward(config.table("feed_forward"));
   const auto fb = read_feedback(config.table("feedback"));
-  const std::string learned = config.table("learned").string("policy", "");
+  std::string learned = config.table("learned").string("policy", "");
+  if (!learned.empty()) {
+    // A relative path is taken from the working folder, else from the source tree (where the
+    // committed policy lives), so `gaitlab reproduce` works from any folder.
+    std::filesystem::path path(learned);
+    if (path.is_relative() && !std::filesystem::exists(path)) path = GAITLAB_SOURCE_DIR / path;
+    if (!std::filesystem::exists(path)) {
+      throw io::ConfigError("learned.policy: no such file '" + learned +
+                            "' (a policy file written by fig5-4, or \"\" to omit the row)");
+    }
+    learned = path.string();
+  }
   ctx.parameters_read();
 
   const auto passive = run_trials(
