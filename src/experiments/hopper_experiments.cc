@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/analysis/basin.h"
+#include "gaitlab/experiments/hopper_outputs.h"
 #include "gaitlab/io/animation.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/parallel/parallel_for.h"
@@ -20,6 +21,8 @@ namespace gaitlab::experiments {
 namespace {
 
 using io::Range;
+
+constexpr std::array<double, 4> kRaibertColour{0.75, 0.45, 0.2, 1};  // the body, fig6-2
 using models::HopperLoop;
 
 /// Figures of the steady gait over the last `hops` touchdown-to-touchdown intervals of a trace.
@@ -58,107 +61,6 @@ GaitFigures gait_figures(const HopperTask& task, const HopperTrace& tr, int hops
 models::RaibertForm read_form(io::Config& c, const std::string& fallback) {
   const std::string f = c.string("form", fallback, {"autonomous", "state-machine"});
   return f == "autonomous" ? models::RaibertForm::kAutonomous : models::RaibertForm::kStateMachine;
-}
-
-io::CsvTable trajectory_table(const HopperTask& task, const HopperTrace& tr) {
-  io::CsvTable t{{"t", "foot_x", "foot_z", "leg_angle", "body_angle", "leg_length", "hip_x",
-                  "hip_z", "body_x", "body_z", "phase", "cost"},
-                 {}};
-  for (std::size_t i = 0; i < tr.result.trajectory.t.size(); ++i) {
-    const auto& x = tr.result.trajectory.x[i];
-    const auto s = x.plant();
-    const auto pts = task.hopper().points(s);
-    t.add_row({tr.result.trajectory.t[i], s.foot_x(), s.foot_z(), s.leg_angle(), s.body_angle(),
-               s.leg_length(), pts.hip.x(), pts.hip.y(), pts.body_com.x(), pts.body_com.y(),
-               static_cast<double>(x.phase()), x.cost()});
-  }
-  return t;
-}
-
-/// The robot as the viewer's scene: the leg's lower part (from the foot), its upper part (into
-/// the hip) and the body, posed at every sample of the trace (repeated event times skipped).
-io::Animation hopper_animation(const HopperTask& task, const HopperTrace& tr,
-                               const std::string& title) {
-  const auto& p = task.hopper().parameters();
-  io::Animation a;
-  a.title = title;
-  auto shape = [](io::AnimationShape::Kind kind, std::array<double, 3> size,
-                  std::array<double, 3> position, std::array<double, 4> rgba) {
-    io::AnimationShape sh;
-    sh.kind = kind;
-    sh.size = size;
-    sh.position = position;
-    sh.rgba = rgba;
-    return sh;
-  };
-  using Kind = io::AnimationShape::Kind;
-  const auto lower = shape(Kind::kCapsule, {0.03, 0.3, 0}, {0, 0, 0.3}, {0.25, 0.25, 0.3, 1});
-  const auto upper = shape(Kind::kCylinder, {0.05, 0.3, 0}, {0, 0, -0.3}, {0.45, 0.45, 0.5, 1});
-  const auto body =
-      shape(Kind::kBox, {0.35, 0.12, 0.15}, {0, 0, p.hip_to_body_com}, {0.75, 0.45, 0.2, 1});
-  const auto hip = shape(Kind::kSphere, {0.07, 0, 0}, {0, 0, 0}, {0.75, 0.45, 0.2, 1});
-  a.bodies = {{"leg-lower", {lower}}, {"leg-upper", {upper}}, {"body", {body, hip}}};
-  io::Animation::Trace phi{"body angle (rad)", {}}, theta{"leg angle (rad)", {}},
-      foot{"foot height (m)", {}}, leg{"leg length (m)", {}};
-  double last = -1;
-  for (std::size_t i = 0; i < tr.result.trajectory.t.size(); ++i) {
-    const double t = tr.result.trajectory.t[i];
-    if (t <= last) continue;
-    last = t;
-    const auto s = tr.result.trajectory.x[i].plant();
-    const auto pts = task.hopper().points(s);
-    const auto leg_q = io::axis_angle(0, 1, 0, s.leg_angle());
-    a.add_frame(t,
-                {io::Pose{{pts.foot.x(), 0, pts.foot.y()}, leg_q},
-                 io::Pose{{pts.hip.x(), 0, pts.hip.y()}, leg_q},
-                 io::Pose{{pts.hip.x(), 0, pts.hip.y()}, io::axis_angle(0, 1, 0, s.body_angle())}});
-    phi.values.push_back(s.body_angle());
-    theta.values.push_back(s.leg_angle());
-    foot.values.push_back(s.foot_z());
-    leg.values.push_back(s.leg_length());
-  }
-  a.traces = {phi, theta, foot, leg};
-  return a;
-}
-
-/// The weights file's contents: {"weights": [...], "hidden": H, optional "torque_scale",
-/// "force_scale"}.
-struct WeightsFile {
-  std::vector<double> weights;
-  models::HopperNetwork network;
-};
-
-WeightsFile read_weights(const std::filesystem::path& path, const models::HopperNetwork& base) {
-  std::ifstream in(path);
-  if (!in) throw io::ConfigError("fig6-4: cannot open the weights file " + path.string());
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw io::ConfigError("fig6-4: " + path.string() + " is not JSON: " + e.what());
-  }
-  if (!j.contains("weights") || !j["weights"].is_array() || !j.contains("hidden") ||
-      !j["hidden"].is_number_integer()) {
-    throw io::ConfigError("fig6-4: " + path.string() +
-                          " needs \"weights\" (an array) and \"hidden\" (an integer)");
-  }
-  WeightsFile f;
-  f.network = base;
-  f.network.hidden = j["hidden"].get<int>();
-  if (j.contains("torque_scale")) f.network.torque_scale = j["torque_scale"].get<double>();
-  if (j.contains("force_scale")) f.network.force_scale = j["force_scale"].get<double>();
-  f.network.validate();
-  f.weights = j["weights"].get<std::vector<double>>();
-  if (f.weights.size() != f.network.parameter_count()) {
-    throw io::ConfigError("fig6-4: " + path.string() + " has " + std::to_string(f.weights.size()) +
-                          " weights; hidden = " + std::to_string(f.network.hidden) + " needs " +
-                          std::to_string(f.network.parameter_count()));
-  }
-  for (double w : f.weights) {
-    if (!std::isfinite(w))
-      throw io::ConfigError("fig6-4: " + path.string() + ": a weight is not finite");
-  }
-  return f;
 }
 
 }  // namespace
@@ -239,7 +141,7 @@ void run_fig6_2(io::Config& config, RunContext& ctx) {
   // The fall of the original controller from a large body angle.
   const HopperTask task(o);
   const HopperTrace tr = task.trace({}, start, sample, duration);
-  ctx.writer->write_csv("trajectory.csv", trajectory_table(task, tr));
+  ctx.writer->write_csv("trajectory.csv", hopper_trajectory_table(task, tr));
   io::CsvTable frames{{"t", "foot_x", "foot_z", "hip_x", "hip_z", "body_x", "body_z", "body_angle"},
                       {}};
   double next_frame = 0;
@@ -255,7 +157,9 @@ void run_fig6_2(io::Config& config, RunContext& ctx) {
   ctx.writer->write_csv("frames.csv", frames);
   ctx.writer->write_text(
       "animation.json",
-      hopper_animation(task, tr, "Fig. 6-2: Raibert's controller falls").to_json().dump());
+      hopper_animation(task, tr, "Fig. 6-2: Raibert's controller falls", kRaibertColour)
+          .to_json()
+          .dump());
 
   // The steady gait from an upright drop, with the published gains and with k_x retuned.
   HopperTaskOptions go = o;
@@ -306,17 +210,11 @@ void run_fig6_4(io::Config& config, RunContext& ctx) {
     throw io::ConfigError(config.source() +
                           ": keys 'plane.*_max' must be greater than 'plane.*_min'");
   }
-  // The weights file: relative paths are taken from the working folder (the repo root for
-  // `gaitlab run experiments/fig6-4.toml`), else from the folder above the config file's.
-  std::filesystem::path wpath = weights_key;
-  if (wpath.is_relative() && !std::filesystem::exists(wpath)) {
-    const auto beside =
-        std::filesystem::path(config.source()).parent_path().parent_path() / weights_key;
-    if (std::filesystem::exists(beside)) wpath = beside;
-  }
+  // The weights file: from the working folder, else from the source tree (input_path).
+  const std::filesystem::path wpath = input_path(weights_key);
   const bool augmented = std::filesystem::exists(wpath);
-  WeightsFile wf;
-  if (augmented) wf = read_weights(wpath, o.network);
+  HopperWeights wf;
+  if (augmented) wf = read_hopper_weights(config.source(), wpath, o.network);
   ctx.parameters_read();
 
   const HopperTask raibert(o);

@@ -32,32 +32,29 @@ struct MethodPlan {
 };
 
 /// Reads the [simplex], [cmaes] and [spsa-adam] tables: which methods run, with what settings.
+/// A disabled method's settings are still read and checked, so switching it off is one edit.
 std::vector<MethodPlan> read_methods(io::Config& config) {
   std::vector<MethodPlan> plans;
   io::Config& simplex = config.table("simplex");
-  if (simplex.boolean("enabled", true)) {
-    MethodPlan p{Method::kSimplex, {}};
-    p.options.step = simplex.number("step", 0.1, io::Range::greater_than(0));
-    plans.push_back(p);
-  }
+  MethodPlan sp{Method::kSimplex, {}};
+  sp.options.step = simplex.number("step", 0.1, io::Range::greater_than(0));
+  if (simplex.boolean("enabled", true)) plans.push_back(sp);
+
   io::Config& cmaes = config.table("cmaes");
-  if (cmaes.boolean("enabled", true)) {
-    MethodPlan p{Method::kCmaes, {}};
-    p.options.step = cmaes.number("sigma", 0.1, io::Range::greater_than(0));
-    p.options.population = static_cast<int>(cmaes.integer("population", 0, 0, 100000));
-    if (p.options.population != 0 && p.options.population < 5) {
-      throw io::ConfigError(config.source() +
-                            ": key 'cmaes.population' must be 0 (automatic) or in [5, 100000]");
-    }
-    plans.push_back(p);
+  MethodPlan cp{Method::kCmaes, {}};
+  cp.options.step = cmaes.number("sigma", 0.1, io::Range::greater_than(0));
+  cp.options.population = static_cast<int>(cmaes.integer("population", 0, 0, 100000));
+  if (cp.options.population != 0 && cp.options.population < 5) {
+    throw io::ConfigError(config.source() +
+                          ": key 'cmaes.population' must be 0 (automatic) or in [5, 100000]");
   }
+  if (cmaes.boolean("enabled", true)) plans.push_back(cp);
+
   io::Config& spsa = config.table("spsa-adam");
-  if (spsa.boolean("enabled", true)) {
-    MethodPlan p{Method::kSpsaAdam, {}};
-    p.options.step = spsa.number("perturbation", 0.01, io::Range::greater_than(0));
-    p.options.learning_rate = spsa.number("learning_rate", 0.01, io::Range::greater_than(0));
-    plans.push_back(p);
-  }
+  MethodPlan ap{Method::kSpsaAdam, {}};
+  ap.options.step = spsa.number("perturbation", 0.01, io::Range::greater_than(0));
+  ap.options.learning_rate = spsa.number("learning_rate", 0.01, io::Range::greater_than(0));
+  if (spsa.boolean("enabled", true)) plans.push_back(ap);
   if (plans.empty()) {
     throw io::ConfigError(config.source() +
                           ": at least one of 'simplex.enabled', 'cmaes.enabled', "

@@ -438,10 +438,7 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const auto fb = read_feedback(config.table("feedback"));
   std::string learned = config.table("learned").string("policy", "");
   if (!learned.empty()) {
-    // A relative path is taken from the working folder, else from the source tree (where the
-    // committed policy lives), so `gaitlab reproduce` works from any folder.
-    std::filesystem::path path(learned);
-    if (path.is_relative() && !std::filesystem::exists(path)) path = GAITLAB_SOURCE_DIR / path;
+    const std::filesystem::path path = input_path(learned);
     if (!std::filesystem::exists(path)) {
       throw io::ConfigError("learned.policy: no such file '" + learned +
                             "' (a policy file written by fig5-4, or \"\" to omit the row)");

@@ -148,6 +148,19 @@ TEST(HopperSearch, AStoppedSearchResumesToTheUninterruptedResult) {
   EXPECT_EQ(metrics["metrics"]["replayed_simplex"]["value"], 13) << metrics.dump();
 }
 
+TEST(HopperSearch, ADisabledMethodKeepsItsSettingsWithoutThemBeingUnknownKeys) {
+  TempDir dir;
+  const auto config =
+      write_config(dir, "one.toml",
+                   std::string(kConfig) +
+                       "[cmaes]\nenabled = false\nsigma = 0.2\n[spsa-adam]\nenabled = false\n"
+                       "learning_rate = 0.02\n");
+  const auto r = gaitlab_run(config, dir.path() / "one", "--threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir.path() / "one" / "weights-simplex.json"));
+  EXPECT_FALSE(fs::exists(dir.path() / "one" / "weights-cmaes.json"));
+}
+
 TEST(HopperSearch, BadValuesExitTwoNamingTheKeyAndRange) {
   TempDir dir;
   struct Case {
@@ -159,6 +172,8 @@ TEST(HopperSearch, BadValuesExitTwoNamingTheKeyAndRange) {
       {"[search]\ninitial_conditions = 10\nsimulations = 5\n", "search.simulations"},
       {"[cmaes]\npopulation = 3\n", "cmaes.population"},
       {"[simplex]\nstep = -1.0\n", "simplex.step"},
+      // A disabled method's settings are still checked.
+      {"[cmaes]\nenabled = false\nsigma = -1.0\n", "cmaes.sigma"},
       {"[simplex]\nenabled = false\n[cmaes]\nenabled = false\n[spsa-adam]\nenabled = false\n",
        "enabled"},
   };

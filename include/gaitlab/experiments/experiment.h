@@ -44,6 +44,16 @@ struct Experiment {
   void (*run)(io::Config& config, RunContext& ctx);
 };
 
+/// Where an experiment finds an input file named in its config (a committed policy or weights
+/// file): a relative path as given when it exists from the working folder, else from the source
+/// tree, so `gaitlab reproduce` works from any folder. The result may not exist.
+inline std::filesystem::path input_path(const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_relative() && !std::filesystem::exists(p))
+    p = std::filesystem::path(GAITLAB_SOURCE_DIR) / p;
+  return p;
+}
+
 /// Every registered experiment, in thesis order.
 std::span<const Experiment> registry();
 /// The experiment with this name, or nullptr.
