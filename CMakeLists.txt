@@ -23,9 +23,14 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
-# MuJoCo 2.2.2 for the 3D walkers (its Debian CMake config needs libqhull-dev's headers),
-# NLopt and pagmo for policy search, OpenMPI for evaluation across machines.
-find_package(mujoco 2.2 REQUIRED)
+# MuJoCo 2.2.2 for the 3D walkers: found by library and header, because Debian's CMake config
+# for it also demands OpenGL and qhull development files that gaitlab does not use. NLopt and
+# pagmo for policy search, OpenMPI for evaluation across machines.
+find_library(GAITLAB_MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(GAITLAB_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+add_library(mujoco::mujoco UNKNOWN IMPORTED)
+set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION ${GAITLAB_MUJOCO_LIBRARY}
+                                                INTERFACE_INCLUDE_DIRECTORIES ${GAITLAB_MUJOCO_INCLUDE_DIR})
 find_package(NLopt 2.7 REQUIRED)
 find_package(Pagmo 2.18 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
