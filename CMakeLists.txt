@@ -61,20 +61,17 @@ target_compile_definitions(gaitlab_lib PUBLIC
 # bundled by esbuild into one script that `gaitlab animate` and the report inline into pages.
 # It lives at run time in <build>/viewer/viewer.js (beside the executable; see io/viewer.h).
 set(GAITLAB_VIEWER_JS ${CMAKE_BINARY_DIR}/viewer/viewer.js)
-find_program(GAITLAB_NPM npm)
-if(GAITLAB_NPM)
-  add_custom_command(
-    OUTPUT ${GAITLAB_VIEWER_JS}
-    COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/build-viewer ${GAITLAB_VIEWER_JS}
-    DEPENDS ${CMAKE_SOURCE_DIR}/viewer/src/main.js ${CMAKE_SOURCE_DIR}/viewer/package.json
-            ${CMAKE_SOURCE_DIR}/viewer/package-lock.json ${CMAKE_SOURCE_DIR}/scripts/build-viewer
-    COMMENT "Bundling the walker viewer (three.js, esbuild)"
-    VERBATIM)
-  add_custom_target(gaitlab_viewer ALL DEPENDS ${GAITLAB_VIEWER_JS})
-else()
-  message(WARNING "npm not found: the walker viewer is not bundled and `gaitlab animate` will "
-                  "fail; run scripts/install-deps")
-endif()
+# Without npm (or without the registry), scripts/build-viewer falls back to the committed
+# viewer/prebuilt/viewer.js, built from the same lock file.
+add_custom_command(
+  OUTPUT ${GAITLAB_VIEWER_JS}
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/build-viewer ${GAITLAB_VIEWER_JS}
+  DEPENDS ${CMAKE_SOURCE_DIR}/viewer/src/main.js ${CMAKE_SOURCE_DIR}/viewer/package.json
+          ${CMAKE_SOURCE_DIR}/viewer/package-lock.json ${CMAKE_SOURCE_DIR}/scripts/build-viewer
+          ${CMAKE_SOURCE_DIR}/viewer/prebuilt/viewer.js
+  COMMENT "Bundling the walker viewer (three.js, esbuild)"
+  VERBATIM)
+add_custom_target(gaitlab_viewer ALL DEPENDS ${GAITLAB_VIEWER_JS})
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/io/viewer.cc PROPERTIES COMPILE_DEFINITIONS
                             GAITLAB_VIEWER_BUNDLE="${GAITLAB_VIEWER_JS}")
 
