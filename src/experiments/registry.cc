@@ -12,10 +12,10 @@
 #include "gaitlab/experiments/fig4_8.h"
 #include "gaitlab/experiments/fig6_3.h"
 #include "gaitlab/experiments/frontal_plane.h"
-#include "gaitlab/experiments/toddler_learning.h"
-#include "gaitlab/experiments/walker3d.h"
 #include "gaitlab/experiments/hopper_experiments.h"
 #include "gaitlab/experiments/hopper_search.h"
+#include "gaitlab/experiments/toddler_learning.h"
+#include "gaitlab/experiments/walker3d.h"
 
 namespace gaitlab::experiments {
 namespace {
