@@ -18,34 +18,9 @@
 
 namespace {
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-/// Runs the gaitlab binary with `args` (already shell-quoted where needed).
-Result gaitlab(const std::string& args) {
-  const std::string command = std::string("'") + GAITLAB_BINARY + "' " + args + " 2>&1";
-  Result r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-/// `s` in single quotes, as the shell and the error messages write names. (Built by appending:
-/// GCC 12 gives a false -Wrestrict warning for "'" + std::string.)
-std::string single_quoted(std::string_view s) {
-  std::string out = "'";
-  out += s;
-  out += '\'';
-  return out;
-}
+using Result = gaitlab::testing_support::CommandResult;
+using gaitlab::testing_support::run_gaitlab;
+using gaitlab::testing_support::single_quoted;
 
 /// A fresh empty folder for one test, removed at the end, with helpers for the command line.
 class TempDir : public gaitlab::testing_support::TempDir {
@@ -66,12 +41,12 @@ bool contains(const std::string& haystack, const std::string& needle) {
 }
 
 TEST(Cli, HelpExitsZeroAndNamesTheSubcommands) {
-  const auto r = gaitlab("--help");
+  const auto r = run_gaitlab("--help");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const char* sub : {"list", "run", "reproduce", "--quiet", "--version"}) {
     EXPECT_TRUE(contains(r.output, sub)) << sub << "\n" << r.output;
   }
-  const auto run_help = gaitlab("run --help");
+  const auto run_help = run_gaitlab("run --help");
   EXPECT_EQ(run_help.exit_code, 0);
   for (const char* opt : {"--out", "--seed", "--threads", "--quick"}) {
     EXPECT_TRUE(contains(run_help.output, opt)) << opt << "\n" << run_help.output;
@@ -79,19 +54,19 @@ TEST(Cli, HelpExitsZeroAndNamesTheSubcommands) {
 }
 
 TEST(Cli, VersionPrintsTheVersion) {
-  const auto r = gaitlab("--version");
+  const auto r = run_gaitlab("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(contains(r.output, gaitlab::kVersion)) << r.output;
 }
 
 TEST(Cli, NoSubcommandOrBadOptionIsAUsageError) {
-  EXPECT_EQ(gaitlab("").exit_code, 2);
-  EXPECT_EQ(gaitlab("run").exit_code, 2);  // FILE is required
-  EXPECT_EQ(gaitlab("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_gaitlab("").exit_code, 2);
+  EXPECT_EQ(run_gaitlab("run").exit_code, 2);  // FILE is required
+  EXPECT_EQ(run_gaitlab("frobnicate").exit_code, 2);
 }
 
 TEST(Cli, ListShowsEveryRegisteredExperiment) {
-  const auto r = gaitlab("list");
+  const auto r = run_gaitlab("list");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const auto& e : gaitlab::experiments::registry()) {
     EXPECT_TRUE(contains(r.output, std::string(e.name))) << r.output;
@@ -102,7 +77,7 @@ TEST(Cli, ListShowsEveryRegisteredExperiment) {
 TEST(Cli, MissingExperimentNameListsTheValidNames) {
   TempDir tmp;
   const auto file = tmp.file("x.toml", "seed = 3\n");
-  const auto r = gaitlab("run " + file + " --out " + tmp.quoted("out"));
+  const auto r = run_gaitlab("run " + file + " --out " + tmp.quoted("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "error: ")) << r.output;
   EXPECT_TRUE(contains(r.output, "key 'experiment' is required")) << r.output;
@@ -115,7 +90,7 @@ TEST(Cli, MissingExperimentNameListsTheValidNames) {
 TEST(Cli, UnknownExperimentNameListsTheValidNames) {
   TempDir tmp;
   const auto file = tmp.file("x.toml", "experiment = \"fig9-9-nonexistent\"\n");
-  const auto r = gaitlab("run " + file);
+  const auto r = run_gaitlab("run " + file);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "fig9-9-nonexistent")) << r.output;
   for (const auto& e : gaitlab::experiments::registry()) {
@@ -125,10 +100,10 @@ TEST(Cli, UnknownExperimentNameListsTheValidNames) {
 
 TEST(Cli, MissingFileAndParseErrorsAreUsageErrors) {
   TempDir tmp;
-  const auto missing = gaitlab("run " + tmp.quoted("missing.toml"));
+  const auto missing = run_gaitlab("run " + tmp.quoted("missing.toml"));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_TRUE(contains(missing.output, "missing.toml")) << missing.output;
-  const auto bad = gaitlab("run " + tmp.file("bad.toml", "experiment = \n"));
+  const auto bad = run_gaitlab("run " + tmp.file("bad.toml", "experiment = \n"));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_TRUE(contains(bad.output, "bad.toml:1:")) << bad.output;
 }
@@ -138,7 +113,7 @@ TEST(Cli, OutOfRangeValueNamesTheKeyAndTheRange) {
   TempDir tmp;
   const std::string name(gaitlab::experiments::registry().front().name);
   const auto file = tmp.file("x.toml", "experiment = \"" + name + "\"\nseed = -5\n");
-  const auto r = gaitlab("run " + file + " --out " + tmp.quoted("out"));
+  const auto r = run_gaitlab("run " + file + " --out " + tmp.quoted("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "key 'seed' = -5 is out of range")) << r.output;
   EXPECT_TRUE(contains(r.output, "[0, inf)")) << r.output;
@@ -148,13 +123,13 @@ TEST(Cli, OutOfRangeValueNamesTheKeyAndTheRange) {
 TEST(Cli, OutOfRangeCommandLineOptionsAreUsageErrors) {
   TempDir tmp;
   const auto file = tmp.file("x.toml", "seed = 3\n");
-  const auto threads = gaitlab("run " + file + " --threads 0");
+  const auto threads = run_gaitlab("run " + file + " --threads 0");
   EXPECT_EQ(threads.exit_code, 2) << threads.output;
   EXPECT_TRUE(contains(threads.output, "--threads")) << threads.output;
-  EXPECT_EQ(gaitlab("run " + file + " --threads 1025").exit_code, 2);
-  EXPECT_EQ(gaitlab("run " + file + " --seed -1").exit_code, 2);
-  EXPECT_EQ(gaitlab("run " + file + " --seed 9223372036854775808").exit_code, 2);
-  EXPECT_EQ(gaitlab("run " + file + " --seed abc").exit_code, 2);
+  EXPECT_EQ(run_gaitlab("run " + file + " --threads 1025").exit_code, 2);
+  EXPECT_EQ(run_gaitlab("run " + file + " --seed -1").exit_code, 2);
+  EXPECT_EQ(run_gaitlab("run " + file + " --seed 9223372036854775808").exit_code, 2);
+  EXPECT_EQ(run_gaitlab("run " + file + " --seed abc").exit_code, 2);
 }
 
 TEST(Cli, UnknownKeyExitsTwoNamesTheKeyAndWritesNothing) {
@@ -168,7 +143,8 @@ TEST(Cli, UnknownKeyExitsTwoNamesTheKeyAndWritesNothing) {
   TempDir tmp;
   // Root-table keys must come before the first [table] header, so the typo goes first.
   const auto file = tmp.file("typo.toml", "bogus_parameter_xyz = 1\n" + text.str());
-  const auto r = gaitlab("--quiet run " + file + " --quick --threads 2 --out " + tmp.quoted("out"));
+  const auto r =
+      run_gaitlab("--quiet run " + file + " --quick --threads 2 --out " + tmp.quoted("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "unknown key 'bogus_parameter_xyz'")) << r.output;
   EXPECT_FALSE(fs::exists(tmp.path() / "out" / "metrics.json"));
@@ -180,7 +156,7 @@ TEST(Cli, UnknownKeyExitsTwoNamesTheKeyAndWritesNothing) {
 
 TEST(Cli, ReproduceRejectsAnUnknownOnlyName) {
   TempDir tmp;
-  const auto r = gaitlab("reproduce --only no-such-experiment --out " + tmp.quoted("out"));
+  const auto r = run_gaitlab("reproduce --only no-such-experiment --out " + tmp.quoted("out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "no-such-experiment")) << r.output;
   EXPECT_FALSE(fs::exists(tmp.path() / "out" / "summary.json"));
@@ -193,8 +169,8 @@ TEST(Cli, ReproduceReportsAFailureWithExitOneAndASummary) {
   fs::create_directories(tmp.path() / "exps");
   // An experiment file with a typo: the run fails, the others are not selected.
   tmp.file("exps/" + name + ".toml", "experiment = \"" + name + "\"\nseed = -1\n");
-  const auto r = gaitlab("--quiet reproduce --only " + name + " --experiments-dir " +
-                         tmp.quoted("exps") + " --out " + tmp.quoted("out"));
+  const auto r = run_gaitlab("--quiet reproduce --only " + name + " --experiments-dir " +
+                             tmp.quoted("exps") + " --out " + tmp.quoted("out"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "error: experiment " + name + " failed")) << r.output;
   std::ifstream in(tmp.path() / "out" / "summary.json");
@@ -211,8 +187,8 @@ TEST(Cli, RunOfAShippedExperimentCommitsAMetricsRecord) {
   const fs::path shipped = fs::path(GAITLAB_SOURCE_DIR) / "experiments" / (name + ".toml");
   if (!fs::exists(shipped)) GTEST_SKIP() << shipped << " does not exist yet";
   TempDir tmp;
-  const auto r = gaitlab("--quiet run " + single_quoted(shipped.string()) +
-                         " --quick --seed 5 --threads 2 --out " + tmp.quoted("out"));
+  const auto r = run_gaitlab("--quiet run " + single_quoted(shipped.string()) +
+                             " --quick --seed 5 --threads 2 --out " + tmp.quoted("out"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "results in ")) << r.output;
   std::ifstream in(tmp.path() / "out" / "metrics.json");

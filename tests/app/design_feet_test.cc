@@ -15,27 +15,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/test_support.h"
+
 namespace {
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result gaitlab(const std::string& args) {
-  std::string command = "'";
-  command.append(GAITLAB_BINARY).append("' ").append(args).append(" 2>&1");
-  Result r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using gaitlab::testing_support::run_gaitlab;
 
 fs::path temp_dir(const std::string& name) {
   const fs::path p =
@@ -46,8 +30,8 @@ fs::path temp_dir(const std::string& name) {
 
 TEST(DesignFeet, WritesAWatertightStlAndThePredictedGait) {
   const fs::path dir = temp_dir("ok");
-  const auto r = gaitlab("design-feet --step-frequency 1.4 --step-length 0.07 --cells 8 --out '" +
-                         dir.string() + "'");
+  const auto r = run_gaitlab(
+      "design-feet --step-frequency 1.4 --step-length 0.07 --cells 8 --out '" + dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream stl(dir / "foot.stl", std::ios::binary);
   std::stringstream bytes;
@@ -70,8 +54,8 @@ TEST(DesignFeet, WritesAWatertightStlAndThePredictedGait) {
 
 TEST(DesignFeet, InfeasibleTargetExitsTwoNamingTheNearestValueAndWritesNothing) {
   const fs::path dir = temp_dir("infeasible");
-  const auto r =
-      gaitlab("design-feet --step-frequency 50 --step-length 0.07 --out '" + dir.string() + "'");
+  const auto r = run_gaitlab("design-feet --step-frequency 50 --step-length 0.07 --out '" +
+                             dir.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("step_frequency"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("nearest feasible value"), std::string::npos) << r.output;
@@ -82,9 +66,9 @@ TEST(DesignFeet, WalkerFileKeysAreValidated) {
   const fs::path dir = temp_dir("walker");
   fs::create_directories(dir);
   std::ofstream(dir / "walker.toml") << "[walker]\nleg_mass = 1.0\nleg_mas = 2.0\n";
-  const auto r =
-      gaitlab("design-feet --walker '" + (dir / "walker.toml").string() +
-              "' --step-frequency 1.4 --step-length 0.07 --out '" + (dir / "out").string() + "'");
+  const auto r = run_gaitlab("design-feet --walker '" + (dir / "walker.toml").string() +
+                             "' --step-frequency 1.4 --step-length 0.07 --out '" +
+                             (dir / "out").string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("leg_mas"), std::string::npos) << r.output;
   fs::remove_all(dir);

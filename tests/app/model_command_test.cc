@@ -15,16 +15,9 @@
 namespace {
 
 int run_gaitlab(const std::string& args, std::string* output = nullptr) {
-  const std::string command = std::string("'") + GAITLAB_BINARY + "' " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  std::string out;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = gaitlab::testing_support::run_gaitlab(args);
+  if (output) *output = r.output;
+  return r.exit_code;
 }
 
 TEST(ModelCommand, WritesMjcfThatMujocoLoads) {

@@ -20,37 +20,16 @@ namespace {
 namespace fs = std::filesystem;
 using gaitlab::testing_support::read_file;
 using gaitlab::testing_support::TempDir;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result shell(const std::string& command) {
-  Result r;
-  const std::string full = command + " 2>&1";
-  FILE* pipe = ::popen(full.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string quoted(const fs::path& p) {
-  std::string out = "'";
-  out += p.string();
-  out += '\'';
-  return out;
-}
+using Result = gaitlab::testing_support::CommandResult;
+using gaitlab::testing_support::run_command;
+using gaitlab::testing_support::single_quoted;
 
 /// `gaitlab run CONFIG --out OUT ARGS` (quiet).
 Result gaitlab_run(const fs::path& config, const fs::path& out, const std::string& args) {
-  std::string command = quoted(GAITLAB_BINARY);
-  command += " --quiet run " + quoted(config) + " --out " + quoted(out) + " " + args;
-  return shell(command);
+  std::string command = single_quoted(GAITLAB_BINARY);
+  command += " --quiet run " + single_quoted(config.string()) + " --out " +
+             single_quoted(out.string()) + " " + args;
+  return run_command(command);
 }
 
 /// A small search: 3 initial conditions, 1.5 s rollouts, 32 evaluations per method.
@@ -103,7 +82,7 @@ TEST(HopperSearch, GivesTheSameWeightsAtOneAndTwoThreads) {
 }
 
 TEST(HopperSearch, TwoMpiRanksGiveTheSameResultAsOneProcess) {
-  if (shell("command -v mpirun").exit_code != 0) {
+  if (run_command("command -v mpirun").exit_code != 0) {
     GTEST_SKIP() << "mpirun is not installed (Debian package openmpi-bin): MPI test skipped";
   }
   TempDir dir;
@@ -112,9 +91,9 @@ TEST(HopperSearch, TwoMpiRanksGiveTheSameResultAsOneProcess) {
   ASSERT_EQ(single.exit_code, 0) << single.output;
   // Loopback only (shared memory), as root if need be, two ranks whatever the core count.
   std::string command = "mpirun --allow-run-as-root --oversubscribe --mca btl self,vader -np 2 ";
-  command += quoted(GAITLAB_BINARY) + " --quiet run " + quoted(config) + " --out " +
-             quoted(dir.path() / "mpi") + " --threads 1";
-  const auto mpi = shell(command);
+  command += single_quoted(GAITLAB_BINARY) + " --quiet run " + single_quoted(config.string()) +
+             " --out " + single_quoted((dir.path() / "mpi").string()) + " --threads 1";
+  const auto mpi = run_command(command);
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
   expect_same_weights(dir.path() / "single", dir.path() / "mpi");
   const auto metrics = nlohmann::json::parse(read_file(dir.path() / "mpi" / "metrics.json"));

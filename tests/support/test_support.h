@@ -3,9 +3,12 @@
 // the test file (e.g. "../support/test_support.h").
 #pragma once
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -21,6 +24,41 @@
 #include "gaitlab/io/results.h"
 
 namespace gaitlab::testing_support {
+
+/// What a shell command printed (stdout and stderr together) and its exit code (-1 when it
+/// could not be started or did not exit normally).
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;
+};
+
+/// Runs `command` through the shell with stderr folded into stdout.
+inline CommandResult run_command(const std::string& command) {
+  CommandResult r;
+  const std::string full = command + " 2>&1";
+  FILE* pipe = ::popen(full.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+/// `s` in single quotes, as the shell and the error messages write names. (Built by appending:
+/// GCC 12 gives a false -Wrestrict warning for "'" + std::string.)
+inline std::string single_quoted(std::string_view s) {
+  std::string out = "'";
+  out += s;
+  out += '\'';
+  return out;
+}
+
+/// Runs the gaitlab program under test with `args` (already shell-quoted where needed).
+inline CommandResult run_gaitlab(const std::string& args) {
+  return run_command(single_quoted(GAITLAB_BINARY) + " " + args);
+}
 
 /// A number unique within this process, for folder names that must not collide.
 inline int next_unique_id() {
