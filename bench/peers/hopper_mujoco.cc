@@ -17,7 +17,9 @@ using models::Hopper;
 struct Context {
   const experiments::HopperTask* task = nullptr;
   bool in_contact = false;
-  double anchor = 0;  // x_td [m]
+  double anchor = 0;          // x_td [m]
+  double touchdown_time = 0;  // [s]
+  double stance_time = 0;     // T_s [s]: the last stance's duration (6.2)
 };
 Context g_context;
 
@@ -36,18 +38,21 @@ void passive(const mjModel*, mjData* d) {
   if (d->qpos[1] < 0 && !c.in_contact) {
     c.in_contact = true;
     c.anchor = d->qpos[0];
-  } else if (d->qpos[1] >= 0) {
+    c.touchdown_time = d->time;
+  } else if (d->qpos[1] >= 0 && c.in_contact) {
     c.in_contact = false;
+    c.stance_time = d->time - c.touchdown_time;
   }
   const Hopper::State s = hopper_state(d, h.parameters().leg_rest_length, c.anchor);
   const auto& o = c.task->options();
-  const Hopper::Input u = models::raibert_control(
-      o.gains, h, models::autonomous_phase(h.parameters(), s), o.gains.stance_time, s);
+  const double ts = o.gains.constant_stance_time ? o.gains.stance_time : c.stance_time;
+  const Hopper::Input u =
+      models::raibert_control(o.gains, h, models::autonomous_phase(h.parameters(), s), ts, s);
   const Eigen::Vector2d f = h.ground_force(s);
   d->qfrc_passive[0] = f.x();
   d->qfrc_passive[1] = f.y();
   d->qfrc_passive[2] = 0;
-  d->qfrc_passive[3] = h.passive_leg_force(s) + u[1];
+  d->qfrc_passive[3] = h.leg_force(s, u[1]);
   d->qfrc_passive[4] = -u[0];
 }
 
@@ -118,7 +123,7 @@ MujocoHopperRollout MujocoHopper::rollout(const experiments::HopperInitialCondit
   d->qpos[2] = s.leg_angle();
   d->qpos[3] = s.leg_length() - task.hopper().parameters().leg_rest_length;
   d->qpos[4] = s.body_angle() - s.leg_angle();
-  g_context = Context{&task, false, 0};
+  g_context = Context{&task, false, 0, 0, task.options().gains.stance_time};
   mjcb_passive = passive;
   const auto& p = task.hopper().parameters();
   MujocoHopperRollout r;

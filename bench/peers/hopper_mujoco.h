@@ -1,7 +1,8 @@
 // The planar hopper built in MuJoCo 2.2.2 (the peer of bench/hopper_bench.cc): an MJCF with
 // slide x, slide z and hinge θ joints at the foot, and a slide r (leg length) and hinge
 // ψ = φ − θ at the hip; no geoms, so MuJoCo's own contact is off. The ground spring–damper, the
-// leg spring and stop, and Raibert's autonomous controller are the very functions of
+// leg spring and the stop at the actuated set-point, and Raibert's autonomous controller (T_s
+// measured from the touchdown and lift-off seen at the callbacks) are the very functions of
 // models::Hopper and models::raibert_control, applied as passive forces in mjcb_passive, which
 // MuJoCo evaluates at every RK4 stage: the same physics, integrated by MuJoCo's fixed-step RK4.
 #pragma once

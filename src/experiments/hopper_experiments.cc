@@ -94,6 +94,7 @@ HopperTaskOptions read_hopper_task_options(io::Config& c) {
   g.thrust = k.number("thrust", g.thrust, Range::closed(-0.5, 0.5));
   g.retract = k.number("retract", g.retract, Range::closed(-0.5, 0.5));
   g.stance_time = k.number("stance_time", g.stance_time, Range::greater_than(0));
+  g.constant_stance_time = k.boolean("constant_stance_time", g.constant_stance_time);
   g.desired_speed = k.number("desired_speed", g.desired_speed, Range::closed(-100, 100));
   g.attitude_leg_fraction =
       k.number("attitude_leg_fraction", g.attitude_leg_fraction, Range::closed(0, 1));
@@ -106,7 +107,8 @@ HopperTaskOptions read_hopper_task_options(io::Config& c) {
   o.network.hidden = static_cast<int>(net.integer("hidden", o.network.hidden, 1, 10000));
   o.network.torque_scale =
       net.number("torque_scale", o.network.torque_scale, Range::greater_than(0));
-  o.network.force_scale = net.number("force_scale", o.network.force_scale, Range::greater_than(0));
+  o.network.leg_offset_scale =
+      net.number("leg_offset_scale", o.network.leg_offset_scale, Range::greater_than(0));
   io::Config& r = c.table("rollout");
   o.horizon = r.number("horizon", o.horizon, Range::greater_than(0));
   o.tolerance = r.number("tolerance", o.tolerance, Range::closed(1e-13, 1e-2));

@@ -19,7 +19,7 @@ std::string zero_weights(const TempDir& dir) {
   nlohmann::json j;
   j["hidden"] = 4;
   j["torque_scale"] = 50.0;
-  j["force_scale"] = 200.0;
+  j["leg_offset_scale"] = 0.2;
   j["weights"] = std::vector<double>(4 * 10 + 2 * 5, 0.0);
   const auto p = dir.path() / "zero.json";
   std::ofstream(p) << j.dump();
@@ -44,7 +44,7 @@ TEST(Fig6_3, AMissingOrMalformedWeightsFileIsAConfigErrorNamingTheKey) {
   TempDir dir;
   const auto bad = dir.path() / "bad.json";
   std::ofstream(bad)
-      << R"({"hidden": 4, "torque_scale": 50, "force_scale": 200, "weights": [1, 2]})";
+      << R"({"hidden": 4, "torque_scale": 50, "leg_offset_scale": 0.2, "weights": [1, 2]})";
   for (const std::string& path : {(dir.path() / "absent.json").string(), bad.string()}) {
     io::Config config =
         io::Config::from_string("weights = \"" + path + "\"\n", "test.toml", /*quick=*/true);

@@ -30,9 +30,10 @@ struct HopperWeights {
 };
 
 /// Reads a hopper-search weights.json ({"weights": [...], "hidden": H, optional
-/// "torque_scale", "force_scale"}) over `base`'s other settings. Throws io::ConfigError naming
-/// `source`, the key 'weights' and the file when it cannot be read, is not JSON, lacks a field,
-/// has the wrong number of weights for its network, or holds a non-finite weight.
+/// "torque_scale", "leg_offset_scale"}) over `base`'s other settings. Throws io::ConfigError
+/// naming `source`, the key 'weights' and the file when it cannot be read, is not JSON, lacks a
+/// field, has the wrong number of weights for its network, holds a non-finite weight, or is a
+/// file of the earlier plant whose network's leg output was a force ("force_scale").
 HopperWeights read_hopper_weights(const std::string& source, const std::filesystem::path& path,
                                   const models::HopperNetwork& base);
 

@@ -1,8 +1,9 @@
 #pragma once
 /// Raibert's planar one-leg hopper (thesis 6.1; Raibert 1986, parameters of p. 172 as in
 /// Tedrake's reimplementation): a body (mass m, inertia J) on a hip joint, a telescoping leg
-/// (mass m_l, inertia J_l) with a massless point foot, a passive leg spring, a stiff leg stop
-/// at full extension, and a piecewise-linear spring–damper ground.
+/// (mass m_l, inertia J_l) with a massless point foot, a leg spring whose rest point an
+/// actuator moves, a stiff leg stop that moves with it, and a piecewise-linear spring–damper
+/// ground.
 ///
 /// Coordinates q = (x_ft, z_ft, θ, φ, r): foot position [m] (z up), leg angle θ and body angle
 /// φ from the vertical [rad], positive when the hip / the body's top lean toward +x (a
@@ -19,22 +20,33 @@
 ///   J̇_l q̇ = −l1 θ̇² (sin θ, cos θ),
 ///   J̇_b q̇ = (2ṙθ̇ cos θ − rθ̇² sin θ − l2 φ̇² sin φ,  −2ṙθ̇ sin θ − rθ̇² cos θ − l2 φ̇² cos φ),
 /// with generalized forces Q = (F_x, F_z, τ, −τ, F_r): the ground force at the foot, the hip
-/// torque τ acting on the leg (+θ) with its reaction on the body (−φ), and the total force
-/// along the leg F_r = k_l (r_s0 − r) + F_leg + F_stop pushing hip and foot apart. M is 5×5
-/// symmetric positive definite for every q (the foot is massless but fixed to the leg), and is
-/// solved by a fixed-size LDLᵀ. The thesis's printed 6.1 rows are Raibert's force-balance form
-/// of the same dynamics; tests/models/hopper_test.cc evaluates them on our accelerations and
-/// records which rows hold (see the discrepancy list in README.md, "Planar one-leg hopper").
+/// torque τ acting on the leg (+θ) with its reaction on the body (−φ), and the force along the
+/// leg F_r pushing hip and foot apart. M is 5×5 symmetric positive definite for every q (the
+/// foot is massless but fixed to the leg), and is solved by a fixed-size Cholesky. The thesis's
+/// printed 6.1 rows are Raibert's force-balance form of the same dynamics;
+/// tests/models/hopper_test.cc evaluates them on our accelerations and records which rows hold
+/// (see the discrepancy list in README.md, "Planar one-leg hopper").
+///
+/// The leg (Raibert 1986; Tedrake's HopperPlant.m, whose u(1) is the "position of leg spring
+/// actuator"): the actuator moves the spring's rest point, and the mechanical stop with it, by
+/// the set-point offset δ [m] (the input u[1]). With r_sd = r_s0 + δ − r the spring's
+/// compression,
+///   F_r = k_l r_sd                       while r_sd > 0 (the spring pushes the leg out),
+///   F_r = k_stop r_sd − b_stop ṙ         otherwise (the stop holds the leg at r_s0 + δ).
+/// So a retract command (δ < 0) pulls the leg against the moved stop and holds it there, at
+/// rest, and a thrust (δ > 0) lengthens the spring's rest point. The actuator does work
+/// F_r δ̇ on the leg; for a set-point that steps (Raibert's phases), the step's work is the
+/// jump in the leg's potential (leg_potential).
 ///
 /// Ground (6.1 with its signs corrected, so the spring pushes back): while z_ft < 0,
 ///   F_x = −k_g (x_ft − x_td) − b_g ẋ_ft,   F_z = max(0, −k_g z_ft − b_g ż_ft),
 /// x_td being the touchdown point (state component 10, set by the touchdown reset of the
 /// closed loop). The clamp F_z >= 0 keeps the damper from gluing the foot to the ground; the
 /// thesis prints F_x = k_g(x_ft − x_td) − b_g ẋ_ft and F_y = k_g y_ft − b_g ẏ_ft, whose springs
-/// pull the foot further in. Leg stop: F_stop = −k_stop (r − r_s0) − b_stop ṙ for r > r_s0.
+/// pull the foot further in.
 ///
 /// Every kink of the vector field lies on a zero of one of the functions in HopperKinks
-/// (z_ft, the clamp's argument, r − r_s0), so a closed loop can declare them as guards.
+/// (z_ft, the clamp's argument, r − (r_s0 + δ)), so a closed loop can declare them as guards.
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -107,7 +119,7 @@ struct HopperTrig {
   double sp, cp;  // sin φ, cos φ
 };
 
-/// The hopper as a control::ControlledModel: ẋ = f(x, u), u = (τ [N m], F_leg [N]).
+/// The hopper as a control::ControlledModel: ẋ = f(x, u), u = (τ [N m], δ [m]).
 class Hopper {
  public:
   /// The ten mechanical states and the ground spring's anchor x_td (constant in the flow).
@@ -128,7 +140,7 @@ class Hopper {
     Eigen::Matrix<double, 5, 1> q() const { return this->template head<5>(); }
     Eigen::Matrix<double, 5, 1> qdot() const { return this->template segment<5>(5); }
   };
-  /// (τ_hip [N m] on the leg, +θ; F_leg [N] along the leg, + lengthens it).
+  /// (τ_hip [N m] on the leg, +θ; δ [m], the leg spring's set-point offset, + lengthens it).
   using Input = Eigen::Matrix<double, 2, 1>;
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
@@ -147,12 +159,24 @@ class Hopper {
         -p_.ground_stiffness * (x.foot_x() - x.touchdown_x()) - p_.ground_damping * x.foot_x_rate();
     return {fx, fz};
   }
-  /// Passive force along the leg [N]: spring plus stop (positive pushes the hip away).
-  double passive_leg_force(const State& x) const {
-    const double stretch = x.leg_length() - p_.leg_rest_length;
-    double f = -p_.leg_stiffness * stretch;
-    if (stretch > 0) f += -p_.stop_stiffness * stretch - p_.stop_damping * x.leg_length_rate();
-    return f;
+  /// Compression r_sd = r_s0 + δ − r [m] of the leg spring with set-point offset δ [m]: > 0
+  /// on the spring, <= 0 against the stop.
+  double spring_compression(const State& x, double offset) const {
+    return p_.leg_rest_length + offset - x.leg_length();
+  }
+  /// Force along the leg [N] (positive pushes the hip away from the foot) with set-point
+  /// offset δ [m]: the spring k_l r_sd while r_sd > 0, the stop k_stop r_sd − b_stop ṙ
+  /// otherwise (see the file comment).
+  double leg_force(const State& x, double offset) const {
+    const double rsd = spring_compression(x, offset);
+    if (rsd > 0) return p_.leg_stiffness * rsd;
+    return p_.stop_stiffness * rsd - p_.stop_damping * x.leg_length_rate();
+  }
+  /// Elastic energy in the leg [J] with set-point offset δ [m]: ½ k_l r_sd² on the spring,
+  /// ½ k_stop r_sd² against the stop. Continuous in r and δ.
+  double leg_potential(const State& x, double offset) const {
+    const double rsd = spring_compression(x, offset);
+    return 0.5 * (rsd > 0 ? p_.leg_stiffness : p_.stop_stiffness) * rsd * rsd;
   }
 
   /// sin and cos of θ and φ at x.
@@ -192,7 +216,7 @@ class Hopper {
     rhs[1] += fg.y();
     rhs[2] += u[0];
     rhs[3] -= u[0];
-    rhs[4] += passive_leg_force(x) + u[1];
+    rhs[4] += leg_force(x, u[1]);
   }
 
   /// q̈ (5 accelerations) at state x under input u.
@@ -261,24 +285,42 @@ class Hopper {
            p_.body_mass * cw(pts.body_com, body_velocity(x)) + p_.leg_inertia * x.leg_angle_rate() +
            p_.body_inertia * x.body_angle_rate();
   }
-  /// Kinetic + gravitational + leg-spring + stop-spring + ground-spring energy [J]. Conserved
-  /// with the ground off (or undamped), b_stop = 0 and u = 0.
-  double energy(const State& x) const {
+  /// Kinetic + gravitational + leg (spring or stop, with set-point offset δ [m]) + ground-spring
+  /// energy [J]. Conserved with the ground off (or undamped), b_stop = 0, τ = 0 and δ constant.
+  double energy(const State& x, double offset = 0) const {
     const Vec5 qd = x.qdot();
     Mat5 m;
     Vec5 rhs;
     dynamics_terms(x, Input::Zero(), m, rhs);
     const auto pts = points(x);
-    const double stretch = x.leg_length() - p_.leg_rest_length;
     double e = 0.5 * qd.dot(m * qd) +
                p_.gravity * (p_.leg_mass * pts.leg_com.y() + p_.body_mass * pts.body_com.y()) +
-               0.5 * p_.leg_stiffness * stretch * stretch;
-    if (stretch > 0) e += 0.5 * p_.stop_stiffness * stretch * stretch;
+               leg_potential(x, offset);
     if (p_.ground && x.foot_z() < 0) {
       const double dx = x.foot_x() - x.touchdown_x();
       e += 0.5 * p_.ground_stiffness * (x.foot_z() * x.foot_z() + dx * dx);
     }
     return e;
+  }
+  /// Power [W] dissipated by the stop's and the ground's dampers at x with offset δ (>= 0).
+  double dissipated_power(const State& x, double offset) const {
+    double d = 0;
+    if (spring_compression(x, offset) <= 0) {
+      d += p_.stop_damping * x.leg_length_rate() * x.leg_length_rate();
+    }
+    if (p_.ground && x.foot_z() < 0) {
+      // −(F·v + dV_ground/dt): the horizontal damper always; vertically b_g ż² while F_z > 0,
+      // and while the clamp holds F_z at 0 the ground spring's stored energy ½ k_g z², which
+      // no force returns, leaves at −k_g z ż (> 0 there: z < 0, ż > 0).
+      d += p_.ground_damping * x.foot_x_rate() * x.foot_x_rate();
+      const double fz_raw = -p_.ground_stiffness * x.foot_z() - p_.ground_damping * x.foot_z_rate();
+      if (fz_raw > 0) {
+        d += p_.ground_damping * x.foot_z_rate() * x.foot_z_rate();
+      } else {
+        d -= p_.ground_stiffness * x.foot_z() * x.foot_z_rate();
+      }
+    }
+    return d;
   }
 
   /// A state at rest with the given angles and leg length r, placed so that the whole-robot
@@ -309,9 +351,9 @@ struct HopperKinks {
   static double normal_force_clamp(const HopperParameters& p, const Hopper::State& x) {
     return -p.ground_stiffness * std::min(x.foot_z(), 0.0) - p.ground_damping * x.foot_z_rate();
   }
-  /// r − r_s0: the leg stop engages / releases.
-  static double leg_stop(const HopperParameters& p, const Hopper::State& x) {
-    return x.leg_length() - p.leg_rest_length;
+  /// r − (r_s0 + δ): the leg meets / leaves the stop at set-point offset δ [m].
+  static double leg_stop(const HopperParameters& p, const Hopper::State& x, double offset) {
+    return x.leg_length() - (p.leg_rest_length + offset);
   }
 };
 

@@ -5,12 +5,22 @@
 /// that Dormand–Prince never steps across one.
 ///
 /// State (15): the plant's 11 (Hopper::State), the accumulated cost ∫(α g − 1) dt, and the
-/// state machine's memory (phase, last touchdown time, measured T_s; constant in the flow and
-/// unused by the autonomous form).
+/// controller's memory, constant in the flow and set by the resets: the phase, the last
+/// touchdown time and the measured T_s.
 ///
 /// Guards: touchdown (z_ft falls through 0; sets the ground anchor x_td), lift-off (z_ft rises
-/// through 0), the normal force's clamp, the leg stop (r − r_s0, each way), the leg's rate
-/// (ṙ, each way: the COMPRESSION / THRUST switch) and the fall. "Fallen" is physical: the hip
+/// through 0), the normal force's clamp, full extension (r − r_s0, each way: the THRUST /
+/// NEUTRAL switch), the leg stop at the actuated set-point (r − (r_s0 + δ), each way, δ the
+/// leg command of π_raibert + π_w), the leg's rate (ṙ, each way: the COMPRESSION / THRUST
+/// switch) and the fall.
+///
+/// The controller's phase is loop memory in both forms, set by the resets: the state machine's
+/// transitions, or for the autonomous law autonomous_phase() of the state after each reset.
+/// Every boundary of autonomous_phase() is one of the guards, so the stored phase equals the
+/// state's phase along the flow, while the vector field stays smooth between located events:
+/// the phase, and with it the leg set-point and the stop guard, switch only at a reset (a
+/// phase read from the state inside an integration step would move the stop guard
+/// discontinuously and could hide the touchdown that moved it). "Fallen" is physical: the hip
 /// or the body touches the ground, i.e. the hip or the body's centre of mass comes within
 /// body_radius (0.2 m, the envelope of the hip and body) of z = 0. An angle threshold would end
 /// the rollouts of a controller that spins the body through 360°, as the thesis's learned one
@@ -31,7 +41,9 @@
 namespace gaitlab::models {
 
 /// The augmenting network π_w (thesis 6.3): 9 scaled inputs (z_ft, θ, φ, r, ẋ_ft, ż_ft, θ̇, φ̇,
-/// ṙ), `hidden` tanh units, 2 linear outputs scaled to (τ, F_leg). Its weights use the layout of
+/// ṙ), `hidden` tanh units, 2 linear outputs scaled to (τ [N m], δ [m]): the hip torque and the
+/// leg spring's set-point offset, the units of Raibert's own outputs, since 6.3 adds the two
+/// (u = π_raibert + π_w). Its weights use the layout of
 /// control::Mlp(9, hidden, 2): W1 (hidden × 9, column-major), b1, W2 (2 × hidden,
 /// column-major), b2; 12·hidden + 2 values (302 for the thesis's 25). w = 0 gives u = 0
 /// exactly, so the zero vector is the plain Raibert controller. The thesis squashes the outputs
@@ -42,7 +54,8 @@ struct HopperNetwork {
   static constexpr int kOutputs = 2;
   int hidden = 25;           // tanh units, >= 1
   double torque_scale = 50;  // τ per unit output [N m], > 0
-  double force_scale = 200;  // F_leg per unit output [N], > 0
+  double leg_offset_scale = 0.2;  // δ per unit output [m], > 0 (k_l · 0.2 m = 200 N on the
+                                 // spring: the force scale before the set-point fix)
 
   /// Number of weights: hidden·(9 + 1) + 2·(hidden + 1).
   std::size_t parameter_count() const {
@@ -54,8 +67,8 @@ struct HopperNetwork {
                       "[1, 10000]");
     require_finite_parameter(torque_scale > 0, "Hopper network", "torque_scale", torque_scale,
                              "(0, inf)");
-    require_finite_parameter(force_scale > 0, "Hopper network", "force_scale", force_scale,
-                             "(0, inf)");
+    require_finite_parameter(leg_offset_scale > 0, "Hopper network", "leg_offset_scale",
+                             leg_offset_scale, "(0, inf)");
   }
   /// The inputs, shifted and scaled so that hopping keeps most of them in [−1, 1].
   static Eigen::Matrix<double, kInputs, 1> inputs(const Hopper::State& x) {
@@ -81,7 +94,7 @@ struct HopperNetwork {
       y0 += w2[2 * j] * z;
       y1 += w2[2 * j + 1] * z;
     }
-    return {torque_scale * y0, force_scale * y1};
+    return {torque_scale * y0, leg_offset_scale * y1};
   }
 };
 
@@ -126,16 +139,21 @@ class HopperLoop {
   static constexpr int kLiftoff = 1;
   static constexpr int kClampRelease = 2;  // F_z's argument falls through 0: the foot unloads
   static constexpr int kClampEngage = 3;   // and rises back through 0
-  static constexpr int kStopEngage = 4;
-  static constexpr int kStopRelease = 5;
-  static constexpr int kRateRising = 6;
-  static constexpr int kRateFalling = 7;
-  static constexpr int kFall = 8;
-  static constexpr std::size_t kGuards = 9;
+  // Full extension comes before the stop so that where the two coincide (δ = 0) the phase
+  // switch wins the tie.
+  static constexpr int kExtensionRising = 4;   // r reaches r_s0: THRUST → NEUTRAL
+  static constexpr int kExtensionFalling = 5;  // r falls below r_s0
+  static constexpr int kStopEngage = 6;        // r reaches the stop at r_s0 + δ
+  static constexpr int kStopRelease = 7;       // r leaves it
+  static constexpr int kRateRising = 8;
+  static constexpr int kRateFalling = 9;
+  static constexpr int kFall = 10;
+  static constexpr std::size_t kGuards = 11;
   static constexpr std::array<sim::Crossing, kGuards> kGuardDirections{
       sim::Crossing::kFalling, sim::Crossing::kRising,  sim::Crossing::kFalling,
       sim::Crossing::kRising,  sim::Crossing::kRising,  sim::Crossing::kFalling,
-      sim::Crossing::kRising,  sim::Crossing::kFalling, sim::Crossing::kFalling};
+      sim::Crossing::kRising,  sim::Crossing::kFalling, sim::Crossing::kRising,
+      sim::Crossing::kFalling, sim::Crossing::kFalling};
 
   /// `weights` empty (plain Raibert) or of network.parameter_count() values; it is not copied
   /// and must outlive the loop. Throws std::invalid_argument for a wrong size or bad gains.
@@ -155,22 +173,24 @@ class HopperLoop {
   const Hopper& hopper() const { return hopper_; }
   const RaibertGains& gains() const { return gains_; }
 
-  /// The loop's state for plant state x at time t: zero cost, the state machine in FLIGHT if
-  /// the foot is up (else COMPRESSION) with T_s = gains.stance_time.
+  /// The loop's state for plant state x at time t: zero cost, the phase of x (the state
+  /// machine starts in FLIGHT if the foot is up, else COMPRESSION), T_s = gains.stance_time
+  /// until a stance is measured.
   State initial(const Hopper::State& x, double t = 0) const {
     State s;
     s.template head<11>() = x;
-    s[12] = static_cast<double>(x.foot_z() > 0 ? HopperPhase::kFlight : HopperPhase::kCompression);
+    const HopperPhase start =
+        form_ == RaibertForm::kAutonomous
+            ? autonomous_phase(hopper_.parameters(), x)
+            : (x.foot_z() > 0 ? HopperPhase::kFlight : HopperPhase::kCompression);
+    s[12] = static_cast<double>(start);
     s[13] = t;
     s[14] = gains_.stance_time;
     return s;
   }
 
-  /// The phase the controller acts in at x.
-  HopperPhase phase(const State& x) const {
-    return form_ == RaibertForm::kAutonomous ? autonomous_phase(hopper_.parameters(), x.plant())
-                                             : x.phase();
-  }
+  /// The phase the controller acts in at x (the stored one; see the file comment).
+  static HopperPhase phase(const State& x) { return x.phase(); }
   /// u = π_raibert(x) + π_w(x).
   Hopper::Input control(const State& x) const {
     const Hopper::State p = x.plant();
@@ -219,13 +239,16 @@ class HopperLoop {
     const HopperParameters& p = hopper_.parameters();
     const Hopper::State s = x.plant();
     const double z = HopperKinks::contact(s);
-    const double stop = HopperKinks::leg_stop(p, s);
+    const double extension = s.leg_length() - p.leg_rest_length;
+    const double stop = HopperKinks::leg_stop(p, s, control(x)[1]);
     const double gate = kFlightGate * std::max(z, 0.0);
     const double clamp = clamp_guard(s);
     return {z,
             z,
             clamp,
             clamp,
+            extension,
+            extension,
             stop,
             stop,
             s.leg_length_rate() + gate,
@@ -237,7 +260,8 @@ class HopperLoop {
   /// guard's own variable is set just past zero on the side it crossed to: the event state is
   /// re-integrated to the located time and can land a rounding error short of the crossing,
   /// which would make the next step find the same crossing again. The nudge is below the
-  /// event time tolerance times the variable's rate.
+  /// event time tolerance times the variable's rate. Every reset then stores the phase the
+  /// controller acts in from here on.
   sim::Reset<State> reset(int guard, double t, const State& x) const {
     constexpr double kNudge = 1e-12;
     const HopperParameters& p = hopper_.parameters();
@@ -261,13 +285,19 @@ class HopperLoop {
               (clamp_guard(x.plant()) + p.ground_damping * x[6] - sign * kNudge) / p.ground_damping;
         }
         break;
-      case kStopEngage:
+      case kExtensionRising:
         r.state[4] = p.leg_rest_length + kNudge;
         RaibertStateMachine::on_full_extension(m);
         break;
-      case kStopRelease:
+      case kExtensionFalling:
         r.state[4] = p.leg_rest_length - kNudge;
         break;
+      case kStopEngage:
+      case kStopRelease: {
+        const double set_point = p.leg_rest_length + control(x)[1];
+        r.state[4] = set_point + (guard == kStopEngage ? kNudge : -kNudge);
+        break;
+      }
       case kRateRising:
         if (x[1] <= 0) r.state[9] = kNudge;
         RaibertStateMachine::on_leg_rate_rising(m);
@@ -281,7 +311,8 @@ class HopperLoop {
       default:
         break;
     }
-    r.state[12] = static_cast<double>(m.phase);
+    r.state[12] = static_cast<double>(
+        form_ == RaibertForm::kAutonomous ? autonomous_phase(p, r.state.plant()) : m.phase);
     r.state[13] = m.touchdown_time;
     r.state[14] = m.stance_time;
     return r;
@@ -289,8 +320,8 @@ class HopperLoop {
 
  private:
   Hopper::Input control(const State& x, const Hopper::State& p, double speed) const {
-    const double ts = form_ == RaibertForm::kAutonomous ? gains_.stance_time : x.stance_time();
-    Hopper::Input u = raibert_control(gains_, hopper_, phase(x), ts, p, speed);
+    const double ts = gains_.constant_stance_time ? gains_.stance_time : x.stance_time();
+    Hopper::Input u = raibert_control(gains_, phase(x), ts, p, speed);
     if (!weights_.empty()) u += net_(weights_, p);
     return u;
   }

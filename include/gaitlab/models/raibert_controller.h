@@ -2,26 +2,32 @@
 /// Raibert's three-part hopping controller (thesis 6.2; Raibert 1986): foot placement for
 /// forward speed in flight, a body-attitude servo in stance, and a fixed thrust for height.
 ///
-/// Two forms:
+/// Two forms, both measuring T_s, "the duration of the last stance phase" (6.2), as the time
+/// from the last touchdown to the last lift-off (controller state, carried by the closed loop):
 ///  - the autonomous feedback law u = π_raibert(x) of 6.2 (Buehler & Koditschek 1988), whose
 ///    phase is a function of the state: FLIGHT when z_ft > 0, COMPRESSION when the foot is down
-///    and ṙ < 0, THRUST when the foot is down, ṙ >= 0 and r < r_s0, NEUTRAL otherwise; it uses
-///    the constant stance duration T_s;
+///    and ṙ < 0, THRUST when the foot is down, ṙ >= 0 and r < r_s0, NEUTRAL otherwise;
 ///  - the original state machine, with an internal phase that only advances FLIGHT →
 ///    COMPRESSION (touchdown) → THRUST (ṙ rises through 0) → NEUTRAL (r reaches r_s0) →
-///    FLIGHT (lift-off), and T_s measured as the last stance's duration.
+///    FLIGHT (lift-off).
+/// `constant_stance_time` holds T_s at `stance_time` instead: a deviation from the thesis, kept
+/// because Tedrake's own StateMachineControl.m does it (T_s = .425, "todo: handle T_s").
 ///
-/// The law, in this repo's signs (τ acts on the leg in +θ, its reaction on the body in −φ):
-///   FLIGHT:   θ_d = −asin( (ẋ T_s / 2 + k_x (ẋ − ẋ_d)) / r ),
-///             τ = −k_fp (θ − θ_d) − b_fp θ̇,             F_leg = k_l · retract
-///   STANCE:   τ = k_att (φ − φ_d) + b_att φ̇,  φ_d = attitude_leg_fraction · θ,
-///             F_leg = k_l · thrust in THRUST, 0 in COMPRESSION and NEUTRAL,
+/// The law, in this repo's signs (τ acts on the leg in +θ, its reaction on the body in −φ; δ is
+/// the leg spring's set-point offset, Hopper's u[1]):
+///   FLIGHT:      θ_d = −asin( (ẋ T_s / 2 + k_x (ẋ − ẋ_d)) / r ),
+///                τ = −k_fp (θ − θ_d) − b_fp θ̇,              δ = retract
+///   COMPRESSION: τ = k_att (φ − φ_d) + b_att φ̇,  φ_d = attitude_leg_fraction · θ,  δ = 0
+///   THRUST:      τ as in COMPRESSION,                        δ = thrust
+///   NEUTRAL:     τ = 0,                                       δ = 0
 /// with ẋ the body COM's forward speed. Against the printed 6.2: the thesis's τ_hip is the
 /// torque on the body (ours negated); its foot-placement term k_x(x − x_d) must be
 /// k_x(ẋ − ẋ_d) (x_d is called the desired forward *velocity*, and Raibert's foot placement is
 /// x_f = ẋT_s/2 + k_ẋ(ẋ − ẋ_d)); its attitude target θ/2 is kept as attitude_leg_fraction
-/// (0.5 as printed; 0 is Raibert's upright servo); the leg's thrust and retract are set-point
-/// offsets of the leg spring (F_leg = k_l · offset), not forces.
+/// (0.5 as printed; 0 is Raibert's upright servo). Its F_leg values v_retract and v_thrust are
+/// positions of the leg spring's actuator, as on Raibert's robot and in Tedrake's HopperPlant.m
+/// (u(1), "position of leg spring actuator"): the set-point moves the spring's rest point and
+/// the leg stop with it (see hopper.h), so a retracted leg is held against the stop in flight.
 #include <algorithm>
 #include <cmath>
 
@@ -37,9 +43,10 @@ struct RaibertGains {
   double k_att = 153;          // attitude stiffness [N m/rad], >= 0
   double b_att = 14;           // attitude damping [N m s/rad], >= 0
   double k_x = 0.01;           // speed-error gain of the foot placement [s], >= 0
-  double thrust = 0.035;       // leg set-point offset in THRUST [m], [-0.5, 0.5]
-  double retract = -0.1;       // leg set-point offset in FLIGHT [m], [-0.5, 0.5]
-  double stance_time = 0.425;  // T_s [s]: constant (autonomous), initial (state machine), > 0
+  double thrust = 0.035;       // leg set-point offset δ in THRUST [m], [-0.5, 0.5]
+  double retract = -0.1;       // leg set-point offset δ in FLIGHT [m], [-0.5, 0.5]
+  double stance_time = 0.425;  // T_s [s] before the first stance is measured, > 0
+  bool constant_stance_time = false;  // hold T_s at stance_time (a deviation; see above)
   double desired_speed = 0.5;  // ẋ_d [m/s]
   double attitude_leg_fraction = 0.5;  // φ_d = fraction · θ in stance, [0, 1]
 
@@ -81,45 +88,43 @@ inline HopperPhase autonomous_phase(const HopperParameters& p, const Hopper::Sta
 }
 
 /// Raibert's control law in phase `phase` with stance duration `stance_time` [s]; `speed` is
-/// the body COM's forward speed ẋ [m/s] (hopper.body_velocity(x).x()).
-inline Hopper::Input raibert_control(const RaibertGains& k, const Hopper& hopper, HopperPhase phase,
-                                     double stance_time, const Hopper::State& x, double speed) {
-  const HopperParameters& p = hopper.parameters();
+/// the body COM's forward speed ẋ [m/s] (hopper.body_velocity(x).x()). Returns (τ [N m],
+/// δ [m]).
+inline Hopper::Input raibert_control(const RaibertGains& k, HopperPhase phase, double stance_time,
+                                     const Hopper::State& x, double speed) {
   Hopper::Input u = Hopper::Input::Zero();
-  if (phase == HopperPhase::kFlight) {
-    const double reach =
-        (speed * stance_time / 2 + k.k_x * (speed - k.desired_speed)) / x.leg_length();
-    const double theta_d = -std::asin(std::clamp(reach, -1.0, 1.0));
-    u[0] = -k.k_fp * (x.leg_angle() - theta_d) - k.b_fp * x.leg_angle_rate();
-    u[1] = p.leg_stiffness * k.retract;
-  } else {
-    const double phi_d = k.attitude_leg_fraction * x.leg_angle();
-    u[0] = k.k_att * (x.body_angle() - phi_d) + k.b_att * x.body_angle_rate();
-    if (phase == HopperPhase::kThrust) u[1] = p.leg_stiffness * k.thrust;
+  switch (phase) {
+    case HopperPhase::kFlight: {
+      const double reach =
+          (speed * stance_time / 2 + k.k_x * (speed - k.desired_speed)) / x.leg_length();
+      const double theta_d = -std::asin(std::clamp(reach, -1.0, 1.0));
+      u[0] = -k.k_fp * (x.leg_angle() - theta_d) - k.b_fp * x.leg_angle_rate();
+      u[1] = k.retract;
+      break;
+    }
+    case HopperPhase::kCompression:
+    case HopperPhase::kThrust: {
+      const double phi_d = k.attitude_leg_fraction * x.leg_angle();
+      u[0] = k.k_att * (x.body_angle() - phi_d) + k.b_att * x.body_angle_rate();
+      if (phase == HopperPhase::kThrust) u[1] = k.thrust;
+      break;
+    }
+    case HopperPhase::kNeutral:
+      break;
   }
   return u;
 }
 /// As above, computing ẋ from x.
 inline Hopper::Input raibert_control(const RaibertGains& k, const Hopper& hopper, HopperPhase phase,
                                      double stance_time, const Hopper::State& x) {
-  return raibert_control(k, hopper, phase, stance_time, x, hopper.body_velocity(x).x());
+  return raibert_control(k, phase, stance_time, x, hopper.body_velocity(x).x());
 }
-
-/// The autonomous law as a control::Policy of Hopper: u = π_raibert(x).
-struct RaibertAutonomous {
-  Hopper hopper;
-  RaibertGains gains;
-  Hopper::Input operator()(double /*t*/, const Hopper::State& x) const {
-    return raibert_control(gains, hopper, autonomous_phase(hopper.parameters(), x),
-                           gains.stance_time, x);
-  }
-};
 
 /// The state machine's memory: its phase, the last touchdown time and the measured T_s.
 struct RaibertMemory {
   HopperPhase phase = HopperPhase::kFlight;
   double touchdown_time = 0;   // [s]
-  double stance_time = 0.425;  // T_s [s]: the last stance's duration
+  double stance_time = 0.425;  // T_s [s]: the last stance's duration (initially the gains')
 };
 
 /// The state machine's transitions on the located events of a run (see the file comment).
