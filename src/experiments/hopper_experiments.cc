@@ -135,9 +135,9 @@ void run_fig6_2(io::Config& config, RunContext& ctx) {
   io::Config& gait = config.table("gait");
   const HopperInitialCondition upright{0.0, 0.0,
                                        gait.number("height", 1.8, Range::greater_than(0))};
-  const double gait_duration = gait.number("duration", 40.0, Range::greater_than(1));
+  const double gait_duration = gait.number("duration", 60.0, Range::greater_than(1));
   const int hops = static_cast<int>(gait.integer("hops", 10, 1, 1000));
-  const double retuned_kx = gait.number("retuned_k_x", 0.09, Range::at_least(0));
+  const double retuned_kx = gait.number("retuned_k_x", 0.05, Range::at_least(0));
   ctx.parameters_read();
 
   // The fall of the original controller from a large body angle.

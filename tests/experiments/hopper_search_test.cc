@@ -76,7 +76,10 @@ TEST(HopperSearch, GivesTheSameWeightsAtOneAndTwoThreads) {
   ASSERT_EQ(two.exit_code, 0) << two.output;
   expect_same_weights(dir.path() / "one", dir.path() / "two");
   const auto w = weights_of(dir.path() / "one");
-  EXPECT_EQ(w["simulations"], 96);
+  // The best method's simulations: the whole budget, or less for CMA-ES, which runs whole
+  // generations (λ = 21 for 302 weights: 1 + 21 evaluations of the 32).
+  EXPECT_GT(w["simulations"].get<int>(), 0);
+  EXPECT_LE(w["simulations"].get<int>(), 96);
   EXPECT_LE(w["cost"].get<double>(), w["cost_raibert"].get<double>());
   EXPECT_TRUE(fs::exists(dir.path() / "one" / "convergence.csv"));
 }

@@ -47,7 +47,7 @@ Gait steady_gait(const HopperTask& task, const HopperTrace& tr, int hops) {
 
 TEST(HopperTask, RaibertControllerHopsSteadilyBelowTheCommandedSpeed) {
   HopperTaskOptions o;
-  o.horizon = 20;
+  o.horizon = 50;  // the apex climbs from the 1.8 m drop to the steady ~2.05 m over ~30 s
   o.tolerance = 1e-6;  // the figures' tolerance (the search's 1e-4 perturbs the gait by ~5 cm)
   const HopperTask task(o);
   const auto tr = task.trace({}, {0.0, 0.0, 1.8}, 0.01);
@@ -56,7 +56,7 @@ TEST(HopperTask, RaibertControllerHopsSteadilyBelowTheCommandedSpeed) {
   const Gait g = steady_gait(task, tr, 5);
   ASSERT_EQ(g.hops, 5);
   // Steady: the last hops repeat (period and apex) ...
-  const Gait g2 = steady_gait(task, task.trace({}, {0.0, 0.0, 1.8}, 0.01, 15.0), 5);
+  const Gait g2 = steady_gait(task, task.trace({}, {0.0, 0.0, 1.8}, 0.01, 40.0), 5);
   EXPECT_NEAR(g.period, g2.period, 0.01);
   EXPECT_NEAR(g.apex, g2.apex, 0.01);
   EXPECT_GT(g.period, 0.5);
