@@ -52,7 +52,7 @@ void passive(const mjModel*, mjData* d) {
   d->qfrc_passive[0] = f.x();
   d->qfrc_passive[1] = f.y();
   d->qfrc_passive[2] = 0;
-  d->qfrc_passive[3] = h.leg_force(s, u[1]);
+  d->qfrc_passive[3] = h.leg_force(s, u[1]) + u[2];
   d->qfrc_passive[4] = -u[0];
 }
 

@@ -107,8 +107,7 @@ HopperTaskOptions read_hopper_task_options(io::Config& c) {
   o.network.hidden = static_cast<int>(net.integer("hidden", o.network.hidden, 1, 10000));
   o.network.torque_scale =
       net.number("torque_scale", o.network.torque_scale, Range::greater_than(0));
-  o.network.leg_offset_scale =
-      net.number("leg_offset_scale", o.network.leg_offset_scale, Range::greater_than(0));
+  o.network.force_scale = net.number("force_scale", o.network.force_scale, Range::greater_than(0));
   io::Config& r = c.table("rollout");
   o.horizon = r.number("horizon", o.horizon, Range::greater_than(0));
   o.tolerance = r.number("tolerance", o.tolerance, Range::closed(1e-13, 1e-2));

@@ -82,14 +82,13 @@ HopperWeights read_hopper_weights(const std::string& source, const std::filesyst
     in >> j;
     f.network.hidden = j.at("hidden").get<int>();
     if (j.contains("torque_scale")) f.network.torque_scale = j["torque_scale"].get<double>();
-    if (j.contains("force_scale")) {
-      throw std::runtime_error(
-          "it has 'force_scale': its network's leg output is a force, written for the plant "
-          "before the leg stop moved with the set-point; re-run hopper-search");
+    if (j.value("plant", std::string()) != kHopperPlantVersion) {
+      throw std::runtime_error(std::string("it was not trained on this hopper plant (\"plant\": \"") +
+                               kHopperPlantVersion +
+                               "\" is missing or differs: e.g. a file from before the leg stop "
+                               "moved with the set-point); re-run hopper-search");
     }
-    if (j.contains("leg_offset_scale")) {
-      f.network.leg_offset_scale = j["leg_offset_scale"].get<double>();
-    }
+    if (j.contains("force_scale")) f.network.force_scale = j["force_scale"].get<double>();
     f.weights = j.at("weights").get<std::vector<double>>();
   } catch (const std::exception& e) {
     throw io::ConfigError(where + " is not a hopper-search weights file: " + e.what());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/experiments/hopper_experiments.h"
+#include "gaitlab/experiments/hopper_outputs.h"
 #include "gaitlab/experiments/hopper_task.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/optimization/sampled_objective.h"
@@ -71,7 +72,7 @@ nlohmann::ordered_json network_json(const models::HopperNetwork& n) {
   j["outputs"] = models::HopperNetwork::kOutputs;
   j["activation"] = "tanh";
   j["torque_scale"] = n.torque_scale;
-  j["leg_offset_scale"] = n.leg_offset_scale;
+  j["force_scale"] = n.force_scale;
   j["parameter_count"] = n.parameter_count();
   return j;
 }
@@ -224,7 +225,8 @@ void run_hopper_search(io::Config& config, RunContext& ctx) {
     // The keys fig6-4's reader takes at the top level.
     w["hidden"] = task.options().network.hidden;
     w["torque_scale"] = task.options().network.torque_scale;
-    w["leg_offset_scale"] = task.options().network.leg_offset_scale;
+    w["force_scale"] = task.options().network.force_scale;
+    w["plant"] = std::string(kHopperPlantVersion);
     w["method"] = std::string(optimization::method_name(o.plan.method));
     w["seed"] = ctx.seed;
     w["cost"] = o.result.best_cost;

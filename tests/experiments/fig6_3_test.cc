@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.h"
+#include "gaitlab/experiments/hopper_outputs.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -19,7 +20,8 @@ std::string zero_weights(const TempDir& dir) {
   nlohmann::json j;
   j["hidden"] = 4;
   j["torque_scale"] = 50.0;
-  j["leg_offset_scale"] = 0.2;
+  j["force_scale"] = 200.0;
+  j["plant"] = kHopperPlantVersion;
   j["weights"] = std::vector<double>(4 * 10 + 2 * 5, 0.0);
   const auto p = dir.path() / "zero.json";
   std::ofstream(p) << j.dump();
@@ -44,8 +46,15 @@ TEST(Fig6_3, AMissingOrMalformedWeightsFileIsAConfigErrorNamingTheKey) {
   TempDir dir;
   const auto bad = dir.path() / "bad.json";
   std::ofstream(bad)
-      << R"({"hidden": 4, "torque_scale": 50, "leg_offset_scale": 0.2, "weights": [1, 2]})";
-  for (const std::string& path : {(dir.path() / "absent.json").string(), bad.string()}) {
+      << R"({"plant": "hopper-setpoint-stop-1", "hidden": 4, "weights": [1, 2]})";
+  // The right number of weights, but no "plant": a file of the plant before the leg fix.
+  nlohmann::json old;
+  old["hidden"] = 4;
+  old["weights"] = std::vector<double>(4 * 10 + 2 * 5, 0.0);
+  const auto old_plant = dir.path() / "old.json";
+  std::ofstream(old_plant) << old.dump();
+  for (const std::string& path :
+       {(dir.path() / "absent.json").string(), bad.string(), old_plant.string()}) {
     io::Config config =
         io::Config::from_string("weights = \"" + path + "\"\n", "test.toml", /*quick=*/true);
     try {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../support/test_support.h"
+#include "gaitlab/experiments/hopper_outputs.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -54,7 +55,7 @@ TEST(Fig64, RaibertRegionIsSmallAndAWeightsFileIsUsedWhenPresent) {
   const auto path = dir.path() / "w.json";
   {
     std::ofstream out(path);
-    out << "{\"hidden\": 3, \"weights\": [";
+    out << "{\"plant\": \"" << kHopperPlantVersion << "\", \"hidden\": 3, \"weights\": [";
     for (int i = 0; i < 12 * 3 + 2; ++i) out << (i ? ", " : "") << 0.0;
     out << "]}";
   }
@@ -65,7 +66,7 @@ TEST(Fig64, RaibertRegionIsSmallAndAWeightsFileIsUsedWhenPresent) {
   // A file of the wrong size is an error naming the file.
   {
     std::ofstream out(path);
-    out << "{\"hidden\": 3, \"weights\": [1, 2]}";
+    out << "{\"plant\": \"" << kHopperPlantVersion << "\", \"hidden\": 3, \"weights\": [1, 2]}";
   }
   EXPECT_THROW(
       run_experiment_quick(&run_fig6_4, "fig6-4",

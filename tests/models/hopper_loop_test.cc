@@ -79,8 +79,8 @@ TEST(HopperLoop, TheRetractedLegLandsAtRestAtItsSetLength) {
 }
 
 // The closed loop with an energy ledger: hip work ∫τ(θ̇ − φ̇) dt and dissipation (stop and
-// ground dampers) as quadratures, and the leg actuator's work, which with π_w = 0 is the jump
-// of the leg's potential where a phase switch steps the set-point.
+// ground dampers) as quadratures, and the leg actuator's work: the power of its force, and the
+// jump of the leg's potential where a phase switch steps the set-point.
 struct LedgerLoop {
   struct State : sim::StateVector<18> {
     using StateVector::StateVector;
@@ -100,7 +100,7 @@ struct LedgerLoop {
     d.template head<15>() = inner.derivative(t, l);
     d[15] = u[0] * (p.leg_angle_rate() - p.body_angle_rate());
     d[16] = inner.hopper().dissipated_power(p, u[1]);
-    d[17] = 0;
+    d[17] = u[2] * p.leg_length_rate();  // the leg force's power (zero for π_w = 0)
     return d;
   }
   std::array<double, HopperLoop::kGuards> guards(double t, const State& x) const {

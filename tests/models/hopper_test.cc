@@ -33,27 +33,32 @@ sim::SimulationOptions tight(double t_final) {
   return o;
 }
 
-TEST(Hopper, EnergyIsConservedWithoutGroundActuatorsOrStopDamping) {
+// Energy at the end of 2 s of free flight at a fixed leg set-point offset δ, minus that at the
+// start, both counted at `counted_offset`.
+double energy_change(const HopperParameters& p, double offset, double counted_offset) {
+  const Hopper h(p);
+  const control::ClosedLoop loop{
+      h, [offset](double, const Hopper::State&) { return Hopper::Input(0.0, offset, 0.0); }};
+  const Hopper::State x0 = tumbling_state();  // r = 1.02: in the stop at δ = 0 and δ = −0.1
+  const auto r = sim::simulate(loop, x0, 0.0, tight(2.0));
+  EXPECT_EQ(r.status, sim::Status::kReachedFinalTime);
+  // The stop engages and releases many times (a kink in the force, none in the energy).
+  EXPECT_NE(x0.leg_length(), r.x.leg_length());
+  return h.energy(r.x, counted_offset) - h.energy(x0, counted_offset);
+}
+
+TEST(Hopper, EnergyIsConservedAtAFixedSetPointWithoutGroundOrStopDamping) {
   HopperParameters p;
   p.ground = false;
   p.stop_damping = 0;
-  const Hopper h(p);
-  const control::ClosedLoop loop{
-      h, [](double, const Hopper::State&) { return Hopper::Input::Zero().eval(); }};
-  const Hopper::State x0 = tumbling_state();
-  const double e0 = h.energy(x0);
-  const auto r = sim::simulate(loop, x0, 0.0, tight(2.0));
-  ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
-  // The stop engages and releases many times (a kink in the force, none in the energy).
-  EXPECT_NE(x0.leg_length(), r.x.leg_length());
-  EXPECT_NEAR(h.energy(r.x), e0, 1e-7 * std::abs(e0));
-  // With the stop's damper the energy must fall: the test above can fail.
+  const double e0 = Hopper(p).energy(tumbling_state());
+  for (const double offset : {0.0, -0.1}) {
+    EXPECT_NEAR(energy_change(p, offset, offset), 0.0, 1e-7 * std::abs(e0)) << offset;
+  }
+  // The checks can fail: counted at the wrong set-point, or with the stop's damper on.
+  EXPECT_GT(std::abs(energy_change(p, -0.1, 0.0)), 1.0);
   p.stop_damping = 1e3;
-  const Hopper damped(p);
-  const control::ClosedLoop damped_loop{
-      damped, [](double, const Hopper::State&) { return Hopper::Input::Zero().eval(); }};
-  const auto rd = sim::simulate(damped_loop, x0, 0.0, tight(2.0));
-  EXPECT_LT(damped.energy(rd.x), e0 - 1e-3);
+  EXPECT_LT(energy_change(p, 0.0, 0.0), -1e-3);
 }
 
 TEST(Hopper, MomentumIsConservedInFlightWithoutGravityUnderInternalActuation) {
@@ -64,7 +69,9 @@ TEST(Hopper, MomentumIsConservedInFlightWithoutGravityUnderInternalActuation) {
   // Hip torque and leg force act between leg and body: internal, so they change neither
   // linear nor angular momentum.
   const control::ClosedLoop loop{
-      h, [](double t, const Hopper::State&) { return Hopper::Input(20 * std::sin(5 * t), -0.05); }};
+      h, [](double t, const Hopper::State&) {
+        return Hopper::Input(20 * std::sin(5 * t), -0.05, 40 * std::cos(3 * t));
+      }};
   const Hopper::State x0 = tumbling_state();
   const auto r = sim::simulate(loop, x0, 0.0, tight(1.5));
   ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
@@ -81,7 +88,7 @@ TEST(Hopper, GravityAcceleratesTheCentreOfMassAtG) {
   p.ground = false;
   const Hopper h(p);
   const Hopper::State x = tumbling_state();
-  const auto qdd = h.accelerations(x, Hopper::Input(7.0, -0.04));
+  const auto qdd = h.accelerations(x, Hopper::Input(7.0, -0.04, -25.0));
   // Total momentum rate = external force = −(m + m_l) g ẑ: check by a central difference of
   // the second-order Taylor expansions of the state about x.
   const double dt = 1e-5;
@@ -102,7 +109,7 @@ TEST(Hopper, MirroringXMirrorsTheDynamics) {
   x[10] = 0.25;
   Hopper::State m = x;
   for (int i : {0, 2, 3, 5, 7, 8, 10}) m[i] = -x[i];
-  const Hopper::Input u(12.0, 0.03), um(-12.0, 0.03);
+  const Hopper::Input u(12.0, 0.03, 20.0), um(-12.0, 0.03, 20.0);
   const auto d = h.derivative(0, x, u), dm = h.derivative(0, m, um);
   for (int i = 0; i < 11; ++i) {
     const double sign =
@@ -179,24 +186,9 @@ TEST(Hopper, LegPotentialIsTheLegForcesPotentialInLengthAndSetPoint) {
   }
 }
 
-TEST(Hopper, EnergyIsConservedAtAFixedRetractedSetPoint) {
-  HopperParameters p;
-  p.ground = false;
-  p.stop_damping = 0;
-  const Hopper h(p);
-  const control::ClosedLoop loop{
-      h, [](double, const Hopper::State&) { return Hopper::Input(0.0, -0.1); }};
-  const Hopper::State x0 = tumbling_state();  // r = 1.02: 12 cm into the retracted stop
-  const double e0 = h.energy(x0, -0.1);
-  const auto r = sim::simulate(loop, x0, 0.0, tight(2.0));
-  ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
-  EXPECT_NEAR(h.energy(r.x, -0.1), e0, 1e-7 * std::abs(e0));
-  // The energy with the wrong set-point is not conserved: the check can fail.
-  EXPECT_GT(std::abs(h.energy(r.x, 0.0) - h.energy(x0, 0.0)), 1.0);
-}
-
-// The hopper with a moving set-point δ(t) and a hip torque τ(t) in free flight, with the work
-// of both actuators as an extra state: W = ∫ (F_r δ̇ + τ (θ̇ − φ̇)) dt.
+// The hopper with a moving set-point δ(t), a leg force F(t) and a hip torque τ(t) in free
+// flight, with the actuators' work as an extra state: W = ∫ (F_r δ̇ + F ṙ + τ (θ̇ − φ̇)) dt,
+// F_r the spring's force.
 struct ActuatedFlight {
   struct State : sim::StateVector<12> {
     using StateVector::StateVector;
@@ -205,11 +197,13 @@ struct ActuatedFlight {
   static double offset(double t) { return 0.03 * std::sin(7 * t); }
   static double offset_rate(double t) { return 0.21 * std::cos(7 * t); }
   static double torque(double t) { return 15 * std::cos(4 * t); }
+  static double force(double t) { return 30 * std::sin(5 * t); }
   State derivative(double t, const State& x) const {
     const Hopper::State s(x.template head<11>());
     State d;
-    d.template head<11>() = hopper.derivative(t, s, Hopper::Input(torque(t), offset(t)));
-    d[11] = hopper.leg_force(s, offset(t)) * offset_rate(t) +
+    d.template head<11>() =
+        hopper.derivative(t, s, Hopper::Input(torque(t), offset(t), force(t)));
+    d[11] = hopper.leg_force(s, offset(t)) * offset_rate(t) + force(t) * s.leg_length_rate() +
             torque(t) * (s.leg_angle_rate() - s.body_angle_rate());
     return d;
   }
@@ -249,16 +243,16 @@ TEST(Hopper, DropIsAtRestWithTheComWhereAsked) {
 // leg and τ_hip = −τ (the thesis's hip torque acts on the body). Returns the residuals; `fixed`
 // uses the corrected first row (see README, "Planar one-leg hopper").
 std::array<double, 5> printed_residuals(const Hopper& h, const Hopper::State& x, double tau,
-                                        double offset, bool fixed) {
+                                        double offset, double force, bool fixed) {
   const auto& p = h.parameters();
-  const auto qdd = h.accelerations(x, Hopper::Input(tau, offset));
+  const auto qdd = h.accelerations(x, Hopper::Input(tau, offset, force));
   const double xdd = qdd[0], ydd = qdd[1], thdd = qdd[2], phdd = qdd[3], rdd = qdd[4];
   const double th = x[2], ph = x[3], r = x[4], thd = x[7], phd = x[8], rd = x[9];
   const double l1 = p.foot_to_leg_com, l2 = p.hip_to_body_com, m = p.body_mass;
   const double ml = p.leg_mass, J = p.body_inertia, Jl = p.leg_inertia, g = p.gravity;
   const double R = r - l1;
   const Eigen::Vector2d f = h.ground_force(x);
-  const double fx = f.x(), fy = f.y(), fleg = h.leg_force(x, offset), t = -tau;
+  const double fx = f.x(), fy = f.y(), fleg = h.leg_force(x, offset) + force, t = -tau;
   const double s = std::sin(th), c = std::cos(th), sp = std::sin(ph), cp = std::cos(ph);
   const double a = l1 * fy * s - l1 * fx * c - t;
   const double spin = (fixed ? 1.0 : -1.0) * ml * l1 * thd * thd * s;
@@ -285,8 +279,8 @@ TEST(Hopper, PrintedEquationsHoldExceptTheFirstRowsSpinTerm) {
     Hopper::State y = x;
     y.template segment<5>(5) *= scale;
     y[2] *= scale;
-    const auto as_printed = printed_residuals(h, y, 13.0, 0.04, false);
-    const auto fixed = printed_residuals(h, y, 13.0, 0.04, true);
+    const auto as_printed = printed_residuals(h, y, 13.0, 0.04, 15.0, false);
+    const auto fixed = printed_residuals(h, y, 13.0, 0.04, 15.0, true);
     for (int i = 1; i < 5; ++i) EXPECT_NEAR(as_printed[i], 0.0, 1e-9) << "row " << i + 1;
     // Row 1 as printed, −R(F_x − F_leg sin θ − m_l l1 θ̇² sin θ), is off by 2 R m_l l1 θ̇² sin θ;
     // with +m_l l1 θ̇² sin θ it holds.

@@ -29,11 +29,16 @@ struct HopperWeights {
   models::HopperNetwork network;
 };
 
-/// Reads a hopper-search weights.json ({"weights": [...], "hidden": H, optional
-/// "torque_scale", "leg_offset_scale"}) over `base`'s other settings. Throws io::ConfigError
-/// naming `source`, the key 'weights' and the file when it cannot be read, is not JSON, lacks a
-/// field, has the wrong number of weights for its network, holds a non-finite weight, or is a
-/// file of the earlier plant whose network's leg output was a force ("force_scale").
+/// The hopper plant a weights file was trained on, recorded in weights.json as "plant": bumped
+/// whenever the plant's dynamics change, so that weights of another plant are refused.
+/// "hopper-setpoint-stop-1": the leg stop moves with the actuated set-point (Raibert's leg).
+inline constexpr const char* kHopperPlantVersion = "hopper-setpoint-stop-1";
+
+/// Reads a hopper-search weights.json ({"plant": kHopperPlantVersion, "weights": [...],
+/// "hidden": H, optional "torque_scale", "force_scale"}) over `base`'s other settings. Throws
+/// io::ConfigError naming `source`, the key 'weights' and the file when it cannot be read, is
+/// not JSON, lacks a field, was trained on another plant, has the wrong number of weights for
+/// its network, or holds a non-finite weight.
 HopperWeights read_hopper_weights(const std::string& source, const std::filesystem::path& path,
                                   const models::HopperNetwork& base);
 

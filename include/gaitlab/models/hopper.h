@@ -29,14 +29,17 @@
 ///
 /// The leg (Raibert 1986; Tedrake's HopperPlant.m, whose u(1) is the "position of leg spring
 /// actuator"): the actuator moves the spring's rest point, and the mechanical stop with it, by
-/// the set-point offset δ [m] (the input u[1]). With r_sd = r_s0 + δ − r the spring's
-/// compression,
-///   F_r = k_l r_sd                       while r_sd > 0 (the spring pushes the leg out),
-///   F_r = k_stop r_sd − b_stop ṙ         otherwise (the stop holds the leg at r_s0 + δ).
+/// the set-point offset δ [m] (the input u[1]); a further force F [N] along the leg (u[2])
+/// adds to the spring's. With r_sd = r_s0 + δ − r the spring's compression,
+///   F_r = k_l r_sd + F                   while r_sd > 0 (the spring pushes the leg out),
+///   F_r = k_stop r_sd − b_stop ṙ + F     otherwise (the stop holds the leg at r_s0 + δ).
 /// So a retract command (δ < 0) pulls the leg against the moved stop and holds it there, at
-/// rest, and a thrust (δ > 0) lengthens the spring's rest point. The actuator does work
-/// F_r δ̇ on the leg; for a set-point that steps (Raibert's phases), the step's work is the
-/// jump in the leg's potential (leg_potential).
+/// rest, and a thrust (δ > 0) lengthens the spring's rest point. The set-point does work
+/// (F_r − F) δ̇ on the leg, and for a step of the set-point (Raibert's phases) the jump in the
+/// leg's potential (leg_potential); the force does F ṙ. δ is meant to be piecewise constant (a
+/// set-point moving continuously with the state can trap the leg in a sliding mode on the
+/// moving stop, where the damper's force jumps by b_stop ṙ): continuous actuation goes
+/// through F.
 ///
 /// Ground (6.1 with its signs corrected, so the spring pushes back): while z_ft < 0,
 ///   F_x = −k_g (x_ft − x_td) − b_g ẋ_ft,   F_z = max(0, −k_g z_ft − b_g ż_ft),
@@ -119,7 +122,7 @@ struct HopperTrig {
   double sp, cp;  // sin φ, cos φ
 };
 
-/// The hopper as a control::ControlledModel: ẋ = f(x, u), u = (τ [N m], δ [m]).
+/// The hopper as a control::ControlledModel: ẋ = f(x, u), u = (τ [N m], δ [m], F [N]).
 class Hopper {
  public:
   /// The ten mechanical states and the ground spring's anchor x_td (constant in the flow).
@@ -140,8 +143,9 @@ class Hopper {
     Eigen::Matrix<double, 5, 1> q() const { return this->template head<5>(); }
     Eigen::Matrix<double, 5, 1> qdot() const { return this->template segment<5>(5); }
   };
-  /// (τ_hip [N m] on the leg, +θ; δ [m], the leg spring's set-point offset, + lengthens it).
-  using Input = Eigen::Matrix<double, 2, 1>;
+  /// (τ_hip [N m] on the leg, +θ; δ [m], the leg spring's set-point offset, + lengthens it;
+  /// F [N], a force along the leg, + lengthens it).
+  using Input = Eigen::Matrix<double, 3, 1>;
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
 
@@ -216,7 +220,7 @@ class Hopper {
     rhs[1] += fg.y();
     rhs[2] += u[0];
     rhs[3] -= u[0];
-    rhs[4] += leg_force(x, u[1]);
+    rhs[4] += leg_force(x, u[1]) + u[2];
   }
 
   /// q̈ (5 accelerations) at state x under input u.

@@ -10,8 +10,8 @@
 ///
 /// Guards: touchdown (z_ft falls through 0; sets the ground anchor x_td), lift-off (z_ft rises
 /// through 0), the normal force's clamp, full extension (r − r_s0, each way: the THRUST /
-/// NEUTRAL switch), the leg stop at the actuated set-point (r − (r_s0 + δ), each way, δ the
-/// leg command of π_raibert + π_w), the leg's rate (ṙ, each way: the COMPRESSION / THRUST
+/// NEUTRAL switch), the leg stop at the actuated set-point (r − (r_s0 + δ), each way, δ
+/// Raibert's leg command), the leg's rate (ṙ, each way: the COMPRESSION / THRUST
 /// switch) and the fall.
 ///
 /// The controller's phase is loop memory in both forms, set by the resets: the state machine's
@@ -41,9 +41,14 @@
 namespace gaitlab::models {
 
 /// The augmenting network π_w (thesis 6.3): 9 scaled inputs (z_ft, θ, φ, r, ẋ_ft, ż_ft, θ̇, φ̇,
-/// ṙ), `hidden` tanh units, 2 linear outputs scaled to (τ [N m], δ [m]): the hip torque and the
-/// leg spring's set-point offset, the units of Raibert's own outputs, since 6.3 adds the two
-/// (u = π_raibert + π_w). Its weights use the layout of
+/// ṙ), `hidden` tanh units, 2 linear outputs scaled to (τ [N m], F [N]): a hip torque and a
+/// force along the leg (Hopper's u[0] and u[2]), added to Raibert's commands (6.3:
+/// u = π_raibert + π_w). The leg output is a force, not a further set-point offset: a
+/// set-point that moves continuously with the state (r and ṙ are inputs) lets the stop move
+/// with the leg, and the stop damper's jump then holds the leg in a sliding mode on it (with
+/// an offset output, the weights CMA-ES found ended 22 of 50 fresh drops in Zeno chatter).
+/// The thesis calls u_1 "the linear force from the pneumatic spring". Its weights use the
+/// layout of
 /// control::Mlp(9, hidden, 2): W1 (hidden × 9, column-major), b1, W2 (2 × hidden,
 /// column-major), b2; 12·hidden + 2 values (302 for the thesis's 25). w = 0 gives u = 0
 /// exactly, so the zero vector is the plain Raibert controller. The thesis squashes the outputs
@@ -54,8 +59,7 @@ struct HopperNetwork {
   static constexpr int kOutputs = 2;
   int hidden = 25;           // tanh units, >= 1
   double torque_scale = 50;  // τ per unit output [N m], > 0
-  double leg_offset_scale = 0.2;  // δ per unit output [m], > 0 (k_l · 0.2 m = 200 N on the
-                                 // spring: the force scale before the set-point fix)
+  double force_scale = 200;  // F per unit output [N], > 0
 
   /// Number of weights: hidden·(9 + 1) + 2·(hidden + 1).
   std::size_t parameter_count() const {
@@ -67,8 +71,8 @@ struct HopperNetwork {
                       "[1, 10000]");
     require_finite_parameter(torque_scale > 0, "Hopper network", "torque_scale", torque_scale,
                              "(0, inf)");
-    require_finite_parameter(leg_offset_scale > 0, "Hopper network", "leg_offset_scale",
-                             leg_offset_scale, "(0, inf)");
+    require_finite_parameter(force_scale > 0, "Hopper network", "force_scale", force_scale,
+                             "(0, inf)");
   }
   /// The inputs, shifted and scaled so that hopping keeps most of them in [−1, 1].
   static Eigen::Matrix<double, kInputs, 1> inputs(const Hopper::State& x) {
@@ -94,7 +98,7 @@ struct HopperNetwork {
       y0 += w2[2 * j] * z;
       y1 += w2[2 * j + 1] * z;
     }
-    return {torque_scale * y0, leg_offset_scale * y1};
+    return {torque_scale * y0, 0, force_scale * y1};
   }
 };
 

@@ -89,7 +89,7 @@ inline HopperPhase autonomous_phase(const HopperParameters& p, const Hopper::Sta
 
 /// Raibert's control law in phase `phase` with stance duration `stance_time` [s]; `speed` is
 /// the body COM's forward speed ẋ [m/s] (hopper.body_velocity(x).x()). Returns (τ [N m],
-/// δ [m]).
+/// δ [m], 0): Raibert's leg commands are set-points only.
 inline Hopper::Input raibert_control(const RaibertGains& k, HopperPhase phase, double stance_time,
                                      const Hopper::State& x, double speed) {
   Hopper::Input u = Hopper::Input::Zero();
