@@ -1,0 +1,74 @@
+// One test over the registry, parameterised over every registered experiment: its committed
+// TOML loads and names it, its plot script exists, and its quick form run on that committed
+// configuration gives the same numbers at 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "../support/test_support.h"
+#include "gaitlab/experiments/experiment.h"
+
+namespace gaitlab::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path source_dir() { return fs::path(GAITLAB_SOURCE_DIR); }
+
+/// The committed configuration of `e`, at quick settings, with the runner's own keys
+/// ('experiment', 'seed') read as the runner reads them.
+io::Config committed_config(const Experiment& e) {
+  io::Config c = io::Config::load_file(
+      source_dir() / "experiments" / (std::string(e.name) + ".toml"), /*quick=*/true);
+  EXPECT_EQ(c.string("experiment", ""), std::string(e.name));
+  EXPECT_EQ(c.integer("seed", 1, 0, std::int64_t{1} << 62), 1) << "the committed seed";
+  return c;
+}
+
+class EveryExperiment : public ::testing::TestWithParam<Experiment> {};
+
+TEST_P(EveryExperiment, CommittedTomlNamesItAndItsPlotScriptExists) {
+  const Experiment& e = GetParam();
+  committed_config(e);
+  ASSERT_FALSE(e.plot_script.empty()) << e.name << " draws no figure";
+  EXPECT_TRUE(fs::exists(source_dir() / "scripts" / "plot" / std::string(e.plot_script)))
+      << e.plot_script;
+}
+
+/// Two metrics are the same number (NaN equal to NaN), bit for bit.
+bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+TEST_P(EveryExperiment, QuickRunOfTheCommittedTomlIsTheSameAtOneAndTwoThreads) {
+  const Experiment& e = GetParam();
+  io::Config one_config = committed_config(e), two_config = committed_config(e);
+  const auto one = testing_support::run_experiment_on(e.run, std::string(e.name), one_config, 1);
+  const auto two = testing_support::run_experiment_on(e.run, std::string(e.name), two_config, 2);
+  fs::remove_all(one.dir);
+  fs::remove_all(two.dir);
+  ASSERT_EQ(one.metrics.items().size(), two.metrics.items().size());
+  ASSERT_FALSE(one.metrics.items().empty());
+  for (std::size_t i = 0; i < one.metrics.items().size(); ++i) {
+    const auto& [name, a] = one.metrics.items()[i];
+    const auto& [name2, b] = two.metrics.items()[i];
+    ASSERT_EQ(name, name2);
+    // The run's own clock: wall times and rates.
+    if (name.starts_with("wall_time") || name.ends_with("_per_second")) continue;
+    EXPECT_TRUE(same(a.value, b.value)) << e.name << ": " << name << " " << a.value << " at 1 "
+                                        << "thread, " << b.value << " at 2";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryExperiment, ::testing::ValuesIn(registry()),
+                         [](const ::testing::TestParamInfo<Experiment>& info) {
+                           std::string n(info.param.name);
+                           for (char& c : n) {
+                             if (c == '-') c = '_';
+                           }
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace gaitlab::experiments
