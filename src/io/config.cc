@@ -58,6 +58,17 @@ std::string type_name(const toml::node& n) {
 }
 
 /// A scalar value as it would be written in the file, for messages.
+/// `v` as a TOML float, shortest round-trip form ("60.0", "0.035", "1e-10", "inf").
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  std::string out(buf, r.ptr);
+  if (out.find_first_of(".e") == std::string::npos) out += ".0";
+  return out;
+}
+
 std::string describe_value(const toml::node& n) {
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
   if (const auto* f = n.as_floating_point()) return format_double(f->get());
@@ -223,6 +234,7 @@ struct Config::Impl {
     toml::table root;
     std::set<std::string, std::less<>> consumed;  // full dotted paths read successfully
     std::set<std::string, std::less<>> asked;     // full dotted paths any read looked for
+    std::map<std::string, std::string, std::less<>> defaulted;  // absent keys read: fallback
   };
 
   std::shared_ptr<Shared> shared;
@@ -243,6 +255,11 @@ struct Config::Impl {
   }
 
   void consume(std::string_view key) const { shared->consumed.insert(full(key)); }
+
+  /// Records that `key` was read while absent, and the fallback the reader used.
+  void defaulted(std::string_view key, std::string fallback) const {
+    shared->defaulted.emplace(full(key), std::move(fallback));
+  }
 
   bool anything_consumed_under(const std::string& table_path) const {
     const std::string prefix = table_path + ".";
@@ -375,7 +392,10 @@ double Config::number(std::string_view key, double fallback, const Range& range)
     return table(parent).number(leaf, fallback, range);
   }
   const toml::node* n = impl_->lookup(key);
-  if (n == nullptr) return fallback;
+  if (n == nullptr) {
+    impl_->defaulted(key, format_number(fallback));
+    return fallback;
+  }
   double v = 0;
   if (const auto* i = n->as_integer()) {
     v = static_cast<double>(i->get());
@@ -406,7 +426,10 @@ std::int64_t Config::integer(std::string_view key, std::int64_t fallback, std::i
     return table(parent).integer(leaf, fallback, lo, hi);
   }
   const toml::node* n = impl_->lookup(key);
-  if (n == nullptr) return fallback;
+  if (n == nullptr) {
+    impl_->defaulted(key, std::to_string(fallback));
+    return fallback;
+  }
   const auto* i = n->as_integer();
   if (i == nullptr) {
     impl_->fail("key '" + impl_->full(key) + "' must be an integer, got " + type_name(*n) +
@@ -430,7 +453,10 @@ bool Config::boolean(std::string_view key, bool fallback) {
     return table(parent).boolean(leaf, fallback);
   }
   const toml::node* n = impl_->lookup(key);
-  if (n == nullptr) return fallback;
+  if (n == nullptr) {
+    impl_->defaulted(key, fallback ? "true" : "false");
+    return fallback;
+  }
   const auto* b = n->as_boolean();
   if (b == nullptr) {
     impl_->fail("key '" + impl_->full(key) + "' must be a boolean (true or false), got " +
@@ -446,7 +472,10 @@ std::string Config::string(std::string_view key, std::string fallback,
     return table(parent).string(leaf, std::move(fallback), allowed);
   }
   const toml::node* n = impl_->lookup(key);
-  if (n == nullptr) return fallback;
+  if (n == nullptr) {
+    impl_->defaulted(key, "\"" + fallback + "\"");
+    return fallback;
+  }
   const auto* s = n->as_string();
   if (s == nullptr) {
     impl_->fail("key '" + impl_->full(key) + "' must be a string, got " + type_name(*n));
@@ -465,7 +494,14 @@ std::vector<double> Config::numbers(std::string_view key, std::vector<double> fa
     return table(parent).numbers(leaf, std::move(fallback), range, min_len, max_len);
   }
   const toml::node* n = impl_->lookup(key);
-  if (n == nullptr) return fallback;
+  if (n == nullptr) {
+    std::string text = "[";
+    for (std::size_t k = 0; k < fallback.size(); ++k) {
+      text += (k ? ", " : "") + format_number(fallback[k]);
+    }
+    impl_->defaulted(key, text + "]");
+    return fallback;
+  }
   const auto* a = n->as_array();
   if (a == nullptr) {
     impl_->fail("key '" + impl_->full(key) + "' must be an array of numbers, got " + type_name(*n));
@@ -519,6 +555,10 @@ Config& Config::table(std::string_view key) {
   Config& ref = *child;
   impl_->children.emplace(std::string(key), std::move(child));
   return ref;
+}
+
+std::map<std::string, std::string> Config::defaulted_keys() const {
+  return {impl_->shared->defaulted.begin(), impl_->shared->defaulted.end()};
 }
 
 void Config::finish() const {

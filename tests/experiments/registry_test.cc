@@ -38,6 +38,21 @@ TEST_P(EveryExperiment, CommittedTomlNamesItAndItsPlotScriptExists) {
       << e.plot_script;
 }
 
+TEST_P(EveryExperiment, CommittedTomlSetsEveryKeyItsExperimentReads) {
+  // Each default in one place: a key the experiment reads but the committed file leaves out
+  // would run on a literal fallback in the C++, which may differ from what the file means.
+  const Experiment& e = GetParam();
+  io::Config config = committed_config(e);
+  const auto run = testing_support::run_experiment_on(e.run, std::string(e.name), config, 2);
+  fs::remove_all(run.dir);
+  std::string missing;
+  for (const auto& [key, fallback] : config.defaulted_keys()) {
+    missing += "\n  " + key + " = " + fallback;
+  }
+  EXPECT_TRUE(missing.empty()) << "experiments/" << e.name << ".toml leaves out keys its "
+                               << "experiment reads (with the C++ fallback):" << missing;
+}
+
 /// Two metrics are the same number (NaN equal to NaN), bit for bit.
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 

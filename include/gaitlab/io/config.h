@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -103,6 +104,11 @@ class Config {
 
   /// Throws ConfigError naming every key, at any depth, that no read consumed.
   void finish() const;
+
+  /// Every key (full dotted path) that a read with a fallback asked for while it was absent,
+  /// with the fallback used, written as TOML. A committed experiment file sets every key its
+  /// experiment reads, so that this is empty for it (tests/experiments/registry_test.cc).
+  std::map<std::string, std::string> defaulted_keys() const;
 
   /// Sets (or replaces) an integer, e.g. to record a command-line override (`--seed`) in the
   /// effective configuration. A key set by the program is never reported by finish().
