@@ -40,7 +40,7 @@ Fig32Params read_params(io::Config& c) {
   const auto outer = traj.numbers("outer_start", {0.0, 3.5}, io::Range::closed(-10, 10), 2, 2);
   p.inner_start = VanDerPol::State(inner[0], inner[1]);
   p.outer_start = VanDerPol::State(outer[0], outer[1]);
-  p.trajectory_duration = traj.number("duration", 40.0, io::Range::open(0, 1e4));
+  p.trajectory_duration = traj.number("duration", 60.0, io::Range::open(0, 1e4));
   p.sample_interval = traj.number("sample_interval", 0.02, io::Range::open(0, 1));
   io::Config& map = c.table("return_map");
   p.map_min = map.number("min_velocity", 0.05, io::Range::greater_than(0));

@@ -128,7 +128,7 @@ Fig46Params read_params(io::Config& c) {
   p.sample_interval = t.number("sample_interval", 0.005, io::Range::open(0, 1));
   io::Config& b = c.table("basin");
   p.basin_points = static_cast<int>(b.integer("points", 200, 2, 4000));
-  p.basin_half_width = b.number("half_width", 1.0, io::Range::open(0, 10));
+  p.basin_half_width = b.number("half_width", 1.2, io::Range::open(0, 10));
   p.basin_max_steps = static_cast<int>(b.integer("max_steps", 60, 1, 10000));
   p.basin_tolerance = b.number("tolerance", 1e-4, io::Range::open(0, 1));
   io::Config& f = c.table("bifurcation");

@@ -47,7 +47,7 @@ Fig48Params read_params(io::Config& c) {
   p.sample_interval = gait.number("sample_interval", 0.005, io::Range::open(0, 1));
   io::Config& sweep = c.table("rs_sweep");
   p.rs_min = sweep.number("min", 0.08, io::Range::open(0, 10));
-  p.rs_max = sweep.number("max", 0.36, io::Range::open(0, 10));
+  p.rs_max = sweep.number("max", 0.72, io::Range::open(0, 10));
   p.rs_points = static_cast<int>(sweep.integer("points", 15, 2, 10000));
   if (p.rs_max <= p.rs_min) {
     throw io::ConfigError(c.source() + ": key 'rs_sweep.max' must be greater than 'rs_sweep.min'");

@@ -101,7 +101,7 @@ std::string checkpoint_name(Method m) {
 void run_hopper_search(io::Config& config, RunContext& ctx) {
   const HopperTask task = HopperTask(read_hopper_task_options(config));
   io::Config& s = config.table("search");
-  const auto n_ic = static_cast<std::size_t>(s.integer("initial_conditions", 75, 1, 100000));
+  const auto n_ic = static_cast<std::size_t>(s.integer("initial_conditions", 50, 1, 100000));
   const auto budget =
       static_cast<std::uint64_t>(s.integer("simulations", 1'000'000, 1, std::int64_t{1} << 40));
   const auto checkpoint_every =
