@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 
+#include "gaitlab/experiments/cart_pole_lqr.h"
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/experiments/fig2_1.h"
 #include "gaitlab/experiments/fig2_2.h"
@@ -28,6 +29,8 @@ constexpr std::array kRegistry{
                &run_fig2_2},
     Experiment{"fig2-3", "Fig. 2-3", "Value iteration on the torque-limited pendulum", "fig2-3.py",
                &run_fig2_3},
+    Experiment{"cart-pole-lqr", "Sec. 2.2", "LQR balancing the cart-pole (beyond the thesis)",
+               "cart-pole-lqr.py", &run_cart_pole_lqr},
     Experiment{"fig3-2", "Fig. 3-2", "Return map analysis of the Van der Pol oscillator",
                "fig3-2.py", &run_fig3_2},
     Experiment{"fig4-3", "Fig. 4-3", "Limit cycle trajectory of the rimless wheel", "fig4-3.py",
