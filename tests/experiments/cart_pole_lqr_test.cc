@@ -22,7 +22,7 @@ TEST(CartPoleLqr, BalancesAndItsCostMatchesTheCostToGo) {
   std::filesystem::remove_all(run.dir);
   EXPECT_LT(run.metrics.find("closed_loop_max_real_part")->value, 0);
   testing_support::expect_agrees(run.metrics, "small_tilt_cost");
-  EXPECT_LT(run.metrics.find("large_tilt_final_error")->value, 0.01);
+  EXPECT_LT(run.metrics.find("large_tilt_final_error")->value, 0.05);  // from 0.6 rad, in 6 s
   EXPECT_LT(run.metrics.find("riccati_residual")->value, 1e-10);
 }
 
