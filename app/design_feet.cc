@@ -7,12 +7,12 @@
 #include <optional>
 
 #include "commands.h"
-#include "gaitlab/experiments/foot_design.h"
-#include "gaitlab/experiments/walker_config.h"
 #include "gaitlab/io/config.h"
 #include "gaitlab/io/results.h"
 #include "gaitlab/io/stl.h"
-#include "gaitlab/models/foot_surface.h"
+#include "gaitlab/models/curved_foot/foot_design.h"
+#include "gaitlab/models/curved_foot/foot_surface.h"
+#include "gaitlab/models/curved_foot/walker_config.h"
 
 namespace gaitlab::app {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "commands.h"
-#include "gaitlab/models/walker3d/mjcf.h"
+#include "gaitlab/models/toddler/mjcf.h"
 #include "gaitlab/mujoco/model.h"
 
 namespace gaitlab::app {

@@ -15,7 +15,7 @@
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/analysis/poincare_section.h"
 #include "gaitlab/analysis/return_map.h"
-#include "gaitlab/models/van_der_pol.h"
+#include "gaitlab/models/van_der_pol/van_der_pol.h"
 #include "vdp_setup.h"
 
 namespace gaitlab::bench {

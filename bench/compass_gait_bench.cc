@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "gaitlab/analysis/basin.h"
-#include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/experiments/fig4_6.h"
-#include "gaitlab/models/compass_gait.h"
+#include "gaitlab/models/compass_gait/compass_gait.h"
+#include "gaitlab/models/compass_gait/step_map.h"
 
 namespace {
 

@@ -3,8 +3,8 @@
 // step map; a whole foot design (Rf and Rs for a target gait).
 #include <benchmark/benchmark.h>
 
-#include "gaitlab/experiments/foot_design.h"
-#include "gaitlab/models/foot_surface.h"
+#include "gaitlab/models/curved_foot/foot_design.h"
+#include "gaitlab/models/curved_foot/foot_surface.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-#include "gaitlab/experiments/hopper_task.h"
+#include "gaitlab/models/hopper/task.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/sim/simulate.h"
 #include "gaitlab/util/random.h"

@@ -10,7 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "gaitlab/experiments/hopper_task.h"
+#include "gaitlab/models/hopper/task.h"
 #include "gaitlab/optimization/sampled_objective.h"
 #include "gaitlab/util/random.h"
 

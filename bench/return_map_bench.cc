@@ -8,7 +8,7 @@
 
 #include "gaitlab/analysis/poincare_section.h"
 #include "gaitlab/analysis/return_map.h"
-#include "gaitlab/models/van_der_pol.h"
+#include "gaitlab/models/van_der_pol/van_der_pol.h"
 #include "gaitlab/sim/simulate.h"
 #include "peers/odeint_vdp.h"
 #include "vdp_setup.h"

@@ -5,8 +5,8 @@
 // `mujoco-testspeed` on the MJCF from `gaitlab model toddler` is the outside reference.
 #include <benchmark/benchmark.h>
 
-#include "gaitlab/control/toddler_controllers.h"
-#include "gaitlab/models/walker3d/environment.h"
+#include "gaitlab/models/toddler/controllers.h"
+#include "gaitlab/models/toddler/environment.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "gaitlab/control/toddler_actor_critic.h"
+#include "gaitlab/models/toddler/actor_critic.h"
 
 namespace {
 

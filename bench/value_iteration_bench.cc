@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "gaitlab/control/value_iteration.h"
-#include "gaitlab/models/double_integrator.h"
+#include "gaitlab/models/double_integrator/double_integrator.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include "gaitlab/models/compass_gait.h"
+#include "gaitlab/models/compass_gait/compass_gait.h"
 
 /// Defined in bench/compass_gait_bench.cc: the 1e-13 reference time of the n-th heel strike.
 double compass_gait_reference_strike_time(int steps);

@@ -1,5 +1,5 @@
-"""Peer for BM_CurvedFootSteps: the same curved-foot walker (models/curved_foot.h, the same
-Toddler-sized parameters and fixed point) stepped with scipy.integrate.solve_ivp (RK45,
+"""Peer for BM_CurvedFootSteps: the same curved-foot walker (models/curved_foot/curved_foot.h,
+the same Toddler-sized parameters and fixed point) stepped with scipy.integrate.solve_ivp (RK45,
 rtol = atol = 1e-10), the transfer of support at the known step time, the impact map solved
 from the same two momentum balances. Prints steps per second.
 

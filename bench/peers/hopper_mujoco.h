@@ -7,7 +7,7 @@
 // MuJoCo evaluates at every RK4 stage: the same physics, integrated by MuJoCo's fixed-step RK4.
 #pragma once
 
-#include "gaitlab/experiments/hopper_task.h"
+#include "gaitlab/models/hopper/task.h"
 
 namespace gaitlab::bench {
 

@@ -4,7 +4,7 @@
 
 #include "chapter2_common.h"
 #include "gaitlab/control/lqr.h"
-#include "gaitlab/models/double_integrator.h"
+#include "gaitlab/models/double_integrator/double_integrator.h"
 
 namespace gaitlab::experiments {
 namespace {

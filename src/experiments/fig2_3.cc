@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "chapter2_common.h"
-#include "gaitlab/models/pendulum.h"
+#include "gaitlab/models/pendulum/pendulum.h"
 
 namespace gaitlab::experiments {
 namespace {

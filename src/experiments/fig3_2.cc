@@ -10,7 +10,7 @@
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/analysis/return_map.h"
 #include "gaitlab/io/progress.h"
-#include "gaitlab/models/van_der_pol.h"
+#include "gaitlab/models/van_der_pol/van_der_pol.h"
 #include "gaitlab/parallel/parallel_for.h"
 
 namespace gaitlab::experiments {

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "gaitlab/analysis/fixed_point.h"
-#include "gaitlab/analysis/rimless_wheel_map.h"
 #include "gaitlab/io/animation.h"
-#include "gaitlab/models/rimless_wheel.h"
+#include "gaitlab/models/rimless_wheel/rimless_wheel.h"
+#include "gaitlab/models/rimless_wheel/step_map.h"
 #include "rimless_wheel_params.h"
 
 namespace gaitlab::experiments {

@@ -9,9 +9,9 @@
 
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/analysis/fixed_point.h"
-#include "gaitlab/analysis/rimless_wheel_map.h"
 #include "gaitlab/io/progress.h"
-#include "gaitlab/models/rimless_wheel.h"
+#include "gaitlab/models/rimless_wheel/rimless_wheel.h"
+#include "gaitlab/models/rimless_wheel/step_map.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "rimless_wheel_params.h"
 

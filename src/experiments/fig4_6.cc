@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "gaitlab/analysis/basin.h"
-#include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/io/animation.h"
 #include "gaitlab/io/progress.h"
-#include "gaitlab/models/compass_gait.h"
+#include "gaitlab/models/compass_gait/compass_gait.h"
+#include "gaitlab/models/compass_gait/step_map.h"
 #include "gaitlab/parallel/parallel_for.h"
 
 namespace gaitlab::experiments {

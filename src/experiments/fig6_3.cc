@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "gaitlab/experiments/hopper_experiments.h"
-#include "gaitlab/experiments/hopper_outputs.h"
-#include "gaitlab/experiments/hopper_task.h"
 #include "gaitlab/io/animation.h"
+#include "gaitlab/models/hopper/outputs.h"
+#include "gaitlab/models/hopper/task.h"
 
 namespace gaitlab::experiments {
 namespace {

@@ -4,9 +4,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "gaitlab/experiments/foot_design.h"
-#include "gaitlab/experiments/walker_config.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/models/curved_foot/foot_design.h"
+#include "gaitlab/models/curved_foot/walker_config.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/sim/simulate.h"
 

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/analysis/basin.h"
-#include "gaitlab/experiments/hopper_outputs.h"
 #include "gaitlab/io/animation.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/models/hopper/outputs.h"
 #include "gaitlab/parallel/parallel_for.h"
 
 namespace gaitlab::experiments {

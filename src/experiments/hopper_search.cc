@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/experiments/hopper_experiments.h"
-#include "gaitlab/experiments/hopper_task.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/models/hopper/task.h"
 #include "gaitlab/optimization/sampled_objective.h"
 #include "gaitlab/optimization/search.h"
 #include "gaitlab/parallel/mpi.h"

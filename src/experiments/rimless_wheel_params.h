@@ -3,9 +3,9 @@
 /// tables shared by their TOML files, read into typed parameters.
 #include <numbers>
 
-#include "gaitlab/analysis/rimless_wheel_map.h"
 #include "gaitlab/io/config.h"
-#include "gaitlab/models/rimless_wheel.h"
+#include "gaitlab/models/rimless_wheel/rimless_wheel.h"
+#include "gaitlab/models/rimless_wheel/step_map.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::experiments::detail {

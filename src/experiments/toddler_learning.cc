@@ -12,9 +12,9 @@
 #include <mujoco/mujoco.h>
 
 #include "gaitlab/analysis/fit_return_map.h"
-#include "gaitlab/control/toddler_controllers.h"
 #include "gaitlab/experiments/walker3d.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/models/toddler/controllers.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/util/random.h"
 #include "gaitlab/version.h"

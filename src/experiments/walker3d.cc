@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "gaitlab/analysis/fit_return_map.h"
-#include "gaitlab/control/toddler_controllers.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/models/toddler/controllers.h"
 #include "gaitlab/mujoco/animation.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/util/random.h"

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gaitlab/analysis/fixed_point.h"
-#include "gaitlab/models/van_der_pol.h"
+#include "gaitlab/models/van_der_pol/van_der_pol.h"
 
 namespace gaitlab::analysis {
 namespace {

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "gaitlab/models/double_integrator.h"
-#include "gaitlab/models/pendulum.h"
+#include "gaitlab/models/double_integrator/double_integrator.h"
+#include "gaitlab/models/pendulum/pendulum.h"
 #include "gaitlab/util/random.h"
 
 namespace gaitlab::control {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "gaitlab/control/lqr.h"
-#include "gaitlab/models/double_integrator.h"
-#include "gaitlab/models/pendulum.h"
+#include "gaitlab/models/double_integrator/double_integrator.h"
+#include "gaitlab/models/pendulum/pendulum.h"
 
 namespace gaitlab::control {
 namespace {

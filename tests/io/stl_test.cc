@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitlab/models/foot_surface.h"
+#include "gaitlab/models/curved_foot/foot_surface.h"
 
 namespace gaitlab::io {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "gaitlab/models/walker3d/walker.h"
+#include "gaitlab/models/toddler/walker.h"
 #include "gaitlab/mujoco/animation.h"
 
 namespace gaitlab::mujoco {

@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "gaitlab/analysis/compass_gait_map.h"
 #include "gaitlab/experiments/experiment.h"
-#include "gaitlab/models/compass_gait.h"
+#include "gaitlab/models/compass_gait/compass_gait.h"
+#include "gaitlab/models/compass_gait/step_map.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::experiments {

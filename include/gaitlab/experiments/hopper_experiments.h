@@ -10,8 +10,8 @@
 #include <string>
 
 #include "gaitlab/experiments/experiment.h"
-#include "gaitlab/experiments/hopper_task.h"
 #include "gaitlab/io/config.h"
+#include "gaitlab/models/hopper/task.h"
 
 namespace gaitlab::experiments {
 

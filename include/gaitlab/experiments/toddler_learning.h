@@ -1,7 +1,7 @@
 #pragma once
-/// Toddler learning to walk (thesis 5.4–5.8): the online actor–critic (control/
-/// toddler_actor_critic.h) driving the MuJoCo Toddler (models/walker3d) through its noisy,
-/// irregular control loop. Experiments fig5-4 (Figs. 5-4 … 5-7: learning curve, roll from
+/// Toddler learning to walk (thesis 5.4–5.8): the online actor–critic (models/toddler/
+/// actor_critic.h) driving the MuJoCo Toddler (models/toddler) through its noisy, irregular
+/// control loop. Experiments fig5-4 (Figs. 5-4 … 5-7: learning curve, roll from
 /// standing still, learned policy, return maps before and after; steps to converge over seeds)
 /// and toddler-adaptation (slope and sole friction changed mid-run; warm-started value).
 #include <memory>
@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gaitlab/control/toddler_actor_critic.h"
 #include "gaitlab/experiments/experiment.h"
-#include "gaitlab/models/walker3d/environment.h"
+#include "gaitlab/models/toddler/actor_critic.h"
+#include "gaitlab/models/toddler/environment.h"
 
 namespace gaitlab::experiments {
 

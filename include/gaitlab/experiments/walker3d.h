@@ -28,7 +28,7 @@ void run_table5_7(io::Config& config, RunContext& ctx);
 #include <memory>
 #include <string>
 
-#include "gaitlab/models/walker3d/environment.h"
+#include "gaitlab/models/toddler/environment.h"
 
 namespace gaitlab::experiments {
 

@@ -1,0 +1,200 @@
+#pragma once
+/// The compass gait walker (thesis 4.2; Goswami, Thuilot & Espiau 1996): two straight legs of
+/// length l = a + b, each a point mass m at distance a from its foot, joined at a hip of point
+/// mass m_h, walking down a slope γ with a pin-jointed stance foot.
+///
+/// Angles are those of each leg's foot-to-hip vector from the vertical, positive toward the
+/// walking direction (downhill, +x): the hip is at l(sin θst, cos θst) from the stance foot and
+/// the swing foot at l(sin θst − sin θsw, cos θst − cos θsw). Derived from the Lagrangian
+/// (q = (θst, θsw), c = cos(θst − θsw), s = sin(θst − θsw)):
+///
+///   [(m_h + m)l² + ma²   −mlb c] q̈ + [ 0          −mlb s θ̇sw] q̇ + [−(m_h l + ma + ml) g sin θst] =
+///   0 [−mlb c              mb²   ]     [ mlb s θ̇st   0        ]     [ mbg sin θsw ]
+///
+/// The thesis prints the Coriolis entry of the stance row as +mlb s θ̇sw: with that sign the
+/// energy drifts by ~0.05 J within half a step, with the derived minus sign it is conserved
+/// to 1e-11 (tests/models/compass_gait/compass_gait_test.cc checks both).
+///
+/// Heel strike: the swing foot is on the slope when θst + θsw = 2γ (legs symmetric about the
+/// slope normal). That also happens at mid-stance as the legs pass; the model assumes the swing
+/// leg retracts to clear the ground there (foot scuffing ignored), so the strike guard is armed
+/// only while the swing foot is ahead, θst − θsw > scuff_margin. Its value
+/// min(θst + θsw − 2γ, θst − θsw − scuff_margin) is continuous, so arming never fakes a
+/// crossing; if the foot comes ahead already below the slope (a stumble) the run ends.
+///
+/// Impact (derived, conserving angular momentum of the whole about the new stance foot and of
+/// the old stance leg about the hip; the thesis's Q⁺ has a misplaced parenthesis), with legs
+/// swapped, θst⁺ = θsw⁻, θsw⁺ = θst⁻:
+///
+///   [mblc − ma² − (m_h + m)l²   mb(lc − b)] q̇⁺ = [mab − (m_h l² + 2mal)c   mab] q̇⁻
+///   [mblc                      −mb²       ]      [mab                      0  ]
+///
+/// The stance foot's distance along the slope is state component 4 (constant in the flow,
+/// advanced by the step length at impact), so the hip's world position is tracked exactly.
+/// A fall ends the run: the hip's height above the slope normal reaching fall_height·l.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "gaitlab/models/require_parameter.h"
+#include "gaitlab/sim/hybrid_model.h"
+#include "gaitlab/sim/state.h"
+
+namespace gaitlab::models {
+
+/// The compass gait as a HybridModel: guard 0 is heel strike, guard 1 a fall.
+struct CompassGait {
+  struct Params {
+    double hip_mass = 10.0;                     // m_h [kg], > 0
+    double leg_mass = 5.0;                      // m [kg], > 0
+    double a = 0.5;                             // foot to leg mass [m], > 0
+    double b = 0.5;                             // leg mass to hip [m], > 0
+    double leg_length = 1.0;                    // l [m]; must equal a + b (to 1e-12·l)
+    double gravity = 9.81;                      // g [m/s²], > 0
+    double slope = 3 * std::numbers::pi / 180;  // γ [rad], [0, π/6]
+    double scuff_margin = 0.05;  // inter-leg angle arming heel strike [rad], (0, 0.5)
+    double fall_height = 0.0;    // fall when hip height above slope < fall_height·l, [0, 0.9]
+  };
+  /// State: θst, θsw [rad], θ̇st, θ̇sw [rad/s], and the stance foot's distance downhill along
+  /// the slope from the start, foot [m].
+  struct State : sim::StateVector<5> {
+    using StateVector::StateVector;
+    double stance() const { return (*this)[0]; }
+    double swing() const { return (*this)[1]; }
+    double stance_rate() const { return (*this)[2]; }
+    double swing_rate() const { return (*this)[3]; }
+    double foot() const { return (*this)[4]; }
+  };
+  static constexpr std::array<sim::Crossing, 2> kGuardDirections{sim::Crossing::kRising,
+                                                                 sim::Crossing::kFalling};
+  static constexpr int kHeelStrike = 0;
+  static constexpr int kFall = 1;
+
+  Params p;
+
+  CompassGait() : CompassGait(Params{}) {}
+  /// Throws std::invalid_argument naming the parameter when one is out of range.
+  explicit CompassGait(Params params) : p(params) {
+    require_finite_parameter(p.hip_mass > 0, "CompassGait", "hip_mass", p.hip_mass, "(0, inf)");
+    require_finite_parameter(p.leg_mass > 0, "CompassGait", "leg_mass", p.leg_mass, "(0, inf)");
+    require_finite_parameter(p.a > 0, "CompassGait", "a", p.a, "(0, inf)");
+    require_finite_parameter(p.b > 0, "CompassGait", "b", p.b, "(0, inf)");
+    require_finite_parameter(
+        p.leg_length > 0 && std::abs(p.a + p.b - p.leg_length) <= 1e-12 * p.leg_length,
+        "CompassGait", "leg_length", p.leg_length, "a + b");
+    require_finite_parameter(p.gravity > 0, "CompassGait", "gravity", p.gravity, "(0, inf)");
+    require_finite_parameter(p.slope >= 0 && p.slope <= std::numbers::pi / 6, "CompassGait",
+                             "slope", p.slope, "[0, pi/6]");
+    require_finite_parameter(p.scuff_margin > 0 && p.scuff_margin < 0.5, "CompassGait",
+                             "scuff_margin", p.scuff_margin, "(0, 0.5)");
+    require_finite_parameter(p.fall_height >= 0 && p.fall_height <= 0.9, "CompassGait",
+                             "fall_height", p.fall_height, "[0, 0.9]");
+    const double m = p.leg_mass, l = p.leg_length;
+    h11_ = (p.hip_mass + m) * l * l + m * p.a * p.a;
+    mlb_ = m * l * p.b;
+    mb2_ = m * p.b * p.b;
+    g_stance_ = (p.hip_mass * l + m * p.a + m * l) * p.gravity;
+    g_swing_ = m * p.b * p.gravity;
+    fall_angle_ = std::acos(p.fall_height);
+  }
+
+  State derivative(double /*t*/, const State& x) const {
+    // Two sin/cos pairs instead of four separate calls: cos and sin of θst − θsw by the
+    // angle-difference identities (the right-hand side is most of the cost of a step).
+    const double ss = std::sin(x.stance()), cs = std::cos(x.stance());
+    const double sw = std::sin(x.swing()), cw = std::cos(x.swing());
+    const double c = cs * cw + ss * sw, s = ss * cw - cs * sw;
+    const double ws = x.stance_rate(), ww = x.swing_rate();
+    const double h12 = -mlb_ * c;
+    const double r1 = mlb_ * s * ww * ww + g_stance_ * ss;
+    const double r2 = -mlb_ * s * ws * ws - g_swing_ * sw;
+    const double inv_det = 1.0 / (h11_ * mb2_ - h12 * h12);
+    State dx;
+    dx << ws, ww, (mb2_ * r1 - h12 * r2) * inv_det, (h11_ * r2 - h12 * r1) * inv_det, 0.0;
+    return dx;
+  }
+
+  std::array<double, 2> guards(double /*t*/, const State& x) const {
+    const double ahead = x.stance() - x.swing() - p.scuff_margin;
+    // The fall guard in angle form, acos(fall_height) − |θst − γ|: the same zero set as
+    // cos(θst − γ) − fall_height with no trigonometry in the per-step guard evaluation.
+    return {std::min(x.stance() + x.swing() - 2 * p.slope, ahead),
+            fall_angle_ - std::abs(x.stance() - p.slope)};
+  }
+
+  sim::Reset<State> reset(int guard, double /*t*/, const State& x) const {
+    if (guard == kFall) return {x, sim::ResetAction::kTerminate};
+    // Armed with the foot already below the slope: a stumble, not a heel strike.
+    if (x.stance() + x.swing() - 2 * p.slope > 1e-6) return {x, sim::ResetAction::kTerminate};
+    return {impact(x), sim::ResetAction::kContinue};
+  }
+
+  /// The heel-strike map: legs swapped, velocities from angular momentum conservation, the
+  /// stance foot moved to the old swing foot.
+  State impact(const State& x) const {
+    const double m = p.leg_mass, l = p.leg_length, a = p.a, b = p.b;
+    const double c = std::cos(x.stance() - x.swing());
+    const double mab = m * a * b;
+    // Rows: angular momentum of the whole about the new stance foot; of the new swing leg
+    // (the old stance leg) about the hip. Columns of the left side: (θ̇st⁺, θ̇sw⁺).
+    const double p11 = m * b * l * c - m * a * a - (p.hip_mass + m) * l * l;
+    const double p12 = m * b * (l * c - b);
+    const double p21 = m * b * l * c, p22 = -mb2_;
+    const double rhs1 =
+        (mab - (p.hip_mass * l * l + 2 * m * a * l) * c) * x.stance_rate() + mab * x.swing_rate();
+    const double rhs2 = mab * x.stance_rate();
+    const double det = p11 * p22 - p12 * p21;
+    State y;
+    y << x.swing(), x.stance(), (rhs1 * p22 - p12 * rhs2) / det, (p11 * rhs2 - p21 * rhs1) / det,
+        x.foot() + step_length(x);
+    return y;
+  }
+
+  /// Distance along the slope from the stance foot to the swing foot [m].
+  double step_length(const State& x) const {
+    return p.leg_length * (std::sin(x.stance() - p.slope) - std::sin(x.swing() - p.slope));
+  }
+
+  /// World positions [m] (x downhill horizontal, y up; origin at the start foot) of the stance
+  /// leg mass, the hip and the swing leg mass.
+  std::array<Eigen::Vector2d, 3> mass_positions(const State& x) const {
+    const Eigen::Vector2d foot = x.foot() * Eigen::Vector2d(std::cos(p.slope), -std::sin(p.slope));
+    const Eigen::Vector2d es(std::sin(x.stance()), std::cos(x.stance()));
+    const Eigen::Vector2d ew(std::sin(x.swing()), std::cos(x.swing()));
+    const Eigen::Vector2d hip = foot + p.leg_length * es;
+    return {foot + p.a * es, hip, hip - p.b * ew};
+  }
+  /// World velocities [m/s] of the same three masses.
+  std::array<Eigen::Vector2d, 3> mass_velocities(const State& x) const {
+    const Eigen::Vector2d ds =
+        x.stance_rate() * Eigen::Vector2d(std::cos(x.stance()), -std::sin(x.stance()));
+    const Eigen::Vector2d dw =
+        x.swing_rate() * Eigen::Vector2d(std::cos(x.swing()), -std::sin(x.swing()));
+    return {p.a * ds, p.leg_length * ds, p.leg_length * ds - p.b * dw};
+  }
+  /// The masses in the order of mass_positions.
+  std::array<double, 3> masses() const { return {p.leg_mass, p.hip_mass, p.leg_mass}; }
+
+  /// Total mechanical energy [J], heights measured from the start foot.
+  double energy(const State& x) const {
+    const auto r = mass_positions(x);
+    const auto v = mass_velocities(x);
+    const auto mm = masses();
+    double e = 0;
+    for (int i = 0; i < 3; ++i) e += mm[i] * (0.5 * v[i].squaredNorm() + p.gravity * r[i][1]);
+    return e;
+  }
+
+  /// Hip height above the slope [m].
+  double hip_height(const State& x) const { return p.leg_length * std::cos(x.stance() - p.slope); }
+
+ private:
+  double h11_ = 0, mlb_ = 0, mb2_ = 0, g_stance_ = 0, g_swing_ = 0, fall_angle_ = 0;
+};
+
+}  // namespace gaitlab::models

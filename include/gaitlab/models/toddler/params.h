@@ -1,0 +1,84 @@
+#pragma once
+/// Parameter sets of the 3D curved-foot walkers (thesis 4.5, 5.1): the passive walker (one hip
+/// pin joint, arms coupled to the opposite leg) and Toddler (the same frame with a computer
+/// hanging passively from the hip and position-servoed roll and pitch at each ankle).
+///
+/// Robot frame, upright on level ground: x forward, y to the left, z up, origin on the ground
+/// under the midpoint of the hip. Both soles are pieces of the one surface of 4.5,
+///   z = Rf − sqrt(Rf² − y²) + Rs − sqrt(Rs² − x²)   (y from the midline, x from the leg),
+/// i.e. models/curved_foot/foot_surface.h turned sole-down: in the frontal plane the feet are
+/// one arc of radius Rf centred on the midline, cut away between the inner edges at arc angle
+/// ±φ.
+#include <string>
+
+namespace gaitlab::models::walker3d {
+
+/// Every physical and numerical parameter of a 3D walker (SI units). validate() checks them.
+struct Params {
+  std::string name = "toddler";
+  bool actuated = true;  // Toddler: ankle roll/pitch servos and the hanging computer
+
+  // Frame and masses.
+  double hip_height = 0.30;              // hip axis above the ground, upright [m], > ankle_height
+  double hip_width = 0.10;               // lateral distance between the legs' centrelines [m], > 0
+  double leg_mass = 0.75;                // each leg without its foot [kg], > 0
+  double leg_com_below_hip = 0.14;       // [m], in (0, hip_height)
+  double leg_inertia_pitch = 0.010;      // about the leg's COM, pitch (y) axis [kg m²], > 0
+  double leg_inertia_roll = 0.010;       // about the leg's COM, roll (x) axis [kg m²], > 0
+  double leg_inertia_yaw = 0.002;        // about the leg's COM, yaw (z) axis [kg m²], > 0; the
+                                         // three satisfy the triangle inequality
+  double leg_top_above_hip = 0.14;       // the frame's top (for the drawing and height) [m], >= 0
+  double foot_mass = 0.20;               // each foot (with the ankle servos) [kg], > 0
+  double arm_mass = 0.25;                // each arm (batteries) [kg], >= 0 (0: no arms)
+  double arm_com_below_hip = 0.10;       // the arms hang below the hip axis [m], > 0
+  double arm_lateral_offset = 0.04;      // outside the leg's centreline [m], >= 0
+  double computer_mass = 0.50;           // Toddler's body, hanging from the hip (passive: rigid,
+                                         // half on each leg) [kg], >= 0
+  double computer_com_below_hip = 0.06;  // [m], > 0
+  double computer_inertia = 0.002;       // about its COM, each axis [kg m²], > 0
+
+  // Feet (the 4.5 surface). The outline is a rectangle: laterally from the inner edge
+  // (arc angle φ) to `foot_outer_lateral` from the midline, fore-aft ±foot_half_length.
+  double frontal_radius = 0.30;      // Rf [m], > foot_outer_lateral
+  double sagittal_radius = 0.40;     // Rs [m], > foot_half_length
+  double inner_edge_angle = 0.03;    // φ [rad], in (0, π/4)
+  double foot_outer_lateral = 0.10;  // [m], > Rf sin φ
+  double foot_half_length = 0.07;    // [m], > 0
+  double foot_thickness = 0.02;      // flat back above the sole's highest point [m], > 0
+  double ankle_height = 0.05;        // ankle joints above the ground, upright [m], > 0
+  int mesh_cells_lateral = 60;       // grid cells across the sole (>= 60: notes) in [4, 400]
+  int mesh_cells_fore_aft = 80;      // grid cells along the sole (>= 80) in [4, 400]
+  double sole_friction = 1.0;        // sliding friction coefficient, > 0
+  double torsional_friction = 0.01;  // condim-4 torsional friction [m], >= 0
+
+  // Ankle servos (Toddler): PD position servos with a torque limit, eq. 5.4's h.
+  double servo_kp = 40;           // [N m/rad], > 0
+  double servo_kd = 0.4;          // [N m s/rad], >= 0
+  double servo_torque_limit = 2;  // [N m], > 0
+  double ankle_range = 0.5;       // joint limit ± [rad], > 0
+
+  // Environment and numerics.
+  double ramp_slope = 0.03;    // γ [rad], in (−0.2, 0.2): gravity tilted, downhill along +x
+  double gravity = 9.81;       // [m/s²], > 0
+  double timestep = 0.001;     // [s], in [1e-4, 5e-3]
+  int noslip_iterations = 10;  // MuJoCo noslip solver iterations, in [0, 100]
+
+  /// Throws std::invalid_argument naming the first parameter out of range and its range.
+  void validate() const;
+
+  /// The robot's total mass [kg].
+  double total_mass() const;
+
+  /// The lateral position of a foot's inner edge from the midline, Rf sin φ [m].
+  double inner_edge_lateral() const;
+};
+
+/// Toddler (5.1): about 44 cm tall and 2.9 kg, walking passively at about 0.8 Hz down
+/// 0.03 rad with its servos holding zero.
+Params toddler();
+
+/// The passive walker of 4.5 (Toddler with its ankles locked and no separate computer),
+/// on the 0.027 rad ramp of Fig. 4-10.
+Params passive_walker();
+
+}  // namespace gaitlab::models::walker3d

@@ -1,0 +1,74 @@
+#pragma once
+/// A 3D walker compiled into MuJoCo (one Model, one Data): the named coordinates of eq. 5.1
+/// read from the simulation, and resets to a chosen initial roll and roll rate.
+#include <array>
+
+#include "gaitlab/models/toddler/params.h"
+#include "gaitlab/mujoco/data.h"
+#include "gaitlab/mujoco/model.h"
+#include "gaitlab/mujoco/names.h"
+
+namespace gaitlab::models::walker3d {
+
+/// The state of eq. 5.1 (angles rad, rates rad/s, time s). Orientation of the left leg (the
+/// root body) as yaw–pitch–roll, R = Rz(yaw) Ry(pitch) Rx(roll), in the ramp's frame.
+struct Coordinates {
+  double time = 0;
+  double yaw = 0, left_pitch = 0, roll = 0;
+  double yaw_rate = 0, left_pitch_rate = 0, roll_rate = 0;
+  double right_pitch = 0, right_pitch_rate = 0;  // left_pitch + hip angle
+  double body_pitch = 0, body_pitch_rate = 0;    // the computer's absolute pitch (Toddler)
+  // Ankles (Toddler; zero for the passive walker): left roll, right roll, left pitch, right pitch.
+  std::array<double, 4> ankle{0, 0, 0, 0};
+  std::array<double, 4> ankle_rate{0, 0, 0, 0};
+  double height = 0;         // the hip's midpoint above the ground [m]
+  double forward = 0;        // the hip's midpoint along +x (downhill) [m]
+  double lateral = 0;        // the hip's midpoint along +y [m]
+  double forward_speed = 0;  // the hip's midpoint's velocity along the heading (yaw) [m/s]
+};
+
+/// Ankle set-points for the position servos [rad] (eq. 5.3's u, in this order of fields).
+struct AnkleCommand {
+  double left_roll = 0, right_roll = 0, left_pitch = 0, right_pitch = 0;
+};
+
+/// Owns a compiled walker. Not copyable (one per thread).
+class Walker {
+ public:
+  /// Generates the MJCF of `p` and compiles it; throws on invalid parameters or a load error.
+  explicit Walker(const Params& p);
+
+  const Params& params() const { return params_; }
+  const mujoco::Model& model() const { return model_; }
+  mujoco::Data& data() { return data_; }
+  const mujoco::Data& data() const { return data_; }
+
+  /// Puts the robot upright-in-pitch, at rest except for the roll: rolled by `roll` [rad] about
+  /// its foot's contact (the contact on the Rf arc, as in the frontal-plane model), rolling at
+  /// `roll_rate` [rad/s] without slipping, with `yaw` [rad]; servos at zero, time 0.
+  void reset(double roll, double roll_rate = 0, double yaw = 0);
+
+  /// The coordinates of eq. 5.1 at the current simulation state.
+  Coordinates coordinates() const;
+
+  /// Sets the servo set-points (Toddler; ignored for the passive walker), clamped to the
+  /// joint range.
+  void command(const AnkleCommand& u);
+
+  /// One physics step.
+  void step() { data_.step(); }
+
+  /// The simulated time [s].
+  double time() const { return data_->time; }
+
+ private:
+  Params params_;
+  mujoco::Model model_;
+  mujoco::Data data_;
+  mujoco::JointRef root_, hip_, body_pitch_;
+  std::array<mujoco::JointRef, 4> ankle_{};  // left roll, right roll, left pitch, right pitch
+  std::array<int, 4> actuator_{-1, -1, -1, -1};
+  bool has_computer_ = false;
+};
+
+}  // namespace gaitlab::models::walker3d

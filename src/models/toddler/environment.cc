@@ -1,0 +1,159 @@
+#include "gaitlab/models/toddler/environment.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "gaitlab/models/require_parameter.h"
+
+namespace gaitlab::models::walker3d {
+
+namespace {
+// Roll beyond which a side counts as the stance side (hysteresis for footfalls and crossings,
+// so standing still does not count steps from numerical jitter) [rad].
+constexpr double kRollHysteresis = 0.002;
+}  // namespace
+
+void EnvironmentOptions::validate(double timestep) const {
+  constexpr const char* kModel = "walker3d environment";
+  require_finite_parameter(timing.mean > 0 && timing.mean >= timestep, kModel, "control_interval",
+                           timing.mean, "[timestep, inf) s");
+  require_finite_parameter(timing.spread >= 0 && timing.spread < timing.mean, kModel,
+                           "control_interval_spread", timing.spread, "[0, control_interval) s");
+  require_finite_parameter(angle_noise >= 0, kModel, "angle_noise", angle_noise, "[0, inf) rad");
+  require_finite_parameter(rate_noise >= 0, kModel, "rate_noise", rate_noise, "[0, inf) rad/s");
+  require_finite_parameter(disturbance_torque >= 0, kModel, "disturbance_torque",
+                           disturbance_torque, "[0, inf) N m");
+  require_finite_parameter(disturbance_interval > 0, kModel, "disturbance_interval",
+                           disturbance_interval, "(0, inf) s");
+  require_finite_parameter(fall_roll > 0, kModel, "fall_roll", fall_roll, "(0, inf) rad");
+  require_finite_parameter(fall_pitch > 0, kModel, "fall_pitch", fall_pitch, "(0, inf) rad");
+}
+
+Environment::Environment(const Params& p, const EnvironmentOptions& options, std::uint64_t seed,
+                         std::uint64_t stream)
+    : walker_(p), options_(options), rng_(seed, stream) {
+  options_.validate(p.timestep);
+  root_body_ = mujoco::require_id(walker_.model().get(), mjOBJ_BODY, "left_leg");
+  reset(0);
+}
+
+void Environment::reset(double roll, double roll_rate, double yaw) {
+  walker_.reset(roll, roll_rate, yaw);
+  fallen_ = false;
+  footfalls_ = 0;
+  crossings_.clear();
+  next_control_ = 0;
+  next_disturbance_ = 0;
+  disturbance_ = {0, 0, 0};
+  controller_needs_reset_ = true;
+  previous_ = walker_.coordinates();
+  last_roll_sign_ = roll > kRollHysteresis ? 1 : (roll < -kRollHysteresis ? -1 : 0);
+  section_armed_ = roll < -kRollHysteresis;
+}
+
+double Environment::draw_interval() {
+  const auto& t = options_.timing;
+  if (t.kind == ControlTiming::Kind::kFixed || t.spread == 0) return t.mean;
+  return rng_.uniform(t.mean - t.spread, t.mean + t.spread);
+}
+
+void Environment::redraw_disturbance() {
+  for (double& d : disturbance_) {
+    d = options_.disturbance_torque > 0 ? rng_.normal(0, options_.disturbance_torque) : 0;
+  }
+}
+
+Estimate Environment::estimate() {
+  Estimate e = walker_.coordinates();
+  const double sa = options_.angle_noise, sr = options_.rate_noise;
+  if (sa > 0) {
+    for (double* a : {&e.yaw, &e.left_pitch, &e.roll, &e.right_pitch, &e.body_pitch}) {
+      *a += rng_.normal(0, sa);
+    }
+    for (double& a : e.ankle) a += rng_.normal(0, sa);
+  }
+  if (sr > 0) {
+    for (double* r :
+         {&e.yaw_rate, &e.left_pitch_rate, &e.roll_rate, &e.right_pitch_rate, &e.body_pitch_rate}) {
+      *r += rng_.normal(0, sr);
+    }
+    for (double& r : e.ankle_rate) r += rng_.normal(0, sr);
+  }
+  return e;
+}
+
+Eigen::VectorXd Environment::section_state(const Coordinates& c, bool actuated) {
+  Eigen::VectorXd x(actuated ? 9 : 7);
+  x.head<7>() << c.yaw, c.left_pitch, c.right_pitch, c.yaw_rate, c.left_pitch_rate,
+      c.right_pitch_rate, c.roll_rate;
+  if (actuated) {
+    x[7] = c.body_pitch;
+    x[8] = c.body_pitch_rate;
+  }
+  return x;
+}
+
+bool Environment::run(double duration, Controller* controller,
+                      const std::function<void(const Coordinates&)>& observer) {
+  if (fallen_) return false;
+  if (controller && controller_needs_reset_) controller->reset();
+  controller_needs_reset_ = false;
+  const double dt = walker_.model().timestep();
+  const long steps = std::lround(duration / dt);
+  mjData* d = walker_.data().get();
+  const bool actuated = walker_.params().actuated;
+  for (long k = 0; k < steps; ++k) {
+    const double t = d->time;
+    if (t + 0.5 * dt >= next_control_) {
+      if (controller) walker_.command(controller->command(estimate(), t));
+      next_control_ += draw_interval();
+    }
+    if (t + 0.5 * dt >= next_disturbance_) {
+      redraw_disturbance();
+      next_disturbance_ += options_.disturbance_interval;
+      for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * root_body_ + 3 + i] = disturbance_[i];
+    }
+    walker_.step();
+    const Coordinates c = walker_.coordinates();
+    // Transfers of support (roll changing side, with hysteresis) and return-map crossings
+    // (upward through roll = 0 after the roll went below −hysteresis).
+    if (c.roll > kRollHysteresis && last_roll_sign_ <= 0) {
+      if (last_roll_sign_ < 0) ++footfalls_;
+      last_roll_sign_ = 1;
+    } else if (c.roll < -kRollHysteresis && last_roll_sign_ >= 0) {
+      if (last_roll_sign_ > 0) ++footfalls_;
+      last_roll_sign_ = -1;
+      section_armed_ = true;
+    }
+    if (section_armed_ && previous_.roll <= 0 && c.roll > 0 && c.roll_rate > 0) {
+      section_armed_ = false;
+      // An upward crossing of the section from the negative side.
+      const double s = -previous_.roll / (c.roll - previous_.roll);
+      Coordinates at = c;
+      const auto lerp = [s](double a, double b) { return a + s * (b - a); };
+      at.time = lerp(previous_.time, c.time);
+      at.yaw = lerp(previous_.yaw, c.yaw);
+      at.left_pitch = lerp(previous_.left_pitch, c.left_pitch);
+      at.right_pitch = lerp(previous_.right_pitch, c.right_pitch);
+      at.body_pitch = lerp(previous_.body_pitch, c.body_pitch);
+      at.roll = 0;
+      at.yaw_rate = lerp(previous_.yaw_rate, c.yaw_rate);
+      at.left_pitch_rate = lerp(previous_.left_pitch_rate, c.left_pitch_rate);
+      at.right_pitch_rate = lerp(previous_.right_pitch_rate, c.right_pitch_rate);
+      at.body_pitch_rate = lerp(previous_.body_pitch_rate, c.body_pitch_rate);
+      at.roll_rate = lerp(previous_.roll_rate, c.roll_rate);
+      crossings_.push_back({at, section_state(at, actuated)});
+    }
+    previous_ = c;
+    if (observer) observer(c);
+    if (std::abs(c.roll) > options_.fall_roll || std::abs(c.left_pitch) > options_.fall_pitch ||
+        !std::isfinite(c.roll)) {
+      fallen_ = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace gaitlab::models::walker3d

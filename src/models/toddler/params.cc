@@ -1,0 +1,90 @@
+#include "gaitlab/models/toddler/params.h"
+
+#include <cmath>
+
+#include "gaitlab/models/require_parameter.h"
+
+namespace gaitlab::models::walker3d {
+
+void Params::validate() const {
+  constexpr const char* kModel = "walker3d";
+  const auto positive = [&](double v, const char* name, const char* unit) {
+    require_finite_parameter(v > 0, kModel, name, v, std::string("(0, inf) ") + unit);
+  };
+  const auto non_negative = [&](double v, const char* name, const char* unit) {
+    require_finite_parameter(v >= 0, kModel, name, v, std::string("[0, inf) ") + unit);
+  };
+  positive(hip_width, "hip_width", "m");
+  positive(leg_mass, "leg_mass", "kg");
+  require_finite_parameter(leg_com_below_hip > 0 && leg_com_below_hip < hip_height, kModel,
+                           "leg_com_below_hip", leg_com_below_hip, "(0, hip_height) m");
+  positive(leg_inertia_pitch, "leg_inertia_pitch", "kg m^2");
+  positive(leg_inertia_roll, "leg_inertia_roll", "kg m^2");
+  positive(leg_inertia_yaw, "leg_inertia_yaw", "kg m^2");
+  const double ix = leg_inertia_roll, iy = leg_inertia_pitch, iz = leg_inertia_yaw;
+  require_finite_parameter(ix + iy >= iz && iy + iz >= ix && iz + ix >= iy, kModel,
+                           "leg_inertia_roll", ix,
+                           "principal moments of a rigid body: each <= the sum of the other two "
+                           "(leg_inertia_pitch, leg_inertia_yaw)");
+  non_negative(leg_top_above_hip, "leg_top_above_hip", "m");
+  positive(foot_mass, "foot_mass", "kg");
+  non_negative(arm_mass, "arm_mass", "kg");
+  positive(arm_com_below_hip, "arm_com_below_hip", "m");
+  non_negative(arm_lateral_offset, "arm_lateral_offset", "m");
+  non_negative(computer_mass, "computer_mass", "kg");
+  positive(computer_com_below_hip, "computer_com_below_hip", "m");
+  positive(computer_inertia, "computer_inertia", "kg m^2");
+  require_finite_parameter(inner_edge_angle > 0 && inner_edge_angle < M_PI / 4, kModel,
+                           "inner_edge_angle (phi)", inner_edge_angle, "(0, pi/4) rad");
+  positive(frontal_radius, "frontal_radius (Rf)", "m");
+  require_finite_parameter(
+      foot_outer_lateral > inner_edge_lateral() && foot_outer_lateral < frontal_radius, kModel,
+      "foot_outer_lateral", foot_outer_lateral, "(Rf sin(phi), Rf) m");
+  positive(foot_half_length, "foot_half_length", "m");
+  require_finite_parameter(sagittal_radius > foot_half_length, kModel, "sagittal_radius (Rs)",
+                           sagittal_radius, "(foot_half_length, inf) m");
+  positive(foot_thickness, "foot_thickness", "m");
+  positive(ankle_height, "ankle_height", "m");
+  require_finite_parameter(hip_height > ankle_height, kModel, "hip_height", hip_height,
+                           "(ankle_height, inf) m");
+  require_finite_parameter(mesh_cells_lateral >= 4 && mesh_cells_lateral <= 400, kModel,
+                           "mesh_cells_lateral", mesh_cells_lateral, "[4, 400]");
+  require_finite_parameter(mesh_cells_fore_aft >= 4 && mesh_cells_fore_aft <= 400, kModel,
+                           "mesh_cells_fore_aft", mesh_cells_fore_aft, "[4, 400]");
+  positive(sole_friction, "sole_friction", "");
+  non_negative(torsional_friction, "torsional_friction", "m");
+  positive(servo_kp, "servo_kp", "N m/rad");
+  non_negative(servo_kd, "servo_kd", "N m s/rad");
+  positive(servo_torque_limit, "servo_torque_limit", "N m");
+  positive(ankle_range, "ankle_range", "rad");
+  require_finite_parameter(ramp_slope > -0.2 && ramp_slope < 0.2, kModel, "ramp_slope", ramp_slope,
+                           "(-0.2, 0.2) rad");
+  positive(gravity, "gravity", "m/s^2");
+  require_finite_parameter(timestep >= 1e-4 && timestep <= 5e-3, kModel, "timestep", timestep,
+                           "[1e-4, 5e-3] s");
+  require_finite_parameter(noslip_iterations >= 0 && noslip_iterations <= 100, kModel,
+                           "noslip_iterations", noslip_iterations, "[0, 100]");
+}
+
+double Params::total_mass() const { return 2 * (leg_mass + foot_mass + arm_mass) + computer_mass; }
+
+double Params::inner_edge_lateral() const { return frontal_radius * std::sin(inner_edge_angle); }
+
+Params toddler() { return Params{}; }
+
+Params passive_walker() {
+  Params p;
+  p.name = "passive_walker";
+  p.actuated = false;
+  // Fig. 4-10 was recorded on Toddler with its ankles locked: the same masses, with the feet
+  // and (half each) the computer rigid parts of the legs, so one hip pin joint remains. Its own
+  // feet: with locked ankles Toddler's feet (Rf 0.30, Rs 0.40) rock too far and the walker
+  // falls from most starts down 0.027 rad; Rf 0.36, Rs 0.60 walk down 0.027 and 0.035 rad
+  // under D(t) (measured: 0 of 6 seeds fell in 25 s).
+  p.frontal_radius = 0.36;
+  p.sagittal_radius = 0.60;
+  p.ramp_slope = 0.027;
+  return p;
+}
+
+}  // namespace gaitlab::models::walker3d

@@ -1,0 +1,114 @@
+#include "gaitlab/models/toddler/walker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gaitlab/models/toddler/mjcf.h"
+
+namespace gaitlab::models::walker3d {
+
+Walker::Walker(const Params& p)
+    : params_(p), model_(mujoco::Model::from_xml_string(make_mjcf(p))), data_(model_) {
+  const mjModel* m = model_.get();
+  root_ = mujoco::joint(m, "root");
+  hip_ = mujoco::joint(m, "hip");
+  if (p.actuated) {
+    const char* names[4] = {"left_ankle_roll", "right_ankle_roll", "left_ankle_pitch",
+                            "right_ankle_pitch"};
+    for (int k = 0; k < 4; ++k) {
+      ankle_[k] = mujoco::joint(m, names[k]);
+      actuator_[k] = mujoco::actuator(m, names[k]);
+    }
+    has_computer_ = p.computer_mass > 0;
+    if (has_computer_) body_pitch_ = mujoco::joint(m, "body_pitch");
+  }
+  reset(0);
+}
+
+void Walker::reset(double roll, double roll_rate, double yaw) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mj_resetData(m, d);
+  // The frontal arc's centre is on the midline, Rf above the ground; rolling without slipping
+  // keeps it at height Rf. The root frame's origin is the hip midpoint, hip_height − Rf above
+  // the centre in the body frame: p = c + R (0, 0, hip_height − Rf).
+  const double rf = params_.frontal_radius, hh = params_.hip_height;
+  const double cr = std::cos(roll), sr = std::sin(roll), cy = std::cos(yaw), sy = std::sin(yaw);
+  const double lever = hh - rf;
+  // R = Rz(yaw) Rx(roll): the offset (0, 0, lever) maps to (sy sr lever, −cy sr lever, cr lever).
+  const double lateral_roll = -rf * roll;  // the contact rolls along the ground: centre moves
+  double* q = d->qpos + root_.qpos;
+  q[0] = -sy * lateral_roll + sy * sr * lever;
+  q[1] = cy * lateral_roll - cy * sr * lever;
+  q[2] = rf + cr * lever + 2e-4;  // a small gap, closed in the first milliseconds
+  // Quaternion of Rz(yaw) Rx(roll).
+  const double hr = roll / 2, hy = yaw / 2;
+  q[3] = std::cos(hy) * std::cos(hr);
+  q[4] = std::cos(hy) * std::sin(hr);
+  q[5] = std::sin(hy) * std::sin(hr);
+  q[6] = std::sin(hy) * std::cos(hr);
+  // Rolling without slipping about the contact point k = c − (0, 0, Rf): v = ω × (p − k),
+  // p − k = R (0, 0, lever) + (0, 0, Rf), ω = roll_rate Rz(yaw) x̂.
+  double* v = d->qvel + root_.dof;
+  const double wx = roll_rate * cy, wy = roll_rate * sy;
+  const double rx = sy * sr * lever, ry = -cy * sr * lever, rz = cr * lever + rf;
+  v[0] = wy * rz;
+  v[1] = -wx * rz;
+  v[2] = wx * ry - wy * rx;
+  // The free joint's angular velocity is in the body frame: Rᵀ ω_world = roll_rate x̂.
+  v[3] = roll_rate;
+  v[4] = 0;
+  v[5] = 0;
+  mj_forward(m, d);
+}
+
+Coordinates Walker::coordinates() const {
+  const mjData* d = data_.get();
+  Coordinates c;
+  c.time = d->time;
+  const double* q = d->qpos + root_.qpos;
+  double rot[9];
+  mju_quat2Mat(rot, q + 3);  // row-major
+  const double r11 = rot[0], r21 = rot[3], r31 = rot[6], r32 = rot[7], r33 = rot[8];
+  c.roll = std::atan2(r32, r33);
+  c.left_pitch = std::asin(std::clamp(-r31, -1.0, 1.0));
+  c.yaw = std::atan2(r21, r11);
+  // Euler rates from the body-frame angular velocity (ZYX convention).
+  const double* v = d->qvel + root_.dof;
+  const double wx = v[3], wy = v[4], wz = v[5];
+  const double sphi = std::sin(c.roll), cphi = std::cos(c.roll);
+  const double cth = std::cos(c.left_pitch), tth = std::tan(c.left_pitch);
+  c.roll_rate = wx + (wy * sphi + wz * cphi) * tth;
+  c.left_pitch_rate = wy * cphi - wz * sphi;
+  c.yaw_rate = (wy * sphi + wz * cphi) / cth;
+  c.right_pitch = c.left_pitch + d->qpos[hip_.qpos];
+  c.right_pitch_rate = c.left_pitch_rate + d->qvel[hip_.dof];
+  if (has_computer_) {
+    c.body_pitch = c.left_pitch + d->qpos[body_pitch_.qpos];
+    c.body_pitch_rate = c.left_pitch_rate + d->qvel[body_pitch_.dof];
+  } else {
+    c.body_pitch = c.left_pitch;
+    c.body_pitch_rate = c.left_pitch_rate;
+  }
+  if (params_.actuated) {
+    for (int k = 0; k < 4; ++k) {
+      c.ankle[k] = d->qpos[ankle_[k].qpos];
+      c.ankle_rate[k] = d->qvel[ankle_[k].dof];
+    }
+  }
+  c.forward = q[0];
+  c.lateral = q[1];
+  c.height = q[2];
+  c.forward_speed = v[0] * std::cos(c.yaw) + v[1] * std::sin(c.yaw);
+  return c;
+}
+
+void Walker::command(const AnkleCommand& u) {
+  if (!params_.actuated) return;
+  mjData* d = data_.get();
+  const double r = params_.ankle_range;
+  const double values[4] = {u.left_roll, u.right_roll, u.left_pitch, u.right_pitch};
+  for (int k = 0; k < 4; ++k) d->ctrl[actuator_[k]] = std::clamp(values[k], -r, r);
+}
+
+}  // namespace gaitlab::models::walker3d

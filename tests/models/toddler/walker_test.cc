@@ -1,0 +1,204 @@
+// The generated 3D walkers: the compiled model against its parameters (mass, left/right
+// symmetry, feet on the 4.5 surface), the servos holding zero, the arm coupling, passive
+// walking down the ramp, resets to a chosen roll, and determinism from a seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "gaitlab/models/curved_foot/foot_surface.h"
+#include "gaitlab/models/toddler/environment.h"
+#include "gaitlab/models/toddler/mjcf.h"
+#include "gaitlab/mujoco/names.h"
+
+namespace gaitlab::models::walker3d {
+namespace {
+
+double body_mass_total(const mjModel* m) {
+  double total = 0;
+  for (int b = 1; b < m->nbody; ++b) total += m->body_mass[b];
+  return total;
+}
+
+TEST(Walker3dModel, TotalMassMatchesTheParametersAndToddlerIs2_9kg) {
+  for (const Params& p : {toddler(), passive_walker()}) {
+    Walker w(p);
+    EXPECT_NEAR(body_mass_total(w.model().get()), p.total_mass(), 1e-9) << p.name;
+  }
+  EXPECT_NEAR(toddler().total_mass(), 2.9, 0.05);
+  // About 44 cm tall: the frame's top above the ground.
+  const Params t = toddler();
+  EXPECT_NEAR(t.hip_height + t.leg_top_above_hip, 0.44, 0.01);
+}
+
+TEST(Walker3dModel, DegreesOfFreedomOfEq5_1) {
+  Walker toddler_walker(toddler());
+  const mjModel* m = toddler_walker.model().get();
+  // Free root (6) + hip + body pitch + 4 ankles + 2 arms held by equalities = 14 dof, 9 of
+  // them the DOF of eq. 5.1 once the position (3) and the arms (2) are discounted.
+  EXPECT_EQ(m->nv, 14);
+  EXPECT_EQ(m->nu, 4);
+  EXPECT_EQ(m->neq, 2);
+  Walker passive(passive_walker());
+  EXPECT_EQ(passive.model()->nv, 6 + 1 + 2);
+  EXPECT_EQ(passive.model()->nu, 0);
+}
+
+TEST(Walker3dModel, LeftAndRightAreMirrorImages) {
+  Walker w(toddler());
+  const mjModel* m = w.model().get();
+  const mjData* d = w.data().get();  // reset(0): upright, all joints at zero
+  for (const char* part : {"leg", "foot", "arm"}) {
+    const int l = mujoco::require_id(m, mjOBJ_BODY, std::string("left_") + part);
+    const int r = mujoco::require_id(m, mjOBJ_BODY, std::string("right_") + part);
+    EXPECT_DOUBLE_EQ(m->body_mass[l], m->body_mass[r]) << part;
+    EXPECT_NEAR(d->xipos[3 * l + 0], d->xipos[3 * r + 0], 1e-12) << part;
+    EXPECT_NEAR(d->xipos[3 * l + 1], -d->xipos[3 * r + 1], 1e-12) << part;
+    EXPECT_NEAR(d->xipos[3 * l + 2], d->xipos[3 * r + 2], 1e-12) << part;
+  }
+  const auto left = sole_vertices(toddler(), true), right = sole_vertices(toddler(), false);
+  ASSERT_EQ(left.size(), right.size());
+  for (std::size_t k = 0; k < left.size(); ++k) {
+    EXPECT_EQ(left[k].x(), right[k].x());
+    EXPECT_EQ(left[k].y(), -right[k].y());
+    EXPECT_EQ(left[k].z(), right[k].z());
+  }
+}
+
+TEST(Walker3dModel, CompiledFeetLieOnTheFootSurface) {
+  const Params p = toddler();
+  Walker w(p);
+  const mjModel* m = w.model().get();
+  mjData* d = w.data().get();
+  FootSurface::Params sp;
+  sp.frontal_radius = p.frontal_radius;
+  sp.sagittal_radius = p.sagittal_radius;
+  sp.half_width = p.foot_outer_lateral;
+  sp.half_length = p.foot_half_length;
+  sp.back_depth = 0.1;
+  const FootSurface surface(sp);
+  for (const char* side : {"left", "right"}) {
+    const int g = mujoco::require_id(m, mjOBJ_GEOM, std::string(side) + "_sole");
+    const int mesh = m->geom_dataid[g];
+    const int n = m->mesh_vertnum[mesh];
+    ASSERT_GT(n, 4 * (p.mesh_cells_lateral + p.mesh_cells_fore_aft));  // the hull keeps the sole
+    double min_x = 1, max_x = -1, min_y = 1, max_y = -1;
+    int on_sole = 0;
+    for (int k = 0; k < n; ++k) {
+      // MuJoCo recentres a mesh on its centroid: back to the world frame, upright at reset(0).
+      const float* v = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + k);
+      double local[3] = {v[0], v[1], v[2]}, world[3];
+      mju_rotVecMat(world, local, d->geom_xmat + 9 * g);
+      for (int i = 0; i < 3; ++i) world[i] += d->geom_xpos[3 * g + i];
+      const double ground_z = world[2] - (d->qpos[2] - p.hip_height);
+      min_x = std::min(min_x, world[0]);
+      max_x = std::max(max_x, world[0]);
+      min_y = std::min(min_y, std::abs(world[1]));
+      max_y = std::max(max_y, std::abs(world[1]));
+      if (std::abs(ground_z + surface.height(std::abs(world[1]), world[0])) < 1e-5) ++on_sole;
+    }
+    EXPECT_NEAR(min_x, -p.foot_half_length, 1e-5) << side;
+    EXPECT_NEAR(max_x, p.foot_half_length, 1e-5) << side;
+    EXPECT_NEAR(min_y, p.inner_edge_lateral(), 1e-5) << side;
+    EXPECT_NEAR(max_y, p.foot_outer_lateral, 1e-5) << side;
+    EXPECT_GE(on_sole, n - 4) << side;  // all but the flat back's corners
+  }
+}
+
+TEST(Walker3dModel, InvalidParametersNameTheField) {
+  Params p = toddler();
+  p.frontal_radius = -1;
+  try {
+    make_mjcf(p);
+    FAIL() << "a negative Rf was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("frontal_radius"), std::string::npos) << e.what();
+  }
+  p = toddler();
+  p.timestep = 0.1;
+  EXPECT_THROW(make_mjcf(p), std::invalid_argument);
+}
+
+TEST(Walker3dWalker, ResetPutsTheRequestedRollAndRate) {
+  Walker w(toddler());
+  w.reset(0.12, -0.4, 0.2);
+  const Coordinates c = w.coordinates();
+  EXPECT_NEAR(c.roll, 0.12, 1e-12);
+  EXPECT_NEAR(c.roll_rate, -0.4, 1e-12);
+  EXPECT_NEAR(c.yaw, 0.2, 1e-12);
+  EXPECT_NEAR(c.left_pitch, 0, 1e-12);
+}
+
+// Walks Toddler (servos at zero) down 0.03 rad for `seconds`, recording the worst arm coupling
+// error and ankle deviation from zero.
+struct PassiveRun {
+  bool walked = false;
+  int footfalls = 0;
+  double frequency = 0;                   // return-map crossings per second [Hz]
+  double step_length = 0;                 // forward distance per footfall [m]
+  double arm_error = 0, ankle_error = 0;  // [rad]
+};
+
+PassiveRun walk_passively(double seconds) {
+  EnvironmentOptions o;
+  o.angle_noise = 0;
+  o.rate_noise = 0;
+  Environment env(toddler(), o, 1);
+  env.reset(0.1);
+  const mjModel* m = env.walker().model().get();
+  const mjData* d = env.walker().data().get();
+  const auto hip = mujoco::joint(m, "hip"), la = mujoco::joint(m, "left_arm"),
+             ra = mujoco::joint(m, "right_arm");
+  PassiveRun r;
+  r.walked = env.run(seconds, nullptr, [&](const Coordinates& c) {
+    const double q = d->qpos[hip.qpos];
+    r.arm_error =
+        std::max({r.arm_error, std::abs(d->qpos[la.qpos] - q), std::abs(d->qpos[ra.qpos] + q)});
+    for (double a : c.ankle) r.ankle_error = std::max(r.ankle_error, std::abs(a));
+  });
+  const auto& x = env.crossings();
+  if (x.size() > 6) r.frequency = (x.size() - 5.0) / (x.back().at.time - x[4].at.time);
+  r.footfalls = env.footfalls();
+  r.step_length = env.coordinates().forward / std::max(1, r.footfalls);
+  return r;
+}
+
+TEST(Walker3dPassive, WalksDownTheRampWithServosHoldingZero) {
+  const PassiveRun r = walk_passively(20);
+  ASSERT_TRUE(r.walked);
+  EXPECT_GE(r.footfalls, 30);
+  EXPECT_GT(r.frequency, 0.7);
+  EXPECT_LT(r.frequency, 1.1);
+  EXPECT_GT(r.step_length, 0.04);
+  EXPECT_LT(r.step_length, 0.09);
+  EXPECT_LT(r.arm_error, 2e-3);    // the joint equalities hold the arms to the opposite leg
+  EXPECT_LT(r.ankle_error, 0.05);  // the servos hold zero under the stance load
+}
+
+TEST(Walker3dEnvironment, DeterministicFromTheSeed) {
+  EnvironmentOptions o;
+  o.disturbance_torque = 0.02;
+  const auto final_state = [&](std::uint64_t seed) {
+    Environment env(toddler(), o, seed);
+    env.reset(0.1);
+    env.run(3, nullptr);
+    return env.coordinates();
+  };
+  const Coordinates a = final_state(5), b = final_state(5), c = final_state(6);
+  EXPECT_EQ(a.roll, b.roll);
+  EXPECT_EQ(a.forward, b.forward);
+  EXPECT_EQ(a.yaw, b.yaw);
+  EXPECT_NE(a.roll, c.roll);
+}
+
+TEST(Walker3dEnvironment, FallDetectionStopsTheRun) {
+  EnvironmentOptions o;
+  Environment env(toddler(), o, 1);
+  env.reset(0.65, 3.0);  // thrown far past the outer edge of the foot
+  EXPECT_FALSE(env.run(5, nullptr));
+  EXPECT_TRUE(env.fallen());
+  EXPECT_LT(env.coordinates().time, 5);
+}
+
+}  // namespace
+}  // namespace gaitlab::models::walker3d
