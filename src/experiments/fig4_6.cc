@@ -173,14 +173,6 @@ struct TwoSteps {
   }
 };
 
-double max_real_eigen_below(const Eigen::VectorXcd& e) {
-  double v = 0;
-  for (int k = 0; k < e.size(); ++k) {
-    if (std::abs(e[k].imag()) < 1e-9) v = std::min(v, e[k].real());
-  }
-  return v;
-}
-
 }  // namespace
 
 std::vector<GaitBranchPoint> continue_period_one(const CompassGait::Params& base,
@@ -188,35 +180,11 @@ std::vector<GaitBranchPoint> continue_period_one(const CompassGait::Params& base
                                                  const Coords& x0,
                                                  const sim::SimulationOptions& options,
                                                  double tolerance) {
-  const int n = static_cast<int>(slopes.size());
-  std::vector<GaitBranchPoint> out(slopes.size());
-  for (int k = 0; k < n; ++k)
-    out[static_cast<std::size_t>(k)].slope = slopes[static_cast<std::size_t>(k)];
-  for (int dir : {+1, -1}) {
-    Coords prev = x0, prev2 = x0;
-    int solved = 0;
-    for (int k = dir > 0 ? start : start - 1; k >= 0 && k < n; k += dir) {
-      if (dir < 0 && solved == 0 && out[static_cast<std::size_t>(start)].converged) {
-        prev = prev2 = out[static_cast<std::size_t>(start)].x;
-      }
-      const CompassGait w = at_slope(base, slopes[static_cast<std::size_t>(k)]);
-      const CompassGaitMap mk(w, CompassGaitSection(w), options);
-      const Coords predict = solved >= 2 ? Coords(2 * prev - prev2) : prev;
-      const auto f = analysis::find_fixed_point(mk, predict, {.tolerance = tolerance});
-      if (!f.converged) break;
-      auto& o = out[static_cast<std::size_t>(k)];
-      o.converged = true;
-      o.x = f.x;
-      o.period = f.period;
-      o.spectral_radius = f.spectral_radius();
-      o.most_negative_real = max_real_eigen_below(f.eigenvalues);
-      o.stable = f.stable();
-      prev2 = prev;
-      prev = f.x;
-      ++solved;
-    }
-  }
-  return out;
+  const auto map_at = [&](double slope) {
+    const CompassGait w = at_slope(base, slope);
+    return CompassGaitMap(w, CompassGaitSection(w), options);
+  };
+  return analysis::continue_fixed_point(map_at, slopes, start, x0, tolerance);
 }
 
 void run_fig4_6(io::Config& config, RunContext& ctx) {
@@ -370,7 +338,7 @@ void run_fig4_6(io::Config& config, RunContext& ctx) {
   std::vector<Coords> branch_x;
   for (const auto& b : branch) {
     branch_x.push_back(b.converged ? b.x : Coords::Constant(kNaN));
-    branch1.push_back(b.converged ? std::array<double, 6>{b.slope / kDeg, b.period,
+    branch1.push_back(b.converged ? std::array<double, 6>{b.parameter / kDeg, b.period,
                                                           b.spectral_radius, b.most_negative_real,
                                                           b.stable ? 1.0 : 0.0, b.x[0]}
                                   : std::array<double, 6>{kNaN, kNaN, kNaN, kNaN, kNaN, kNaN});

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "gaitlab/analysis/continuation.h"
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/models/compass_gait/compass_gait.h"
 #include "gaitlab/models/compass_gait/step_map.h"
@@ -16,21 +17,12 @@
 
 namespace gaitlab::experiments {
 
-/// One point of the compass gait's period-one branch: the post-impact fixed point
-/// (θst, θ̇st, θ̇sw) at a slope, its step period, spectral radius, most negative real
-/// multiplier (−1 marks the period-doubling flip) and stability.
-struct GaitBranchPoint {
-  double slope = 0;  // γ [rad]
-  bool converged = false;
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  double period = 0;  // [s]
-  double spectral_radius = 0;
-  double most_negative_real = 0;  // the most negative real eigenvalue (0 if none is < 0)
-  bool stable = false;
-};
+/// One point of the compass gait's period-one branch: `parameter` is the slope γ [rad], `x`
+/// the post-impact fixed point (θst, θ̇st, θ̇sw).
+using GaitBranchPoint = analysis::BranchPoint<3>;
 
-/// Natural-parameter continuation, with a secant predictor, of the period-one gait over
-/// `slopes` [rad] (increasing), from index `start` (where x0 is a good guess) outward in both
+/// The period-one gait continued in slope (analysis::continue_fixed_point) over `slopes`
+/// [rad] (increasing), from index `start` (where x0 is a good guess) outward in both
 /// directions; each direction stops at its first failure to converge. Points not reached have
 /// converged = false.
 std::vector<GaitBranchPoint> continue_period_one(const models::CompassGait::Params& base,
