@@ -45,17 +45,74 @@ if(NOT GAITLAB_GIT_DESCRIBE)
 endif()
 configure_file(include/gaitlab/version.h.in ${CMAKE_BINARY_DIR}/generated/gaitlab/version.h @ONLY)
 
-# The library: every source under src/, one concept per file.
-file(GLOB_RECURSE GAITLAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cc)
-add_library(gaitlab_lib STATIC ${GAITLAB_SOURCES})
-set_target_properties(gaitlab_lib PROPERTIES OUTPUT_NAME gaitlab)
-target_include_directories(gaitlab_lib PUBLIC ${CMAKE_SOURCE_DIR}/include
-                                              ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-                                         tomlplusplus::tomlplusplus mujoco::mujoco
-                                         NLopt::nlopt Pagmo::pagmo MPI::MPI_CXX)
-target_compile_definitions(gaitlab_lib PUBLIC
-  GAITLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The library, in layers; the link interface is the layering rule. Each layer is an object
+# library compiled once (position-independent: a Python extension will link core), packed into
+# a static library for the program, tests and benchmarks, and into a shared "link check"
+# library linked with --no-undefined against only the layer's declared dependencies, so that a
+# layer calling into a layer it does not depend on fails to link. cmake/check_layers.cmake
+# (a test) checks the same rule on #include lines.
+#   gaitlab_core          sim, analysis, control, util, parallel_for.h and the analytic models
+#                         (every folder of models/ but toddler/): Eigen and threads only
+#   gaitlab_io            io/, and the readers and writers of a model folder (files named
+#                         *config.* or *outputs.*): core, toml++, nlohmann_json
+#   gaitlab_mujoco        mujoco/ and models/toddler/: core, io, MuJoCo
+#   gaitlab_optimization  optimization/ and parallel/mpi: core, io, NLopt, pagmo, MPI
+#   gaitlab_experiments   experiments/: all of the above
+#   gaitlab_report        report/: experiments
+add_library(gaitlab_headers INTERFACE)
+target_include_directories(gaitlab_headers INTERFACE ${CMAKE_SOURCE_DIR}/include
+                                                     ${CMAKE_BINARY_DIR}/generated)
+# Experiments find their TOML files, plot scripts and data in the source tree.
+add_library(gaitlab_source_dir INTERFACE)
+target_compile_definitions(gaitlab_source_dir INTERFACE GAITLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# gaitlab_layer(<name> SOURCES <files...> DEPENDS <targets...>): the object library
+# <name>_objects, the static library <name> and the shared link check <name>_linkcheck.
+function(gaitlab_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(${name}_objects OBJECT ${L_SOURCES})
+  target_link_libraries(${name}_objects PUBLIC gaitlab_headers ${L_DEPENDS})
+  add_library(${name} STATIC $<TARGET_OBJECTS:${name}_objects>)
+  target_link_libraries(${name} PUBLIC gaitlab_headers ${L_DEPENDS})
+  add_library(${name}_linkcheck SHARED $<TARGET_OBJECTS:${name}_objects>)
+  target_link_libraries(${name}_linkcheck PRIVATE ${L_DEPENDS})
+  target_link_options(${name}_linkcheck PRIVATE LINKER:--no-undefined)
+  set_target_properties(${name}_objects ${name} ${name}_linkcheck PROPERTIES
+                        POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# The readers and writers that live in a model folder belong to the io layer.
+set(GAITLAB_MODEL_IO_REGEX "/src/models/[a-z_]+/[a-z_]*(config|outputs)\\.cc$")
+file(GLOB_RECURSE GAITLAB_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/sim/*.cc ${CMAKE_SOURCE_DIR}/src/analysis/*.cc
+     ${CMAKE_SOURCE_DIR}/src/control/*.cc ${CMAKE_SOURCE_DIR}/src/util/*.cc
+     ${CMAKE_SOURCE_DIR}/src/models/*.cc)
+list(FILTER GAITLAB_CORE_SOURCES EXCLUDE REGEX "/src/models/toddler/")
+set(GAITLAB_MODEL_IO_SOURCES ${GAITLAB_CORE_SOURCES})
+list(FILTER GAITLAB_CORE_SOURCES EXCLUDE REGEX "${GAITLAB_MODEL_IO_REGEX}")
+list(FILTER GAITLAB_MODEL_IO_SOURCES INCLUDE REGEX "${GAITLAB_MODEL_IO_REGEX}")
+file(GLOB_RECURSE GAITLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cc)
+file(GLOB_RECURSE GAITLAB_MUJOCO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/mujoco/*.cc
+     ${CMAKE_SOURCE_DIR}/src/models/toddler/*.cc)
+file(GLOB_RECURSE GAITLAB_OPTIMIZATION_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/optimization/*.cc ${CMAKE_SOURCE_DIR}/src/parallel/*.cc)
+file(GLOB_RECURSE GAITLAB_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/experiments/*.cc)
+file(GLOB_RECURSE GAITLAB_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/report/*.cc)
+
+gaitlab_layer(gaitlab_core SOURCES ${GAITLAB_CORE_SOURCES}
+              DEPENDS Eigen3::Eigen Threads::Threads)
+gaitlab_layer(gaitlab_io SOURCES ${GAITLAB_IO_SOURCES} ${GAITLAB_MODEL_IO_SOURCES}
+              DEPENDS gaitlab_core nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+gaitlab_layer(gaitlab_mujoco SOURCES ${GAITLAB_MUJOCO_SOURCES}
+              DEPENDS gaitlab_io gaitlab_core mujoco::mujoco)
+gaitlab_layer(gaitlab_optimization SOURCES ${GAITLAB_OPTIMIZATION_SOURCES}
+              DEPENDS gaitlab_io gaitlab_core NLopt::nlopt Pagmo::pagmo MPI::MPI_CXX)
+gaitlab_layer(gaitlab_experiments SOURCES ${GAITLAB_EXPERIMENTS_SOURCES}
+              DEPENDS gaitlab_optimization gaitlab_mujoco gaitlab_io gaitlab_core
+                      gaitlab_source_dir)
+gaitlab_layer(gaitlab_report SOURCES ${GAITLAB_REPORT_SOURCES}
+              DEPENDS gaitlab_experiments gaitlab_io gaitlab_core)
 
 # The walker viewer: three.js (pinned in viewer/package-lock.json) and viewer/src/main.js
 # bundled by esbuild into one script that `gaitlab animate` and the report inline into pages.
@@ -78,7 +135,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/io/viewer.cc PROPERTIES COMP
 # The program.
 file(GLOB GAITLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)
 add_executable(gaitlab ${GAITLAB_APP_SOURCES})
-target_link_libraries(gaitlab PRIVATE gaitlab_lib CLI11::CLI11)
+target_link_libraries(gaitlab PRIVATE gaitlab_report gaitlab_experiments CLI11::CLI11)
 
 if(GAITLAB_BUILD_TESTS)
   enable_testing()

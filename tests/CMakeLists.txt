@@ -4,7 +4,8 @@ include(GoogleTest)
 # One test executable for the whole suite; tests/ mirrors src/.
 file(GLOB_RECURSE GAITLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES})
-target_link_libraries(gaitlab_tests PRIVATE gaitlab_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(gaitlab_tests PRIVATE gaitlab_report gaitlab_experiments GTest::gtest
+                                            GTest::gtest_main)
 target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>")
 add_dependencies(gaitlab_tests gaitlab)
 if(TARGET gaitlab_viewer)
@@ -12,3 +13,8 @@ if(TARGET gaitlab_viewer)
 endif()
 gtest_discover_tests(gaitlab_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600)
+
+# The layering of CMakeLists.txt on #include lines: a lower layer including a higher one fails.
+add_test(NAME layering.includes
+         COMMAND ${CMAKE_COMMAND} -DGAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR} -P
+                 ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
