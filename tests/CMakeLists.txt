@@ -6,7 +6,8 @@ file(GLOB_RECURSE GAITLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES})
 target_link_libraries(gaitlab_tests PRIVATE gaitlab_report gaitlab_experiments GTest::gtest
                                             GTest::gtest_main)
-target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>")
+target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>"
+                           GAITLAB_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/test-screenshots")
 add_dependencies(gaitlab_tests gaitlab)
 if(TARGET gaitlab_viewer)
   add_dependencies(gaitlab_tests gaitlab_viewer)  # the report and animate tests inline it

@@ -1,7 +1,8 @@
 // The report of a quick reproduce: its summary table checked against the metrics files it
 // summarises, then the page, with fig4-3's animation embedded, opened in Debian's headless
 // Chromium: no console errors, every image decodes, the animation advances when played. The
-// screenshot is kept in <build>/test-screenshots/ (tests run in the build folder).
+// screenshot is kept in <build>/test-screenshots/ (GAITLAB_SCREENSHOT_DIR, an absolute path, so
+// the test binary run from any folder writes it there).
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -43,12 +44,12 @@ TEST(ReportOfAQuickReproduce, MatchesItsMetricsFilesAndRendersInChromiumWithTheW
 
   // One browser run: the report embeds fig4-3's animation page (#embed), which plays at once
   // and reports to the report's self-test whether it advanced.
-  const auto report =
-      open_in_chromium(out / "index.html", "test-screenshots/report.png", tmp.path());
+  const fs::path screenshot = fs::path(GAITLAB_SCREENSHOT_DIR) / "report.png";
+  const auto report = open_in_chromium(out / "index.html", screenshot, tmp.path());
   const auto r = expect_clean(report);
   EXPECT_GE(r.value("images", 0), 2) << "fig3-2's and fig4-3's figures";
   EXPECT_TRUE(r["broken"].empty()) << r.dump();
-  EXPECT_GT(fs::file_size("test-screenshots/report.png"), 10000u);
+  EXPECT_GT(fs::file_size(screenshot), 10000u);
   ASSERT_EQ(r.value("iframes", 0), 1) << "fig4-3's animation embedded";
   ASSERT_EQ(r["animations"].size(), 1u) << "the embedded animation did not report: " << r.dump();
   const auto& a = r["animations"][0];
