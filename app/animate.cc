@@ -11,11 +11,14 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "gaitlab/experiments/experiment.h"
 #include "gaitlab/io/results.h"
 #include "gaitlab/io/viewer.h"
 
@@ -36,6 +39,20 @@ struct AnimateArgs {
   std::string script = GAITLAB_SOURCE_DIR "/scripts/render_animation.py";
 };
 
+/// The experiments registered as writing animation.json, "a, b and c".
+std::string animation_writers() {
+  std::vector<std::string_view> names;
+  for (const auto& e : experiments::registry()) {
+    if (e.writes_animation) names.push_back(e.name);
+  }
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
 /// Runs argv (argv[0] a path) with this process's stdio and waits; its exit code, or -1.
 int run_and_wait(const std::vector<std::string>& argv) {
   std::vector<char*> args;
@@ -52,9 +69,8 @@ int execute_animate(const AnimateArgs& args) {
   const fs::path json_path = fs::path(args.run_dir) / "animation.json";
   std::error_code ec;
   if (!fs::is_regular_file(json_path, ec)) {
-    throw UsageError(
-        "RUN_DIR " + args.run_dir +
-        ": no animation.json (the walking experiments fig4-3, fig4-6 and fig4-8 write one)");
+    throw UsageError("RUN_DIR " + args.run_dir + ": no animation.json (" + animation_writers() +
+                     " write one)");
   }
   nlohmann::json animation;
   try {

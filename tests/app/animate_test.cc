@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/test_support.h"
+#include "gaitlab/experiments/experiment.h"
 #include "gaitlab/io/animation.h"
 #include "gaitlab/io/results.h"
 
@@ -80,6 +81,11 @@ TEST(AnimateCommand, BadInputExitsTwoAndAMissingBundleOne) {
   const std::string d = tmp.path().string();
   EXPECT_EQ(gaitlab("animate '" + d + "'", log), 2);
   EXPECT_NE(read_file(log).find("no animation.json"), std::string::npos) << read_file(log);
+  for (const auto& e : experiments::registry()) {  // the message names every writer
+    if (e.writes_animation) {
+      EXPECT_NE(read_file(log).find(std::string(e.name)), std::string::npos) << read_file(log);
+    }
+  }
   io::write_file_atomically(tmp.path() / "animation.json", R"({"format": "gaitlab-animation"})");
   EXPECT_EQ(gaitlab("animate '" + d + "'", log), 2);
   EXPECT_NE(read_file(log).find("version"), std::string::npos) << read_file(log);

@@ -39,6 +39,15 @@ TEST(ReportOfAQuickReproduce, MatchesItsMetricsFilesAndRendersInChromiumWithTheW
     SCOPED_TRACE("summary table against metrics.json");
     testing_support::expect_report_matches_metrics(out);
   }
+  {
+    SCOPED_TRACE("animation.json exactly where the registry says (`gaitlab animate` lists them)");
+    for (const auto& e : experiments::registry()) {
+      const fs::path dir = out / std::string(e.name);
+      if (fs::is_directory(dir)) {
+        EXPECT_EQ(fs::exists(dir / "animation.json"), e.writes_animation) << e.name;
+      }
+    }
+  }
   ASSERT_TRUE(fs::exists("/usr/bin/chromium"))
       << "install Debian's chromium (scripts/install-deps)";
 

@@ -42,6 +42,7 @@ struct Experiment {
   std::string_view title;        // one line
   std::string_view plot_script;  // "fig3-2.py", or empty for none
   void (*run)(io::Config& config, RunContext& ctx);
+  bool writes_animation = false;  // writes animation.json (io/animation.h) for `gaitlab animate`
 };
 
 /// Where an experiment finds an input file named in its config (a committed policy or weights
