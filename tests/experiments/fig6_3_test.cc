@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.h"
-#include "gaitlab/experiments/hopper_outputs.h"
+#include "gaitlab/models/hopper/outputs.h"
 
 namespace gaitlab::experiments {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "../support/test_support.h"
-#include "gaitlab/experiments/hopper_outputs.h"
+#include "gaitlab/models/hopper/outputs.h"
 
 namespace gaitlab::experiments {
 namespace {
