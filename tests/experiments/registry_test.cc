@@ -6,12 +6,17 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "../support/test_support.h"
 #include "gaitlab/experiments/experiment.h"
 
 namespace gaitlab::experiments {
+
+/// GoogleTest names the parameter by its experiment (found by argument-dependent lookup).
+void PrintTo(const Experiment& e, std::ostream* os) { *os << e.name; }
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -10,6 +10,7 @@
 
 #include "gaitlab/control/controlled_model.h"
 #include "gaitlab/control/lqr.h"
+#include "../../support/tight_options.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::models {
@@ -17,13 +18,7 @@ namespace {
 
 static_assert(control::ControlledModel<CartPole>);
 
-sim::SimulationOptions tight(double t_final) {
-  sim::SimulationOptions o;
-  o.t_final = t_final;
-  o.integrator.rtol = o.integrator.atol = 1e-11;
-  o.record_events = false;
-  return o;
-}
+sim::SimulationOptions tight(double t_final) { return testing_support::tight_options(t_final); }
 
 TEST(CartPole, EnergyIsConservedWithoutTheForce) {
   const CartPole cp;

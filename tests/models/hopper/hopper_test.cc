@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "gaitlab/control/controlled_model.h"
+#include "../../support/tight_options.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::models {
@@ -25,13 +26,7 @@ Hopper::State tumbling_state() {
   return s;
 }
 
-sim::SimulationOptions tight(double t_final) {
-  sim::SimulationOptions o;
-  o.t_final = t_final;
-  o.integrator.rtol = o.integrator.atol = 1e-11;
-  o.record_events = false;
-  return o;
-}
+sim::SimulationOptions tight(double t_final) { return testing_support::tight_options(t_final); }
 
 // Energy at the end of 2 s of free flight at a fixed leg set-point offset δ, minus that at the
 // start, both counted at `counted_offset`.
