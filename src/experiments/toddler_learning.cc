@@ -565,16 +565,6 @@ ToddlerPolicyFile ToddlerPolicyFile::load(const std::string& path) {
   return f;
 }
 
-namespace {
-
-// table5-7's learned row (experiments/walker3d.h) loads its `learned.policy` file through this.
-std::unique_ptr<w3::Controller> load_learned_policy(const std::string& path) {
-  return std::make_unique<ToddlerPolicyController>(ToddlerPolicyFile::load(path));
-}
-const bool kLearnedPolicyLoaderRegistered = (set_learned_policy_loader(&load_learned_policy), true);
-
-}  // namespace
-
 ToddlerPolicyController::ToddlerPolicyController(const ToddlerPolicyFile& policy)
     : policy_(policy.params) {
   policy_.set_w(policy.w);

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "gaitlab/analysis/fit_return_map.h"
+#include "gaitlab/experiments/toddler_learning.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/models/toddler/controllers.h"
 #include "gaitlab/mujoco/animation.h"
@@ -25,8 +27,6 @@ using models::walker3d::Coordinates;
 using models::walker3d::Environment;
 using models::walker3d::EnvironmentOptions;
 using models::walker3d::Params;
-
-LearnedPolicyLoader g_learned_loader = nullptr;
 
 // ---- configuration -------------------------------------------------------------------------
 
@@ -302,8 +302,6 @@ void report_cycle(RunContext& ctx, const std::string& key, const Recording& rec,
 
 }  // namespace
 
-void set_learned_policy_loader(LearnedPolicyLoader loader) { g_learned_loader = loader; }
-
 // ---- Fig. 4-10 -----------------------------------------------------------------------------
 
 void run_fig4_10(io::Config& config, RunContext& ctx) {
@@ -437,6 +435,7 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const auto ff = read_feed_forward(config.table("feed_forward"));
   const auto fb = read_feedback(config.table("feedback"));
   std::string learned = config.table("learned").string("policy", "");
+  std::optional<ToddlerPolicyFile> policy;  // read before the trials, so a bad file fails fast
   if (!learned.empty()) {
     const std::filesystem::path path = input_path(learned);
     if (!std::filesystem::exists(path)) {
@@ -444,6 +443,11 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
                             "' (a policy file written by fig5-4, or \"\" to omit the row)");
     }
     learned = path.string();
+    try {
+      policy = ToddlerPolicyFile::load(learned);
+    } catch (const std::exception& e) {
+      throw io::ConfigError(std::string("learned.policy: ") + e.what());
+    }
   }
   ctx.parameters_read();
 
@@ -469,15 +473,16 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const Recording rec = record(ramp, env, nullptr, 0.15, 0, 10, ctx.seed, 5000000);
   write_recording(ctx, ramp, rec, "Toddler, servos at zero, down the ramp (Table 5.7)", "");
   io::Metrics& m = *ctx.metrics;
-  if (learned.empty() || !g_learned_loader) {
-    m.add("learned_row", 0).note =
-        learned.empty() ? "omitted: no learned.policy file configured"
-                        : "omitted: no learned-policy loader is registered in this build";
+  if (!policy) {
+    m.add("learned_row", 0).note = "omitted: no learned.policy file configured";
     return;
   }
   const auto results = run_trials(
-      flat, env, spec, [&] { return g_learned_loader(learned); }, ctx.seed, 4000000, ctx.threads,
-      "table5-7 learned");
+      flat, env, spec,
+      [&]() -> std::unique_ptr<Controller> {
+        return std::make_unique<ToddlerPolicyController>(*policy);
+      },
+      ctx.seed, 4000000, ctx.threads, "table5-7 learned");
   m.add("learned_row", 1).note = "learned policy from " + learned;
   report_eigenvalues(ctx, "learned", "Toddler, learned policy, flat ground", results, spec,
                      {0.74, 0.74, 0.53, 0.53, 0.43, 0.30, 0.30, 0.15, 0.07}, 24);

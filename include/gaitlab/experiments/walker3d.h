@@ -19,26 +19,8 @@ void run_fig5_3(io::Config& config, RunContext& ctx);
 
 /// Table 5.7 (5.7): return-map eigenvalues with bootstrap intervals for passive walking (on
 /// the ramp), feed-forward and feedback (flat ground). The learned row is added when the key
-/// `learned.policy` names a policy file and a policy loader is registered (see
-/// set_learned_policy_loader); otherwise the row is omitted and a note says so.
+/// `learned.policy` names a policy file (a ToddlerPolicyFile, experiments/toddler_learning.h);
+/// otherwise the row is omitted and a note says so.
 void run_table5_7(io::Config& config, RunContext& ctx);
-
-}  // namespace gaitlab::experiments
-
-#include <memory>
-#include <string>
-
-#include "gaitlab/models/toddler/environment.h"
-
-namespace gaitlab::experiments {
-
-/// Makes a controller from a learned-policy file (Table 5.7's learned row). One fresh
-/// controller per call (one per trial and thread). Throws on an unreadable file.
-using LearnedPolicyLoader =
-    std::unique_ptr<models::walker3d::Controller> (*)(const std::string& path);
-
-/// Registers the loader used by table5-7 for `learned.policy` (the learning capability calls
-/// this once at start-up); nullptr unregisters.
-void set_learned_policy_loader(LearnedPolicyLoader loader);
 
 }  // namespace gaitlab::experiments
