@@ -12,8 +12,8 @@
 namespace gaitlab::experiments {
 namespace {
 
-using models::CartPole;
 using io::Range;
+using models::CartPole;
 
 /// The cart-pole under u = −K(x − x*) with the running cost xᵀQx + uᵀRu as a fifth state.
 struct BalancedCartPole {
@@ -25,9 +25,7 @@ struct BalancedCartPole {
   Eigen::Matrix4d q;
   double r = 1;
 
-  double force(const CartPole::State& x) const {
-    return -(gain * (x - CartPole::upright()))(0);
-  }
+  double force(const CartPole::State& x) const { return -(gain * (x - CartPole::upright()))(0); }
   State derivative(double t, const State& s) const {
     const CartPole::State x(s.template head<4>());
     const double u = force(x);

@@ -45,8 +45,7 @@ TEST(Fig6_3, AZeroNetworkRetracesTheOriginalControllerAndItFallsFromTheFig62Star
 TEST(Fig6_3, AMissingOrMalformedWeightsFileIsAConfigErrorNamingTheKey) {
   TempDir dir;
   const auto bad = dir.path() / "bad.json";
-  std::ofstream(bad)
-      << R"({"plant": "hopper-setpoint-stop-1", "hidden": 4, "weights": [1, 2]})";
+  std::ofstream(bad) << R"({"plant": "hopper-setpoint-stop-1", "hidden": 4, "weights": [1, 2]})";
   // The right number of weights, but no "plant": a file of the plant before the leg fix.
   nlohmann::json old;
   old["hidden"] = 4;

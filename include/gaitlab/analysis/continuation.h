@@ -36,11 +36,9 @@ double most_negative_real_eigenvalue(const Eigen::VectorXcd& e);
 /// both directions with a secant predictor; each direction stops at its first failure to
 /// converge to `tolerance`.
 template <class MapAt, int K>
-  requires ReturnMapLike<std::invoke_result_t<const MapAt&, double>>
-std::vector<BranchPoint<K>> continue_fixed_point(const MapAt& map_at,
-                                                 const std::vector<double>& parameters,
-                                                 int start, const Eigen::Matrix<double, K, 1>& x0,
-                                                 double tolerance) {
+requires ReturnMapLike<std::invoke_result_t<const MapAt&, double>> std::vector<BranchPoint<K>>
+continue_fixed_point(const MapAt& map_at, const std::vector<double>& parameters, int start,
+                     const Eigen::Matrix<double, K, 1>& x0, double tolerance) {
   using Vector = Eigen::Matrix<double, K, 1>;
   const int n = static_cast<int>(parameters.size());
   std::vector<BranchPoint<K>> out(parameters.size());

@@ -83,10 +83,11 @@ HopperWeights read_hopper_weights(const std::string& source, const std::filesyst
     f.network.hidden = j.at("hidden").get<int>();
     if (j.contains("torque_scale")) f.network.torque_scale = j["torque_scale"].get<double>();
     if (j.value("plant", std::string()) != kHopperPlantVersion) {
-      throw std::runtime_error(std::string("it was not trained on this hopper plant (\"plant\": \"") +
-                               kHopperPlantVersion +
-                               "\" is missing or differs: e.g. a file from before the leg stop "
-                               "moved with the set-point); re-run hopper-search");
+      throw std::runtime_error(
+          std::string("it was not trained on this hopper plant (\"plant\": \"") +
+          kHopperPlantVersion +
+          "\" is missing or differs: e.g. a file from before the leg stop "
+          "moved with the set-point); re-run hopper-search");
     }
     if (j.contains("force_scale")) f.network.force_scale = j["force_scale"].get<double>();
     f.weights = j.at("weights").get<std::vector<double>>();

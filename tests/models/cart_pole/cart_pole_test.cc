@@ -8,9 +8,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "../../support/tight_options.h"
 #include "gaitlab/control/controlled_model.h"
 #include "gaitlab/control/lqr.h"
-#include "../../support/tight_options.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::models {
@@ -22,9 +22,8 @@ sim::SimulationOptions tight(double t_final) { return testing_support::tight_opt
 
 TEST(CartPole, EnergyIsConservedWithoutTheForce) {
   const CartPole cp;
-  const control::ClosedLoop loop{cp, [](double, const CartPole::State&) {
-                                   return CartPole::Input::Zero().eval();
-                                 }};
+  const control::ClosedLoop loop{
+      cp, [](double, const CartPole::State&) { return CartPole::Input::Zero().eval(); }};
   const CartPole::State x0(0.1, 2.0, -0.4, 3.0);  // swinging over the top and back
   const auto r = sim::simulate(loop, x0, 0.0, tight(5.0));
   ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);

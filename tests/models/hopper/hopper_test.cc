@@ -9,8 +9,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "gaitlab/control/controlled_model.h"
 #include "../../support/tight_options.h"
+#include "gaitlab/control/controlled_model.h"
 #include "gaitlab/sim/simulate.h"
 
 namespace gaitlab::models {
@@ -63,10 +63,10 @@ TEST(Hopper, MomentumIsConservedInFlightWithoutGravityUnderInternalActuation) {
   const Hopper h(p);
   // Hip torque and leg force act between leg and body: internal, so they change neither
   // linear nor angular momentum.
-  const control::ClosedLoop loop{
-      h, [](double t, const Hopper::State&) {
-        return Hopper::Input(20 * std::sin(5 * t), -0.05, 40 * std::cos(3 * t));
-      }};
+  const control::ClosedLoop loop{h, [](double t, const Hopper::State&) {
+                                   return Hopper::Input(20 * std::sin(5 * t), -0.05,
+                                                        40 * std::cos(3 * t));
+                                 }};
   const Hopper::State x0 = tumbling_state();
   const auto r = sim::simulate(loop, x0, 0.0, tight(1.5));
   ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
@@ -196,8 +196,7 @@ struct ActuatedFlight {
   State derivative(double t, const State& x) const {
     const Hopper::State s(x.template head<11>());
     State d;
-    d.template head<11>() =
-        hopper.derivative(t, s, Hopper::Input(torque(t), offset(t), force(t)));
+    d.template head<11>() = hopper.derivative(t, s, Hopper::Input(torque(t), offset(t), force(t)));
     d[11] = hopper.leg_force(s, offset(t)) * offset_rate(t) + force(t) * s.leg_length_rate() +
             torque(t) * (s.leg_angle_rate() - s.body_angle_rate());
     return d;

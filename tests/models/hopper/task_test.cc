@@ -47,7 +47,7 @@ Gait steady_gait(const HopperTask& task, const HopperTrace& tr, int hops) {
 
 TEST(HopperTask, RaibertControllerHopsSteadilyBelowTheCommandedSpeed) {
   HopperTaskOptions o;
-  o.horizon = 50;  // the apex climbs from the 1.8 m drop to the steady ~2.05 m over ~30 s
+  o.horizon = 50;      // the apex climbs from the 1.8 m drop to the steady ~2.05 m over ~30 s
   o.tolerance = 1e-6;  // the figures' tolerance (the search's 1e-4 perturbs the gait by ~5 cm)
   const HopperTask task(o);
   const auto tr = task.trace({}, {0.0, 0.0, 1.8}, 0.01);

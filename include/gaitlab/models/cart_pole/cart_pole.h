@@ -21,27 +21,26 @@ namespace gaitlab::models {
 /// The cart-pole as a control::ControlledModel: ẋ = f(x, u), u = (f [N]).
 struct CartPole {
   struct Params {
-    double cart_mass = 1.0;     // m_c [kg], > 0 (Underactuated Robotics' example: 1)
-    double pole_mass = 1.0;     // m_p [kg], > 0 (1)
-    double pole_length = 0.5;   // l [m], > 0 (0.5)
-    double gravity = 9.81;      // g [m/s²], >= 0 (9.81)
+    double cart_mass = 1.0;    // m_c [kg], > 0 (Underactuated Robotics' example: 1)
+    double pole_mass = 1.0;    // m_p [kg], > 0 (1)
+    double pole_length = 0.5;  // l [m], > 0 (0.5)
+    double gravity = 9.81;     // g [m/s²], >= 0 (9.81)
 
     /// Throws std::invalid_argument naming the first parameter out of its range.
     void validate() const {
       require_finite_parameter(cart_mass > 0, "CartPole", "cart_mass", cart_mass, "(0, inf)");
       require_finite_parameter(pole_mass > 0, "CartPole", "pole_mass", pole_mass, "(0, inf)");
-      require_finite_parameter(pole_length > 0, "CartPole", "pole_length", pole_length,
-                               "(0, inf)");
+      require_finite_parameter(pole_length > 0, "CartPole", "pole_length", pole_length, "(0, inf)");
       require_finite_parameter(gravity >= 0, "CartPole", "gravity", gravity, "[0, inf)");
     }
   };
   /// (x, θ, ẋ, θ̇), θ = 0 hanging down.
   struct State : sim::StateVector<4> {
     using StateVector::StateVector;
-    double position() const { return (*this)[0]; }       // x [m]
-    double angle() const { return (*this)[1]; }          // θ [rad]
-    double velocity() const { return (*this)[2]; }       // ẋ [m/s]
-    double angular_rate() const { return (*this)[3]; }   // θ̇ [rad/s]
+    double position() const { return (*this)[0]; }      // x [m]
+    double angle() const { return (*this)[1]; }         // θ [rad]
+    double velocity() const { return (*this)[2]; }      // ẋ [m/s]
+    double angular_rate() const { return (*this)[3]; }  // θ̇ [rad/s]
   };
   using Input = Eigen::Matrix<double, 1, 1>;  // f [N] on the cart, + pushes toward +x
 

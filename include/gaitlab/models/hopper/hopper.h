@@ -24,8 +24,8 @@
 /// leg F_r pushing hip and foot apart. M is 5×5 symmetric positive definite for every q (the
 /// foot is massless but fixed to the leg), and is solved by a fixed-size Cholesky. The thesis's
 /// printed 6.1 rows are Raibert's force-balance form of the same dynamics;
-/// tests/models/hopper/hopper_test.cc evaluates them on our accelerations and records which rows hold
-/// (see the discrepancy list in README.md, "Planar one-leg hopper").
+/// tests/models/hopper/hopper_test.cc evaluates them on our accelerations and records which rows
+/// hold (see the discrepancy list in README.md, "Planar one-leg hopper").
 ///
 /// The leg (Raibert 1986; Tedrake's HopperPlant.m, whose u(1) is the "position of leg spring
 /// actuator"): the actuator moves the spring's rest point, and the mechanical stop with it, by

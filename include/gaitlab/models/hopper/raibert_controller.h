@@ -38,16 +38,16 @@ namespace gaitlab::models {
 
 /// Gains and set-points of Raibert's controller (Tedrake's reimplementation). validate().
 struct RaibertGains {
-  double k_fp = 153;           // foot-placement stiffness [N m/rad], >= 0
-  double b_fp = 14;            // foot-placement damping [N m s/rad], >= 0
-  double k_att = 153;          // attitude stiffness [N m/rad], >= 0
-  double b_att = 14;           // attitude damping [N m s/rad], >= 0
-  double k_x = 0.01;           // speed-error gain of the foot placement [s], >= 0
-  double thrust = 0.035;       // leg set-point offset δ in THRUST [m], [-0.5, 0.5]
-  double retract = -0.1;       // leg set-point offset δ in FLIGHT [m], [-0.5, 0.5]
-  double stance_time = 0.425;  // T_s [s] before the first stance is measured, > 0
-  bool constant_stance_time = false;  // hold T_s at stance_time (a deviation; see above)
-  double desired_speed = 0.5;  // ẋ_d [m/s]
+  double k_fp = 153;                   // foot-placement stiffness [N m/rad], >= 0
+  double b_fp = 14;                    // foot-placement damping [N m s/rad], >= 0
+  double k_att = 153;                  // attitude stiffness [N m/rad], >= 0
+  double b_att = 14;                   // attitude damping [N m s/rad], >= 0
+  double k_x = 0.01;                   // speed-error gain of the foot placement [s], >= 0
+  double thrust = 0.035;               // leg set-point offset δ in THRUST [m], [-0.5, 0.5]
+  double retract = -0.1;               // leg set-point offset δ in FLIGHT [m], [-0.5, 0.5]
+  double stance_time = 0.425;          // T_s [s] before the first stance is measured, > 0
+  bool constant_stance_time = false;   // hold T_s at stance_time (a deviation; see above)
+  double desired_speed = 0.5;          // ẋ_d [m/s]
   double attitude_leg_fraction = 0.5;  // φ_d = fraction · θ in stance, [0, 1]
 
   /// Throws std::invalid_argument naming the first gain out of its range.
