@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitlab/experiments/hopper_experiments.h"
+#include "gaitlab/models/hopper/config.h"
 #include "gaitlab/io/animation.h"
 #include "gaitlab/models/hopper/outputs.h"
 #include "gaitlab/models/hopper/task.h"

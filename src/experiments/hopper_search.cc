@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gaitlab/experiments/hopper_experiments.h"
+#include "gaitlab/models/hopper/config.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/models/hopper/outputs.h"
 #include "gaitlab/models/hopper/task.h"
