@@ -165,7 +165,10 @@ TEST(HopperLoop, SteadyGaitDoesNotDependOnTheDropHeight) {
   for (const RaibertForm form : {RaibertForm::kAutonomous, RaibertForm::kStateMachine}) {
     const HopperLoop loop = raibert_loop({}, form);
     const Gait ref = last_hop(loop.hopper(), drop(loop, 1.8, 80));
-    EXPECT_GT(ref.apex, 1.8);
+    // The figures README quotes for both forms.
+    EXPECT_NEAR(ref.apex, 2.05, 0.005);
+    EXPECT_NEAR(ref.speed, 0.28, 0.005);
+    EXPECT_NEAR(ref.period, 1.15, 0.005);
     for (const double height : {1.5, 2.5}) {
       const Gait g = last_hop(loop.hopper(), drop(loop, height, 80));
       EXPECT_NEAR(g.apex, ref.apex, 1e-3) << height;
