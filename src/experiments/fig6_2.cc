@@ -54,13 +54,10 @@ GaitFigures gait_figures(const HopperTask& task, const HopperTrace& tr, int hops
 
 void run_fig6_2(io::Config& config, RunContext& ctx) {
   HopperTaskOptions o = read_hopper_task_options(config);
-  io::Config& fall = config.table("fall");
-  const HopperInitialCondition start{fall.number("body_angle", 1.0, Range::closed(-4, 4)),
-                                     fall.number("leg_angle", 0.0, Range::closed(-4, 4)),
-                                     fall.number("height", 2.5, Range::greater_than(0))};
-  const double duration = fall.number("duration", 5.0, Range::greater_than(0));
-  const double sample = fall.number("sample_interval", 0.01, Range::open(0, 1));
-  const double frame_interval = fall.number("frame_interval", 0.08, Range::open(0, 10));
+  const HopperFall fall = read_hopper_fall(config);
+  const HopperInitialCondition& start = fall.start;
+  const double duration = fall.duration, sample = fall.sample_interval;
+  const double frame_interval = fall.frame_interval;
   io::Config& gait = config.table("gait");
   const HopperInitialCondition upright{0.0, 0.0,
                                        gait.number("height", 1.8, Range::greater_than(0))};

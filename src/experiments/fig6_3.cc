@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "gaitlab/models/hopper/config.h"
 #include "gaitlab/io/animation.h"
+#include "gaitlab/models/hopper/config.h"
 #include "gaitlab/models/hopper/outputs.h"
 #include "gaitlab/models/hopper/task.h"
 
@@ -35,13 +35,10 @@ io::CsvTable frame_table(const HopperTask& task, const HopperTrace& tr, double i
 void run_fig6_3(io::Config& config, RunContext& ctx) {
   HopperTaskOptions o = read_hopper_task_options(config);
   const std::string weights_path = config.string("weights", "experiments/data/hopper-weights.json");
-  io::Config& fall = config.table("fall");
-  const HopperInitialCondition start{fall.number("body_angle", 1.0, Range::closed(-4, 4)),
-                                     fall.number("leg_angle", 0.0, Range::closed(-4, 4)),
-                                     fall.number("height", 2.5, Range::greater_than(0))};
-  const double duration = fall.number("duration", 5.0, Range::greater_than(0));
-  const double sample = fall.number("sample_interval", 0.01, Range::open(0, 1));
-  const double frame_interval = fall.number("frame_interval", 0.08, Range::open(0, 10));
+  const HopperFall fall = read_hopper_fall(config);
+  const HopperInitialCondition& start = fall.start;
+  const double duration = fall.duration, sample = fall.sample_interval;
+  const double frame_interval = fall.frame_interval;
   ctx.parameters_read();
   const HopperWeights weights =
       read_hopper_weights(config.source(), input_path(weights_path), o.network);

@@ -72,4 +72,16 @@ HopperTaskOptions read_hopper_task_options(io::Config& c) {
   return o;
 }
 
+HopperFall read_hopper_fall(io::Config& config) {
+  HopperFall f;
+  io::Config& t = config.table("fall");
+  f.start.body_angle = t.number("body_angle", f.start.body_angle, Range::closed(-4, 4));
+  f.start.leg_angle = t.number("leg_angle", f.start.leg_angle, Range::closed(-4, 4));
+  f.start.height = t.number("height", f.start.height, Range::greater_than(0));
+  f.duration = t.number("duration", f.duration, Range::greater_than(0));
+  f.sample_interval = t.number("sample_interval", f.sample_interval, Range::open(0, 1));
+  f.frame_interval = t.number("frame_interval", f.frame_interval, Range::open(0, 10));
+  return f;
+}
+
 }  // namespace gaitlab::experiments
