@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gaitlab/models/hopper/config.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/models/hopper/config.h"
 #include "gaitlab/models/hopper/outputs.h"
 #include "gaitlab/models/hopper/task.h"
 #include "gaitlab/optimization/sampled_objective.h"
