@@ -244,7 +244,9 @@ class HopperLoop {
     const Hopper::State s = x.plant();
     const double z = HopperKinks::contact(s);
     const double extension = s.leg_length() - p.leg_rest_length;
-    const double stop = HopperKinks::leg_stop(p, s, control(x)[1]);
+    // The stop's set-point is Raibert's δ, a function of the stored phase (π_w's leg output is a
+    // force): no controller evaluation per guard check.
+    const double stop = HopperKinks::leg_stop(p, s, raibert_leg_offset(gains_, phase(x)));
     const double gate = kFlightGate * std::max(z, 0.0);
     const double clamp = clamp_guard(s);
     return {z,
@@ -298,7 +300,7 @@ class HopperLoop {
         break;
       case kStopEngage:
       case kStopRelease: {
-        const double set_point = p.leg_rest_length + control(x)[1];
+        const double set_point = p.leg_rest_length + raibert_leg_offset(gains_, phase(x));
         r.state[4] = set_point + (guard == kStopEngage ? kNudge : -kNudge);
         break;
       }

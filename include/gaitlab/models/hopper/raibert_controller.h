@@ -87,6 +87,14 @@ inline HopperPhase autonomous_phase(const HopperParameters& p, const Hopper::Sta
   return HopperPhase::kNeutral;
 }
 
+/// Raibert's leg command in `phase`: the set-point offset δ [m] (retract in FLIGHT, thrust in
+/// THRUST, 0 otherwise). It depends on the phase alone, so the stop moves only where the phase
+/// switches.
+inline double raibert_leg_offset(const RaibertGains& k, HopperPhase phase) {
+  if (phase == HopperPhase::kFlight) return k.retract;
+  return phase == HopperPhase::kThrust ? k.thrust : 0.0;
+}
+
 /// Raibert's control law in phase `phase` with stance duration `stance_time` [s]; `speed` is
 /// the body COM's forward speed ẋ [m/s] (hopper.body_velocity(x).x()). Returns (τ [N m],
 /// δ [m], 0): Raibert's leg commands are set-points only.
@@ -99,19 +107,18 @@ inline Hopper::Input raibert_control(const RaibertGains& k, HopperPhase phase, d
           (speed * stance_time / 2 + k.k_x * (speed - k.desired_speed)) / x.leg_length();
       const double theta_d = -std::asin(std::clamp(reach, -1.0, 1.0));
       u[0] = -k.k_fp * (x.leg_angle() - theta_d) - k.b_fp * x.leg_angle_rate();
-      u[1] = k.retract;
       break;
     }
     case HopperPhase::kCompression:
     case HopperPhase::kThrust: {
       const double phi_d = k.attitude_leg_fraction * x.leg_angle();
       u[0] = k.k_att * (x.body_angle() - phi_d) + k.b_att * x.body_angle_rate();
-      if (phase == HopperPhase::kThrust) u[1] = k.thrust;
       break;
     }
     case HopperPhase::kNeutral:
       break;
   }
+  u[1] = raibert_leg_offset(k, phase);
   return u;
 }
 /// As above, computing ẋ from x.
