@@ -12,11 +12,7 @@ namespace gaitlab::experiments {
 namespace {
 
 TEST(CartPoleLqr, BalancesAndItsCostMatchesTheCostToGo) {
-  io::Config config = io::Config::load_file(
-      std::filesystem::path(GAITLAB_SOURCE_DIR) / "experiments" / "cart-pole-lqr.toml",
-      /*quick=*/true);
-  config.string("experiment", "");
-  config.integer("seed", 1);
+  io::Config config = testing_support::committed_config("cart-pole-lqr");
   const auto run = testing_support::run_experiment_on(&run_cart_pole_lqr, "cart-pole-lqr", config);
   EXPECT_TRUE(std::filesystem::exists(run.dir / "trajectory.csv"));
   std::filesystem::remove_all(run.dir);

@@ -17,10 +17,7 @@ using testing_support::run_experiment_quick;
 
 TEST(Fig62, RaibertFallsFromALargeBodyAngleAndARaisedSpeedGainHopsCloserToTheCommand) {
   // The committed configuration (its [quick] table only thins the animation's samples).
-  io::Config config = io::Config::load_file(
-      std::filesystem::path(GAITLAB_SOURCE_DIR) / "experiments" / "fig6-2.toml", /*quick=*/true);
-  config.string("experiment", "");
-  config.integer("seed", 1);
+  io::Config config = testing_support::committed_config("fig6-2");
   const auto run = testing_support::run_experiment_on(&run_fig6_2, "fig6-2", config);
   for (const char* f : {"trajectory.csv", "frames.csv", "animation.json"}) {
     EXPECT_TRUE(std::filesystem::exists(run.dir / f)) << f;

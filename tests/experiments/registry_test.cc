@@ -1,6 +1,6 @@
 // One test over the registry, parameterised over every registered experiment: its committed
 // TOML loads and names it, its plot script exists, and its quick form run on that committed
-// configuration gives the same numbers at 1 and 2 threads.
+// configuration reads no key the file leaves out and gives the same numbers at 1 and 2 threads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,44 +23,29 @@ namespace fs = std::filesystem;
 
 fs::path source_dir() { return fs::path(GAITLAB_SOURCE_DIR); }
 
-/// The committed configuration of `e`, at quick settings, with the runner's own keys
-/// ('experiment', 'seed') read as the runner reads them.
+/// The committed configuration of `e` (testing_support::committed_config).
 io::Config committed_config(const Experiment& e) {
-  io::Config c = io::Config::load_file(
-      source_dir() / "experiments" / (std::string(e.name) + ".toml"), /*quick=*/true);
-  EXPECT_EQ(c.string("experiment", ""), std::string(e.name));
-  EXPECT_EQ(c.integer("seed", 1, 0, std::int64_t{1} << 62), 1) << "the committed seed";
-  return c;
+  return testing_support::committed_config(e.name);
 }
 
 class EveryExperiment : public ::testing::TestWithParam<Experiment> {};
 
 TEST_P(EveryExperiment, CommittedTomlNamesItAndItsPlotScriptExists) {
   const Experiment& e = GetParam();
-  committed_config(e);
+  io::Config c = committed_config(e);
+  EXPECT_EQ(c.string("experiment", ""), std::string(e.name));
+  EXPECT_EQ(c.integer("seed", 1, 0, std::int64_t{1} << 62), 1) << "the committed seed";
   ASSERT_FALSE(e.plot_script.empty()) << e.name << " draws no figure";
   EXPECT_TRUE(fs::exists(source_dir() / "scripts" / "plot" / std::string(e.plot_script)))
       << e.plot_script;
 }
 
-TEST_P(EveryExperiment, CommittedTomlSetsEveryKeyItsExperimentReads) {
-  // Each default in one place: a key the experiment reads but the committed file leaves out
-  // would run on a literal fallback in the C++, which may differ from what the file means.
-  const Experiment& e = GetParam();
-  io::Config config = committed_config(e);
-  const auto run = testing_support::run_experiment_on(e.run, std::string(e.name), config, 2);
-  fs::remove_all(run.dir);
-  std::string missing;
-  for (const auto& [key, fallback] : config.defaulted_keys()) {
-    missing += "\n  " + key + " = " + fallback;
-  }
-  EXPECT_TRUE(missing.empty()) << "experiments/" << e.name << ".toml leaves out keys its "
-                               << "experiment reads (with the C++ fallback):" << missing;
-}
-
 /// Two metrics are the same number (NaN equal to NaN), bit for bit.
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
+// Also each default in one place: a key the experiment reads but the committed file leaves out
+// would run on a literal fallback in the C++, which may differ from what the file means (checked
+// on the same runs, so each experiment runs twice, not three times).
 TEST_P(EveryExperiment, QuickRunOfTheCommittedTomlIsTheSameAtOneAndTwoThreads) {
   const Experiment& e = GetParam();
   io::Config one_config = committed_config(e), two_config = committed_config(e);
@@ -68,6 +53,12 @@ TEST_P(EveryExperiment, QuickRunOfTheCommittedTomlIsTheSameAtOneAndTwoThreads) {
   const auto two = testing_support::run_experiment_on(e.run, std::string(e.name), two_config, 2);
   fs::remove_all(one.dir);
   fs::remove_all(two.dir);
+  std::string missing;
+  for (const auto& [key, fallback] : two_config.defaulted_keys()) {
+    missing += "\n  " + key + " = " + fallback;
+  }
+  EXPECT_TRUE(missing.empty()) << "experiments/" << e.name << ".toml leaves out keys its "
+                               << "experiment reads (with the C++ fallback):" << missing;
   ASSERT_EQ(one.metrics.items().size(), two.metrics.items().size());
   ASSERT_FALSE(one.metrics.items().empty());
   for (std::size_t i = 0; i < one.metrics.items().size(); ++i) {

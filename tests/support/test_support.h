@@ -138,6 +138,17 @@ inline QuickRun run_experiment_on(void (*fn)(io::Config&, experiments::RunContex
   return out;
 }
 
+/// The committed configuration experiments/`name`.toml at quick settings, with the runner's own
+/// keys ('experiment', 'seed') read as the runner reads them, for run_experiment_on.
+inline io::Config committed_config(std::string_view name) {
+  io::Config c = io::Config::load_file(
+      std::filesystem::path(GAITLAB_SOURCE_DIR) / "experiments" / (std::string(name) + ".toml"),
+      /*quick=*/true);
+  c.string("experiment", "");
+  c.integer("seed", 1);
+  return c;
+}
+
 /// run_experiment_on with the configuration parsed from `toml` at quick settings. The folder is
 /// kept: the caller reads it and removes it.
 inline QuickRun run_experiment_kept(void (*fn)(io::Config&, experiments::RunContext&),
