@@ -94,64 +94,82 @@ Eigen::VectorXd Environment::section_state(const Coordinates& c, bool actuated) 
   return x;
 }
 
+bool Environment::control_due() const {
+  const double dt = walker_.model().timestep();
+  return walker_.time() + 0.5 * dt >= next_control_;
+}
+
 bool Environment::run(double duration, Controller* controller,
                       const std::function<void(const Coordinates&)>& observer) {
   if (fallen_) return false;
   if (controller && controller_needs_reset_) controller->reset();
   controller_needs_reset_ = false;
-  const double dt = walker_.model().timestep();
-  const long steps = std::lround(duration / dt);
-  mjData* d = walker_.data().get();
-  const bool actuated = walker_.params().actuated;
+  const long steps = std::lround(duration / walker_.model().timestep());
   for (long k = 0; k < steps; ++k) {
-    const double t = d->time;
-    if (t + 0.5 * dt >= next_control_) {
-      if (controller) walker_.command(controller->command(estimate(), t));
+    if (control_due()) {
+      if (controller) walker_.command(controller->command(estimate(), walker_.time()));
       next_control_ += draw_interval();
     }
-    if (t + 0.5 * dt >= next_disturbance_) {
-      redraw_disturbance();
-      next_disturbance_ += options_.disturbance_interval;
-      for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * root_body_ + 3 + i] = disturbance_[i];
-    }
-    walker_.step();
-    const Coordinates c = walker_.coordinates();
-    // Transfers of support (roll changing side, with hysteresis) and return-map crossings
-    // (upward through roll = 0 after the roll went below −hysteresis).
-    if (c.roll > kRollHysteresis && last_roll_sign_ <= 0) {
-      if (last_roll_sign_ < 0) ++footfalls_;
-      last_roll_sign_ = 1;
-    } else if (c.roll < -kRollHysteresis && last_roll_sign_ >= 0) {
-      if (last_roll_sign_ > 0) ++footfalls_;
-      last_roll_sign_ = -1;
-      section_armed_ = true;
-    }
-    if (section_armed_ && previous_.roll <= 0 && c.roll > 0 && c.roll_rate > 0) {
-      section_armed_ = false;
-      // An upward crossing of the section from the negative side.
-      const double s = -previous_.roll / (c.roll - previous_.roll);
-      Coordinates at = c;
-      const auto lerp = [s](double a, double b) { return a + s * (b - a); };
-      at.time = lerp(previous_.time, c.time);
-      at.yaw = lerp(previous_.yaw, c.yaw);
-      at.left_pitch = lerp(previous_.left_pitch, c.left_pitch);
-      at.right_pitch = lerp(previous_.right_pitch, c.right_pitch);
-      at.body_pitch = lerp(previous_.body_pitch, c.body_pitch);
-      at.roll = 0;
-      at.yaw_rate = lerp(previous_.yaw_rate, c.yaw_rate);
-      at.left_pitch_rate = lerp(previous_.left_pitch_rate, c.left_pitch_rate);
-      at.right_pitch_rate = lerp(previous_.right_pitch_rate, c.right_pitch_rate);
-      at.body_pitch_rate = lerp(previous_.body_pitch_rate, c.body_pitch_rate);
-      at.roll_rate = lerp(previous_.roll_rate, c.roll_rate);
-      crossings_.push_back({at, section_state(at, actuated)});
-    }
-    previous_ = c;
-    if (observer) observer(c);
-    if (std::abs(c.roll) > options_.fall_roll || std::abs(c.left_pitch) > options_.fall_pitch ||
-        !std::isfinite(c.roll)) {
-      fallen_ = true;
-      return false;
-    }
+    if (!physics_step(observer)) return false;
+  }
+  return true;
+}
+
+Estimate Environment::control_step(const AnkleCommand& command) {
+  if (fallen_) return estimate();
+  walker_.command(command);
+  next_control_ += draw_interval();
+  while (physics_step({}) && !control_due()) {
+  }
+  return estimate();
+}
+
+bool Environment::physics_step(const std::function<void(const Coordinates&)>& observer) {
+  mjData* d = walker_.data().get();
+  const double dt = walker_.model().timestep();
+  if (d->time + 0.5 * dt >= next_disturbance_) {
+    redraw_disturbance();
+    next_disturbance_ += options_.disturbance_interval;
+    for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * root_body_ + 3 + i] = disturbance_[i];
+  }
+  walker_.step();
+  const bool actuated = walker_.params().actuated;
+  const Coordinates c = walker_.coordinates();
+  // Transfers of support (roll changing side, with hysteresis) and return-map crossings
+  // (upward through roll = 0 after the roll went below −hysteresis).
+  if (c.roll > kRollHysteresis && last_roll_sign_ <= 0) {
+    if (last_roll_sign_ < 0) ++footfalls_;
+    last_roll_sign_ = 1;
+  } else if (c.roll < -kRollHysteresis && last_roll_sign_ >= 0) {
+    if (last_roll_sign_ > 0) ++footfalls_;
+    last_roll_sign_ = -1;
+    section_armed_ = true;
+  }
+  if (section_armed_ && previous_.roll <= 0 && c.roll > 0 && c.roll_rate > 0) {
+    section_armed_ = false;
+    // An upward crossing of the section from the negative side.
+    const double s = -previous_.roll / (c.roll - previous_.roll);
+    Coordinates at = c;
+    const auto lerp = [s](double a, double b) { return a + s * (b - a); };
+    at.time = lerp(previous_.time, c.time);
+    at.yaw = lerp(previous_.yaw, c.yaw);
+    at.left_pitch = lerp(previous_.left_pitch, c.left_pitch);
+    at.right_pitch = lerp(previous_.right_pitch, c.right_pitch);
+    at.body_pitch = lerp(previous_.body_pitch, c.body_pitch);
+    at.roll = 0;
+    at.yaw_rate = lerp(previous_.yaw_rate, c.yaw_rate);
+    at.left_pitch_rate = lerp(previous_.left_pitch_rate, c.left_pitch_rate);
+    at.right_pitch_rate = lerp(previous_.right_pitch_rate, c.right_pitch_rate);
+    at.body_pitch_rate = lerp(previous_.body_pitch_rate, c.body_pitch_rate);
+    at.roll_rate = lerp(previous_.roll_rate, c.roll_rate);
+    crossings_.push_back({at, section_state(at, actuated)});
+  }
+  previous_ = c;
+  if (observer) observer(c);
+  if (std::abs(c.roll) > options_.fall_roll || std::abs(c.left_pitch) > options_.fall_pitch ||
+      !std::isfinite(c.roll)) {
+    fallen_ = true;
+    return false;
   }
   return true;
 }

@@ -200,5 +200,48 @@ TEST(Walker3dEnvironment, FallDetectionStopsTheRun) {
   EXPECT_LT(env.coordinates().time, 5);
 }
 
+// A feedback law on the estimate, the same whether it runs inside run() or outside the loop.
+AnkleCommand rocking_feedback(const Estimate& x) {
+  return {.left_roll = -0.1 * x.roll_rate, .right_roll = 0.1 * x.roll_rate};
+}
+
+struct RockingController : Controller {
+  AnkleCommand command(const Estimate& x, double /*t*/) override { return rocking_feedback(x); }
+};
+
+TEST(Walker3dEnvironment, ControlStepIsTheLoopOfRunWithTheCommandGivenFromOutside) {
+  EnvironmentOptions o;
+  o.disturbance_torque = 0.02;
+  Environment inside(toddler(), o, 7), outside(toddler(), o, 7);
+  inside.reset(0.1);
+  outside.reset(0.1);
+  RockingController controller;
+  inside.run(2, &controller);
+  Estimate x = outside.estimate();
+  while (outside.coordinates().time < 2 - 1e-9 && !outside.fallen()) {
+    x = outside.control_step(rocking_feedback(x));
+  }
+  // The last tick may end a few physics steps past 2 s: run the inside copy to the same time.
+  inside.run(outside.coordinates().time - inside.coordinates().time, &controller);
+  EXPECT_EQ(inside.coordinates().time, outside.coordinates().time);
+  EXPECT_EQ(inside.coordinates().roll, outside.coordinates().roll);
+  EXPECT_EQ(inside.coordinates().yaw, outside.coordinates().yaw);
+  EXPECT_EQ(inside.crossings().size(), outside.crossings().size());
+}
+
+TEST(Walker3dEnvironment, ReseedRepeatsAnEpisode) {
+  EnvironmentOptions o;
+  Environment env(toddler(), o, 1);
+  const auto episode = [&] {
+    env.reseed(42);
+    env.reset(0.1);
+    Estimate x = env.estimate();
+    for (int k = 0; k < 50; ++k) x = env.control_step({});
+    return x.roll_rate;
+  };
+  const double first = episode();
+  EXPECT_EQ(first, episode());
+}
+
 }  // namespace
 }  // namespace gaitlab::models::walker3d

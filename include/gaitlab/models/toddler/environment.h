@@ -74,6 +74,21 @@ class Environment {
   bool run(double duration, Controller* controller,
            const std::function<void(const Coordinates&)>& observer = {});
 
+  /// One control tick under an external command, for a controller that lives outside the
+  /// loop (a Python policy, a robot's middleware): holds `command` from now, advances the
+  /// physics to the next control tick (the same loop as run(): same disturbances, crossings and
+  /// fall detection, and the same draws in the same order, so a controller returning the same
+  /// commands gives the same trajectory through either), and returns the noisy estimate the
+  /// controller sees at that tick. After a fall it steps nothing and returns the estimate.
+  Estimate control_step(const AnkleCommand& command);
+
+  /// Restarts the random stream (sensor noise, tick intervals, D(t)) at Rng(seed, stream);
+  /// call before reset() to begin a reproducible episode without recompiling the model.
+  void reseed(std::uint64_t seed, std::uint64_t stream = 0) { rng_ = Rng(seed, stream); }
+
+  /// True when the control loop is due to run at the current physics step.
+  bool control_due() const;
+
   /// The noisy estimate of the current state (draws noise).
   Estimate estimate();
 
@@ -92,6 +107,9 @@ class Environment {
  private:
   double draw_interval();
   void redraw_disturbance();
+  /// One physics step of the loop: D(t), the step, footfalls, crossings, the fall check.
+  /// Returns false on a fall.
+  bool physics_step(const std::function<void(const Coordinates&)>& observer);
   static Eigen::VectorXd section_state(const Coordinates& c, bool actuated);
 
   Walker walker_;
