@@ -12,6 +12,9 @@ endif()
 option(GAITLAB_BUILD_TESTS "Build the test suite" ON)
 option(GAITLAB_BUILD_BENCH "Build the benchmarks" ON)
 option(GAITLAB_WERROR "Treat warnings as errors" OFF)
+# The Python package (python/): on by default when pybind11, Python 3's headers and numpy are
+# found for Debian's /usr/bin/python3 (not whatever python3 is first on PATH).
+option(GAITLAB_PYTHON "Build the Python package gaitlab (pybind11)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAITLAB_WERROR)
@@ -34,6 +37,24 @@ set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION ${GAITLAB_MUJO
 find_package(NLopt 2.7 REQUIRED)
 find_package(Pagmo 2.18 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
+if(GAITLAB_PYTHON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYTHON_EXECUTABLE ${Python_EXECUTABLE})  # for pybind11's own lookup
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python_FOUND AND Python_Development.Module_FOUND AND Python_NumPy_FOUND)
+    find_package(pybind11 2.10 CONFIG)
+  endif()
+  if(NOT pybind11_FOUND)
+    message(STATUS "GAITLAB_PYTHON off: needs pybind11 (pybind11-dev), python3-dev and numpy "
+                   "for ${Python_EXECUTABLE} (scripts/install-deps installs them)")
+    set(GAITLAB_PYTHON OFF)
+  endif()
+endif()
+# Whether the module is built (scripts/setup reads it from the cache).
+set(GAITLAB_PYTHON_ENABLED ${GAITLAB_PYTHON} CACHE INTERNAL "The Python module is built")
 
 # The version recorded in every run's output: the project version plus the git commit.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
@@ -137,6 +158,9 @@ file(GLOB GAITLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)
 add_executable(gaitlab ${GAITLAB_APP_SOURCES})
 target_link_libraries(gaitlab PRIVATE gaitlab_report gaitlab_experiments CLI11::CLI11)
 
+if(GAITLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 if(GAITLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

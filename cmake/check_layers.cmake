@@ -11,6 +11,7 @@
 #   io/                                                                       io
 #   experiments/                                                              experiments
 #   report/                                                                   report
+#   python/ (the binding helpers, include/gaitlab/python/bind.h)              python
 cmake_minimum_required(VERSION 3.22)
 if(NOT GAITLAB_SOURCE_DIR)
   message(FATAL_ERROR "set -DGAITLAB_SOURCE_DIR=<the gaitlab source tree>")
@@ -33,6 +34,8 @@ function(layer_of path out)
     set(layer experiments)
   elseif(path MATCHES "^report/")
     set(layer report)
+  elseif(path MATCHES "^python/")
+    set(layer python)
   else()
     set(layer unknown)
   endif()
@@ -48,6 +51,7 @@ set(allowed_mujoco core io mujoco)
 set(allowed_optimization core io optimization)
 set(allowed_experiments core io mujoco optimization experiments)
 set(allowed_report core io mujoco optimization experiments report)
+set(allowed_python core io mujoco python)
 set(external_io "toml\\+\\+/|nlohmann/")
 set(external_mujoco "mujoco/")
 set(external_optimization "nlopt|pagmo/|mpi\\.h")

@@ -1,0 +1,38 @@
+# The Python package `gaitlab`: the compiled module gaitlab._gaitlab (pybind11) and the pure
+# Python modules beside it. The package is assembled in <build>/python/gaitlab, so that
+# PYTHONPATH=<build>/python imports it from the build tree (the tests do), and installed into
+# the site directory of Debian's /usr/bin/python3 (component `python`).
+file(GLOB GAITLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+# NO_EXTRAS: no link-time optimisation (a serial LTO link of minutes, and its warnings).
+pybind11_add_module(_gaitlab NO_EXTRAS ${GAITLAB_PYTHON_SOURCES})
+target_link_libraries(_gaitlab PRIVATE gaitlab_mujoco gaitlab_io gaitlab_core)
+target_compile_definitions(_gaitlab PRIVATE GAITLAB_PYTHON_VERSION="${PROJECT_VERSION}")
+set(GAITLAB_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/gaitlab)
+set_target_properties(_gaitlab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GAITLAB_PYTHON_PACKAGE_DIR})
+
+# The pure-Python files, copied (not linked) so that an installed copy is what the tests saw.
+file(GLOB GAITLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab/*.py)
+set(GAITLAB_PYTHON_COPIES)
+foreach(f ${GAITLAB_PYTHON_FILES})
+  get_filename_component(name ${f} NAME)
+  add_custom_command(OUTPUT ${GAITLAB_PYTHON_PACKAGE_DIR}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f}
+                             ${GAITLAB_PYTHON_PACKAGE_DIR}/${name}
+                     DEPENDS ${f} VERBATIM)
+  list(APPEND GAITLAB_PYTHON_COPIES ${GAITLAB_PYTHON_PACKAGE_DIR}/${name})
+endforeach()
+add_custom_target(gaitlab_python_files ALL DEPENDS ${GAITLAB_PYTHON_COPIES})
+add_dependencies(_gaitlab gaitlab_python_files)
+
+# Where Debian's python3 looks for packages installed by hand (/usr/local/lib/python3.X/
+# dist-packages): the first of site.getsitepackages() of that interpreter.
+if(NOT GAITLAB_PYTHON_INSTALL_DIR)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import site; print(site.getsitepackages()[0])"
+                  OUTPUT_VARIABLE GAITLAB_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(GAITLAB_PYTHON_INSTALL_DIR ${GAITLAB_PYTHON_SITE} CACHE PATH
+      "Where `cmake --install --component python` puts the gaitlab package")
+endif()
+install(TARGETS _gaitlab LIBRARY DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab
+        COMPONENT python)
+install(FILES ${GAITLAB_PYTHON_FILES} DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab
+        COMPONENT python)
