@@ -19,3 +19,19 @@ gtest_discover_tests(gaitlab_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVE
 add_test(NAME layering.includes
          COMMAND ${CMAKE_COMMAND} -DGAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR} -P
                  ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
+
+# The Python suite (tests/python/): one CTest test per file, run by the interpreter the module
+# was built for, with the package assembled in <build>/python. A file whose every test needs an
+# absent optional package (gymnasium) exits 77 and is reported skipped.
+if(GAITLAB_PYTHON)
+  file(GLOB GAITLAB_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${GAITLAB_PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python.${test_name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(python.${test_name} PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+                         SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endforeach()
+endif()

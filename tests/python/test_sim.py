@@ -1,0 +1,67 @@
+"""gaitlab.sim.simulate: the result's arrays, events, statuses, and the slow path of a model
+written in Python."""
+import math
+
+import numpy as np
+import pytest
+
+from gaitlab import models, sim
+
+
+def test_result_arrays_are_time_first_float64_and_fresh():
+    r = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, sample_interval=0.1)
+    assert r.status == "reached-final-time" and r.ok
+    assert r.t.shape == (101,) and r.x.shape == (101, 2)
+    assert r.x.dtype == np.float64 and r.x.flags.c_contiguous and r.x.flags.owndata
+    assert r.t[-1] == pytest.approx(10.0)
+
+
+def test_a_fall_is_reported_and_the_events_are_logged():
+    w = models.CompassGait()
+    r = sim.simulate(w, w.section_lift([-0.3, 0.5, 0.5]), 10.0)
+    assert r.status == "terminated-by-model"
+    assert r.events.before.shape == (len(r.events), 5)
+
+
+class Ball:
+    """A ball bouncing on the floor, written in Python: x = (height, velocity)."""
+    guard_directions = ("falling",)
+
+    def __init__(self, restitution):
+        self.e = restitution
+
+    def derivative(self, t, x):
+        return np.array([x[1], -9.81])
+
+    def guards(self, t, x):
+        return np.array([x[0]])
+
+    def reset(self, i, t, x):
+        return np.array([0.0, -self.e * x[1]]), False
+
+
+def test_a_python_model_runs_through_the_same_event_location():
+    r = sim.simulate(Ball(0.5), [1.0, 0.0], 1.0)
+    first = math.sqrt(2 / 9.81)
+    assert r.events.t[0] == pytest.approx(first, abs=1e-9)
+    # After the first bounce the ball leaves at half its impact speed.
+    assert r.events.after[0][1] == pytest.approx(0.5 * 9.81 * first, rel=1e-9)
+
+
+class PythonPendulum:
+    def derivative(self, t, x):
+        return np.array([x[1], 9.8 * math.sin(x[0])])
+
+
+def test_the_python_slow_path_matches_the_compiled_model():
+    x0 = [math.pi - 0.3, 0.0]
+    fast = sim.simulate(models.Pendulum(), x0, 2.0, u=[0.0])
+    slow = sim.simulate(PythonPendulum(), x0, 2.0)
+    np.testing.assert_allclose(slow.x_end, fast.x_end, atol=1e-9)
+
+
+def test_bad_options_are_named():
+    with pytest.raises(ValueError, match="method"):
+        sim.simulate(models.VanDerPol(), [1, 0], 1.0, method="euler")
+    with pytest.raises(TypeError, match="bogus"):
+        sim.simulate(models.VanDerPol(), [1, 0], 1.0, bogus=1)
