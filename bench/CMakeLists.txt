@@ -10,3 +10,11 @@ if(GAITLAB_BENCH_SOURCES)
   target_include_directories(gaitlab_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(gaitlab_bench PRIVATE gaitlab_experiments benchmark::benchmark Boost::boost)
 endif()
+
+# The C++ peer of bench/python/python_overhead.py (core only, beside the Python module).
+if(GAITLAB_PYTHON)
+  add_executable(gaitlab_python_bench_peer ${CMAKE_CURRENT_SOURCE_DIR}/python/cpp_peer.cc)
+  target_link_libraries(gaitlab_python_bench_peer PRIVATE gaitlab_core)
+  set_target_properties(gaitlab_python_bench_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                             ${CMAKE_BINARY_DIR})
+endif()
