@@ -31,7 +31,7 @@ if(GAITLAB_PYTHON)
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     set_tests_properties(python.${test_name} PROPERTIES
-                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAITLAB_BINARY_DIR=${CMAKE_BINARY_DIR}"
                          SKIP_RETURN_CODE 77 TIMEOUT 900)
   endforeach()
 endif()

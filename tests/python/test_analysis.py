@@ -81,3 +81,50 @@ def test_fit_recovers_a_known_linear_map_with_bootstrap_intervals():
     assert lo <= abs(np.linalg.eigvals(A)).max() <= hi
     b1 = analysis.fit_linear_return_map(trials, bootstrap=200, seed=3, threads=1)
     assert np.array_equal(b1["modulus_interval"], b["modulus_interval"])
+
+
+def test_batches_release_the_gil():
+    import threading
+    import time
+    m = models.CompassGait().step_map()
+    X = np.tile([-0.2187, 1.0918, 0.3772], (3000, 1))
+    ticks = []
+    running = threading.Event()
+
+    def count():
+        running.set()
+        while running.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    running.wait()
+    t0 = time.perf_counter()
+    m.batch(X)
+    t1 = time.perf_counter()
+    running.clear()
+    t.join()
+    inside = [s for s in ticks if t0 < s < t1]
+    assert t1 - t0 > 0.02 and len(inside) >= 5  # the other thread ran during the C++ call
+
+
+def test_ctrl_c_interrupts_a_long_sweep():
+    import signal
+    import subprocess
+    import sys
+    import time
+    code = ("import gaitlab, numpy as np\n"
+            "m = gaitlab.models.CompassGait().step_map()\n"
+            "print('start', flush=True)\n"
+            "try:\n"
+            "    m.batch(np.tile([-0.2187, 1.0918, 0.3772], (2000000, 1)))\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted', flush=True)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(0.5)
+    t0 = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert "interrupted" in out and time.perf_counter() - t0 < 5  # within a chunk

@@ -28,8 +28,10 @@ def test_toddler_actor_critic_example_learns():
         import toddler_actor_critic as ac
     finally:
         sys.path.pop(0)
-    w, costs = ac.learn(strides=60, seed=1)
-    assert np.all(np.isfinite(costs)) and len(costs) == 60
-    assert np.any(w != 0)
+    w, costs = ac.learn(strides=200, seed=2)
+    assert np.all(np.isfinite(costs)) and len(costs) == 200
+    # From w = 0 (the passive rocking, whose roll rate at the section decays) the cost per stride
+    # falls to well under half: the policy learns to pump the roll toward x_d.
+    assert costs[-40:].mean() < 0.5 * costs[:40].mean()
     text = run("toddler_actor_critic.py", "--strides", "20")
     assert "20 strides" in text
