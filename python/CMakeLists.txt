@@ -24,6 +24,16 @@ endforeach()
 add_custom_target(gaitlab_python_files ALL DEPENDS ${GAITLAB_PYTHON_COPIES})
 add_dependencies(_gaitlab gaitlab_python_files)
 
+# The walker viewer's bundle travels with the package (gaitlab.viz finds it there).
+if(TARGET gaitlab_viewer)
+  add_custom_command(OUTPUT ${GAITLAB_PYTHON_PACKAGE_DIR}/viewer.js
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${GAITLAB_VIEWER_JS}
+                             ${GAITLAB_PYTHON_PACKAGE_DIR}/viewer.js
+                     DEPENDS ${GAITLAB_VIEWER_JS} VERBATIM)
+  add_custom_target(gaitlab_python_viewer ALL DEPENDS ${GAITLAB_PYTHON_PACKAGE_DIR}/viewer.js)
+  add_dependencies(gaitlab_python_viewer gaitlab_viewer)
+endif()
+
 # Where Debian's python3 looks for packages installed by hand (/usr/local/lib/python3.X/
 # dist-packages): the first of site.getsitepackages() of that interpreter.
 if(NOT GAITLAB_PYTHON_INSTALL_DIR)
@@ -36,3 +46,5 @@ install(TARGETS _gaitlab LIBRARY DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitl
         COMPONENT python)
 install(FILES ${GAITLAB_PYTHON_FILES} DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab
         COMPONENT python)
+install(FILES ${GAITLAB_PYTHON_PACKAGE_DIR}/viewer.js
+        DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab COMPONENT python OPTIONAL)
