@@ -48,3 +48,12 @@ install(FILES ${GAITLAB_PYTHON_FILES} DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/
         COMPONENT python)
 install(FILES ${GAITLAB_PYTHON_PACKAGE_DIR}/viewer.js
         DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab COMPONENT python OPTIONAL)
+
+# The worked example of binding a user's own model (docs/python.md), built with the tests.
+if(GAITLAB_BUILD_TESTS)
+  pybind11_add_module(gaitlab_example_user_model NO_EXTRAS
+                      ${CMAKE_SOURCE_DIR}/examples/python/user_model/damped_oscillator.cc)
+  target_link_libraries(gaitlab_example_user_model PRIVATE gaitlab_core)
+  set_target_properties(gaitlab_example_user_model PROPERTIES OUTPUT_NAME damped_oscillator
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+endif()

@@ -211,7 +211,9 @@ class HopperEnv(GaitlabEnv):
     Action: (hip torque, leg force) in network output units, [−1, 1]² (× 50 N m, × 200 N).
     Observation: the plant's 11 states (Hopper.state_names), clipped to broad bounds.
     Reward: −(α g − 1)·dt, the negative of thesis 6.3's cost increment (positive while hopping
-    near the target). A fall terminates; the task's horizon (5 s) truncates. Reset: a drop of
+    near the target). A fall terminates (info['status'] 'fell'), as does the rare end of the
+    simulation by its step budget (info['status'] names it); the task's horizon (5 s)
+    truncates. Reset: a drop of
     thesis 6.4's distribution drawn from np_random (``drops='thesis'``), or upright with small
     angles (``drops='upright'``), or options={'drop': (body_angle, leg_angle, height)}.
     """
@@ -242,10 +244,11 @@ class HopperEnv(GaitlabEnv):
 
     def step(self, action):
         a = self._act(action)
-        x, cost, fell = self._core.step(float(a[0]), float(a[1]))
-        truncated = self._tick() and not fell
-        return (self._observe(x), float(-cost), bool(fell), bool(truncated),
-                {"time": self._core.time, "state": x})
+        x, cost, status = self._core.step(float(a[0]), float(a[1]))
+        terminated = status != "ok"  # a fall, or (rarely) a step budget under contact chatter
+        truncated = self._tick() and not terminated
+        return (self._observe(x), float(-cost), terminated, bool(truncated),
+                {"time": self._core.time, "state": x, "status": status})
 
 
 class ToddlerEnv(GaitlabEnv):

@@ -59,13 +59,16 @@ class HopperEnvCore {
     const auto loop = task_.loop(w_);
     x_ = loop.initial(task_.initial_state(ic));
     t_ = 0;
-    fallen_ = false;
+    ended_ = false;
     return to_numpy(x_.plant());
   }
 
-  /// Holds residual (a0, a1) for dt; returns (plant state, cost increment, fell).
+  /// Holds residual (a0, a1) for dt; returns (plant state, cost increment, status): "ok", or
+  /// how the episode ended: "fell", or the simulator's status when it stopped otherwise
+  /// (e.g. "step-budget-exhausted" under contact chatter; the task's rollouts count those as
+  /// budget_hit).
   py::tuple step(double a0, double a1) {
-    if (fallen_) shape_error("step", "the hopper fell: reset first");
+    if (ended_) shape_error("step", "the episode has ended: reset first");
     w_[w_.size() - 2] = a0;
     w_[w_.size() - 1] = a1;
     const auto loop = task_.loop(w_);
@@ -79,12 +82,14 @@ class HopperEnvCore {
     const double cost = r.x.cost() - x_.cost();
     x_ = r.x;
     t_ = r.t;
-    fallen_ = r.status == sim::Status::kTerminatedByModel;
-    if (!fallen_ && r.status != sim::Status::kReachedFinalTime) {
-      throw std::runtime_error("Hopper-v0: the integration ended with " +
-                               std::string(sim::to_string(r.status)));
+    std::string status = "ok";
+    if (r.status == sim::Status::kTerminatedByModel) {
+      status = "fell";
+    } else if (r.status != sim::Status::kReachedFinalTime) {
+      status = sim::to_string(r.status);
     }
-    return py::make_tuple(to_numpy(x_.plant()), cost, fallen_);
+    ended_ = status != "ok";
+    return py::make_tuple(to_numpy(x_.plant()), cost, status);
   }
 
   double time() const { return t_; }
@@ -96,7 +101,7 @@ class HopperEnvCore {
   std::vector<double> w_;
   models::HopperLoop::State x_;
   double t_ = 0;
-  bool fallen_ = false;
+  bool ended_ = false;
 };
 
 HopperTaskOptions task_options(const py::kwargs& kw) {
@@ -231,7 +236,7 @@ void init_hopper(py::module_& m) {
           py::arg("drop"))
       .def("step", &HopperEnvCore::step, py::arg("torque"), py::arg("force"),
            "Holds the residual (in units of the network's output scales) for dt: (state, "
-           "cost increment, fell).")
+           "cost increment, status 'ok' | 'fell' | the simulator's status).")
       .def_property_readonly("time", &HopperEnvCore::time)
       .def_property_readonly("horizon",
                              [](const HopperEnvCore& e) { return e.task().options().horizon; })

@@ -68,12 +68,12 @@ def test_hopper_zero_residual_is_raiberts_controller():
     env.reset(seed=0, options={"drop": drop})
     total, steps = 0.0, 0
     while True:
-        _, r, term, trunc, _ = env.step([0.0, 0.0])
+        _, r, term, trunc, info = env.step([0.0, 0.0])
         total += r
         steps += 1
         if term or trunc:
             break
-    assert trunc and steps == 250
+    assert trunc and steps == 250 and info["status"] == "ok"
     # The same closed loop as the task's rollout, stopped every 20 ms: the same cost to the
     # integrator's tolerance.
     assert -total == pytest.approx(tasks.HopperTask().rollout(None, drop)["cost"], abs=0.05)
@@ -94,6 +94,18 @@ def test_toddler_walks_in_place_and_the_stride_env_sees_the_crossings():
     assert info["outcome"] == "crossing" and 0.3 < y[0] < 1.5
     assert 0.5 < info["time"] < 2.5 and info["section"].shape == (9,)
     assert r == pytest.approx(-0.5 * (y[0] - 0.8) ** 2, abs=1e-6)
+
+
+def test_hopper_pushed_hard_falls_and_says_so():
+    env = envs.make("gaitlab/Hopper-v0")
+    env.reset(seed=0, options={"drop": [0.0, 0.0, 2.5]})
+    for _ in range(250):
+        _, r, term, trunc, info = env.step([1.0, 0.0])  # 50 N m on the hip, throughout
+        if term:
+            break
+    assert term and info["status"] == "fell"
+    with pytest.raises(ValueError, match="reset first"):
+        env.step([0.0, 0.0])
 
 
 def test_vector_env_is_batch_first_autoresets_and_is_thread_independent():
