@@ -35,15 +35,17 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(Pagmo 2.18 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
-# The version recorded in every run's output: the project version plus the git commit.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE GAITLAB_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT GAITLAB_GIT_DESCRIBE)
-  set(GAITLAB_GIT_DESCRIBE "unknown")
-endif()
-configure_file(include/gaitlab/version.h.in ${CMAKE_BINARY_DIR}/generated/gaitlab/version.h @ONLY)
+# The version recorded in every run's output: the project version plus the git commit, written
+# at build time (cmake/write_version.cmake), so it names the commit built.
+set(GAITLAB_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/gaitlab/version.h)
+add_custom_target(gaitlab_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${GAITLAB_VERSION_HEADER}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DCOMPILER_ID=${CMAKE_CXX_COMPILER_ID}
+          -DCOMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${GAITLAB_VERSION_HEADER}
+  COMMENT "Recording the git commit in version.h"
+  VERBATIM)
 
 # The library, in layers; the link interface is the layering rule. Each layer is an object
 # library compiled once (position-independent: a Python extension will link core), packed into
@@ -60,6 +62,7 @@ configure_file(include/gaitlab/version.h.in ${CMAKE_BINARY_DIR}/generated/gaitla
 #   gaitlab_experiments   experiments/: all of the above
 #   gaitlab_report        report/: experiments
 add_library(gaitlab_headers INTERFACE)
+add_dependencies(gaitlab_headers gaitlab_version)
 target_include_directories(gaitlab_headers INTERFACE ${CMAKE_SOURCE_DIR}/include
                                                      ${CMAKE_BINARY_DIR}/generated)
 # Experiments find their TOML files, plot scripts and data in the source tree.
