@@ -4,8 +4,8 @@
 # and fails listing every offending line.
 #
 # A file's layer comes from its path under include/gaitlab/ or src/ (the first matching rule):
+#   models/toddler/, mujoco/ (Toddler's readers too: its model is MuJoCo's)   mujoco
 #   models/<system>/*config.* and *outputs.* (a model's readers and writers)  io
-#   models/toddler/, mujoco/                                                  mujoco
 #   optimization/, parallel/mpi                                               optimization
 #   sim/, analysis/, control/, util/, parallel/, models/                      core
 #   io/                                                                       io
@@ -19,10 +19,10 @@ endif()
 set(model_io "models/[a-z_]+/[a-z_]*(config|outputs)\\.(h|cc)$")
 
 function(layer_of path out)
-  if(path MATCHES "^${model_io}")
-    set(layer io)
-  elseif(path MATCHES "^(models/toddler|mujoco)/")
+  if(path MATCHES "^(models/toddler|mujoco)/")
     set(layer mujoco)
+  elseif(path MATCHES "^${model_io}")
+    set(layer io)
   elseif(path MATCHES "^(optimization/|parallel/mpi)")
     set(layer optimization)
   elseif(path MATCHES "^(sim|analysis|control|util|parallel|models)/")

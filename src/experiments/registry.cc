@@ -7,17 +7,21 @@
 #include "gaitlab/experiments/fig2_2.h"
 #include "gaitlab/experiments/fig2_3.h"
 #include "gaitlab/experiments/fig3_2.h"
+#include "gaitlab/experiments/fig4_10.h"
 #include "gaitlab/experiments/fig4_3.h"
 #include "gaitlab/experiments/fig4_4.h"
 #include "gaitlab/experiments/fig4_6.h"
 #include "gaitlab/experiments/fig4_8.h"
+#include "gaitlab/experiments/fig5_2.h"
+#include "gaitlab/experiments/fig5_3.h"
+#include "gaitlab/experiments/fig5_4.h"
 #include "gaitlab/experiments/fig6_2.h"
 #include "gaitlab/experiments/fig6_3.h"
 #include "gaitlab/experiments/fig6_4.h"
 #include "gaitlab/experiments/frontal_plane.h"
 #include "gaitlab/experiments/hopper_search.h"
-#include "gaitlab/experiments/toddler_learning.h"
-#include "gaitlab/experiments/walker3d.h"
+#include "gaitlab/experiments/table5_7.h"
+#include "gaitlab/experiments/toddler_adaptation.h"
 
 namespace gaitlab::experiments {
 namespace {

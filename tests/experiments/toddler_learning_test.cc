@@ -2,7 +2,9 @@
 // the blank slate's standing fixed point into walking, every figure's series and a loadable
 // learned policy are written, and an interrupted run resumed from its checkpoints ends exactly
 // where the uninterrupted one does. toddler-adaptation's quick form walks through a slope change.
-#include "gaitlab/experiments/toddler_learning.h"
+#include "gaitlab/experiments/fig5_4.h"
+#include "gaitlab/experiments/toddler_adaptation.h"
+#include "gaitlab/models/toddler/policy.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +21,8 @@ namespace gaitlab::experiments {
 namespace {
 
 namespace fs = std::filesystem;
+using models::walker3d::ToddlerPolicyController;
+using models::walker3d::ToddlerPolicyFile;
 using testing_support::read_file;
 
 /// The experiment's TOML at quick settings with some [quick] keys set (dotted, e.g. "run.seeds"):

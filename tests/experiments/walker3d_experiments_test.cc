@@ -4,7 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gaitlab/experiments/walker3d.h"
+#include "gaitlab/experiments/fig4_10.h"
+#include "gaitlab/experiments/fig5_2.h"
+#include "gaitlab/experiments/fig5_3.h"
+#include "gaitlab/experiments/table5_7.h"
 
 #include "../support/test_support.h"
 
@@ -55,7 +58,8 @@ TEST(Fig53, FeedbackTrajectoryIsWritten) {
 
 TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   const auto m = run_experiment_quick(&run_table5_7, "table5-7",
-                                      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n",
+                                      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n"
+                                      "[learned]\npolicy = \"\"\n",
                                       {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv",
                                        "eigenvalues_feedback.csv", "animation.json"});
   for (const char* key : {"passive_trials", "feed_forward_trials", "feedback_trials"}) {
@@ -66,7 +70,8 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   EXPECT_EQ(m.find("learned_row")->value, 0);
   // The same seed on one thread: the same trials, so the same fit (any thread count).
   const auto one = run_experiment_quick(
-      &run_table5_7, "table5-7", "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n", {},
+      &run_table5_7, "table5-7",
+      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n[learned]\npolicy = \"\"\n", {},
       /*threads=*/1);
   for (const char* key : {"passive_crossings", "feed_forward_crossings", "feedback_crossings",
                           "feedback_trials_fell"}) {

@@ -29,6 +29,13 @@ struct RunContext {
   void parameters_read() const {
     if (config) config->finish();
   }
+
+  /// Where a checkpoint named `name` of this run lives: `<out>.checkpoints/<name>`, beside the
+  /// run's output folder, so that a run that did not finish leaves its results folder untouched.
+  std::string checkpoint_path(const std::string& name) const {
+    const auto base = writer->destination();
+    return (base.parent_path() / (base.filename().string() + ".checkpoints") / name).string();
+  }
 };
 
 /// One registered experiment. `run` reads and validates its keys from `config`, calls

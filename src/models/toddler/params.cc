@@ -72,6 +72,12 @@ double Params::inner_edge_lateral() const { return frontal_radius * std::sin(inn
 
 Params toddler() { return Params{}; }
 
+Params toddler_on_flat_ground() {
+  Params p;
+  p.ramp_slope = 0;
+  return p;
+}
+
 Params passive_walker() {
   Params p;
   p.name = "passive_walker";

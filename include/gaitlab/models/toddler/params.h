@@ -77,6 +77,9 @@ struct Params {
 /// 0.03 rad with its servos holding zero.
 Params toddler();
 
+/// Toddler on flat ground (ramp_slope = 0), as chapter 5's controllers and learning run it.
+Params toddler_on_flat_ground();
+
 /// The passive walker of 4.5 (Toddler with its ankles locked and no separate computer),
 /// on the 0.027 rad ramp of Fig. 4-10.
 Params passive_walker();

@@ -1,0 +1,42 @@
+#pragma once
+/// The outputs the 3D walker experiments share (fig4-10, fig5-2, fig5-3, table5-7): the fitted
+/// return-map eigenvalues of a set of trials, a recorded trajectory with its filtered roll and
+/// animation, and the steady cycle's summary. Each writes CSV/JSON through ctx.writer and its
+/// numbers into ctx.metrics.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gaitlab/experiments/experiment.h"
+#include "gaitlab/models/toddler/recording.h"
+#include "gaitlab/models/toddler/stability_trials.h"
+
+namespace gaitlab::experiments {
+
+/// Fits the return map of `results` with bootstrap intervals (thesis 4.5); writes
+/// eigenvalues_<key>.csv and the metrics <key>_*. `thesis` are the thesis's eigenvalue moduli
+/// (largest first); `stream` seeds the bootstrap.
+void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,
+                        const std::vector<models::walker3d::TrialResult>& results,
+                        const models::walker3d::TrialSpec& s, const std::vector<double>& thesis,
+                        std::uint64_t stream);
+
+/// Writes <prefix>trajectory.csv, <prefix>roll_filtered.csv (4th-order Butterworth, 8 Hz, zero
+/// phase, as in 4.5) and <prefix>animation.json of the recording.
+void write_recording(RunContext& ctx, const models::walker3d::Params& p,
+                     const models::walker3d::Recording& rec, const std::string& title,
+                     const std::string& prefix);
+
+/// The metrics <key>_fell, _roll_amplitude, _step_frequency, _section_roll_rate and _footfalls
+/// of the recording's last `window` seconds [s].
+void report_cycle(RunContext& ctx, const std::string& key, const models::walker3d::Recording& rec,
+                  double window);
+
+/// Fig. 5-2 and 5-3: Toddler on flat ground ([walker] over toddler_on_flat_ground()) recorded
+/// from [trajectory] (initial_roll, initial_roll_rate, duration) under `controller`, written
+/// with write_recording and summarised by report_cycle. Call after reading the controller's
+/// table; this reads the rest and calls ctx.parameters_read().
+void record_limit_cycle(io::Config& config, RunContext& ctx,
+                        models::walker3d::Controller& controller, const std::string& title);
+
+}  // namespace gaitlab::experiments

@@ -1,0 +1,42 @@
+#pragma once
+/// Toddler's config readers: each fills its struct from a table of an experiment file over the
+/// struct's own defaults (or a given base), and throws io::ConfigError naming the key and its
+/// range for a bad value. Used by fig4-10, fig5-2, fig5-3, fig5-4, table5-7 and
+/// toddler-adaptation.
+#include "gaitlab/io/config.h"
+#include "gaitlab/models/toddler/controllers.h"
+#include "gaitlab/models/toddler/environment.h"
+#include "gaitlab/models/toddler/learning_session.h"
+#include "gaitlab/models/toddler/recording.h"
+#include "gaitlab/models/toddler/stability_trials.h"
+
+namespace gaitlab::models::walker3d {
+
+/// The [walker] keys (ramp_slope, frontal_radius, sagittal_radius, sole_friction, timestep,
+/// servo_kp, servo_kd) over `base`; the model's own validation becomes a ConfigError.
+Params read_walker(io::Config& table, Params base);
+
+/// The [environment] keys: sensor noise, D(t) and the irregular control loop (control_interval
+/// >= the physics `timestep`).
+EnvironmentOptions read_environment(io::Config& table, double timestep);
+
+/// The [trajectory] keys (initial_roll, initial_roll_rate, duration) over `base`.
+RecordingSpec read_recording(io::Config& table, RecordingSpec base);
+
+/// The trial keys of the experimental stability analysis over `base`.
+TrialSpec read_trials(io::Config& table, TrialSpec base);
+
+/// The [basin] keys (roll_max, points, duration) over DomainOfAttractionSpec's defaults.
+DomainOfAttractionSpec read_domain_of_attraction(io::Config& table);
+
+/// 5.3.1's oscillator (alpha, omega).
+control::FeedForwardController::Params read_feed_forward(io::Config& table);
+
+/// 5.3.2's state machine (alpha, theta1, omega1).
+control::FeedbackController::Params read_feedback(io::Config& table);
+
+/// A learning session's tables [robot], [learner], [exploration], [loop], [run] and [sagittal]
+/// of `config` over LearningParams' defaults; validates the learner.
+LearningParams read_learning(io::Config& config);
+
+}  // namespace gaitlab::models::walker3d

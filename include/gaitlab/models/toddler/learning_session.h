@@ -1,0 +1,180 @@
+#pragma once
+/// An online learning session on Toddler (thesis 5.4–5.8): the actor–critic learner
+/// (actor_critic.h) fed through the robot's noisy, irregular control loop, learning trial after
+/// trial with resets onto the return-map section, evaluated now and then by walking the frozen
+/// policy, and checkpointed at trial boundaries. What fig5-4 and toddler-adaptation compose.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gaitlab/io/progress.h"
+#include "gaitlab/io/results.h"
+#include "gaitlab/models/toddler/actor_critic.h"
+#include "gaitlab/models/toddler/controllers.h"
+#include "gaitlab/models/toddler/environment.h"
+#include "gaitlab/util/random.h"
+
+namespace gaitlab::models::walker3d {
+
+/// Stream of the loop's noise and timing in an evaluation (+ evaluation index); trials of
+/// learning use kLoopStream + trial.
+inline constexpr std::uint64_t kLoopStream = 0x100b000000ULL;
+inline constexpr std::uint64_t kEvalStream = 0xe7a1000000ULL;
+
+/// The control loop the learner sees (thesis 5.2): an interval uniform in mean ± spread and
+/// Gaussian noise on the estimated roll and roll rate. Drawn from counter-based streams (not by
+/// the environment), so a run restarted at a trial boundary continues bit-identically.
+/// Invariant (checked by the reader): 0 <= spread < interval.
+struct LoopParams {
+  double interval = 0.01;      // mean control interval [s]
+  double spread = 0.004;       // [s], < interval
+  double angle_noise = 0.002;  // [rad]
+  double rate_noise = 0.02;    // [rad/s]
+};
+
+/// Everything a learning session is configured by (the [robot], [learner], [exploration],
+/// [loop], [run] and [sagittal] tables of fig5-4 and toddler-adaptation; see config.h).
+struct LearningParams {
+  Params robot = toddler_on_flat_ground();  // unless the file sets a slope
+  control::ToddlerLearnerParams learner;
+  LoopParams loop;
+  bool measure_desired = true;  // x_d from the passive gait on passive_slope
+  double passive_slope = 0.03;  // [rad]
+  int seeds = 10;
+  int max_steps = 1500;     // learning steps (return-map updates) allowed per seed
+  int figure_steps = 1000;  // steps the figure seed learns (Fig. 5-7 "after 1000 steps")
+  int check_every = 10;     // steps between evaluations of the deterministic policy
+  double eval_time = 15;    // [s] of each evaluation
+  std::vector<double> eval_fractions{0.5, 1.5};  // its initial roll rates, in units of x_d
+  double tolerance = 0.1;           // converged: fixed point within this fraction of x_d
+  int confirm_checks = 3;           // consecutive passing evaluations that make convergence
+  int map_trials = 24;              // return-map trials before and after (Fig. 5-7)
+  double map_time = 8;              // [s] each
+  int table_trials = 42;            // trials of the learned row of table 5.7
+  double table_time = 12;           // [s] each
+  int bootstrap = 200;              // resamples for the eigenvalue intervals
+  double table_disturbance = 0.02;  // std of D(t) on the robot in those trials [N m]
+  double standing_time = 15;        // [s] of Fig. 5-5
+  double checkpoint_interval = 60;  // simulated seconds between checkpoints [s]
+  bool resume = false;              // continue from the checkpoints of an interrupted run
+  // The sagittal plane under 5.3.3's velocity controller (thesis 5.6 learns with it on).
+  std::optional<control::VelocityController::Params> sagittal;
+  int interrupt_after_trials = 0;  // > 0: stop (throw) after this many trials (tests resume)
+};
+
+/// An environment whose own loop calls the controller at every physics step without noise or
+/// disturbance; LearnerLoop decimates and adds the noise of LoopParams itself.
+EnvironmentOptions plain_options(const Params& robot);
+
+/// Feeds a ToddlerLearner from the environment through the noisy irregular loop; records the
+/// learner's updates, its crossings and its reset requests.
+class LearnerLoop : public Controller {
+ public:
+  LearnerLoop(control::ToddlerLearner& learner, const LoopParams& loop, std::uint64_t seed)
+      : learner_(learner), loop_(loop), seed_(seed), rng_(seed, kLoopStream) {}
+
+  /// A new trial's streams (call before the environment's reset); returns the noisy estimate of
+  /// the initial roll rate the learner starts from.
+  double begin_trial(std::uint64_t trial, double rate);
+  AnkleCommand command(const Estimate& x, double t) override;
+
+  std::vector<control::ToddlerUpdate>& updates() { return updates_; }
+  /// Every crossing the learner detected from the estimate (kept until cleared).
+  std::vector<control::Crossing>& crossings() { return crossings_; }
+  std::optional<double>& reset_rate() { return reset_rate_; }
+
+ private:
+  control::ToddlerLearner& learner_;
+  LoopParams loop_;
+  std::uint64_t seed_;
+  Rng rng_;
+  double next_ = 0;  // time of the next control tick [s]
+  AnkleCommand held_{};
+  std::vector<control::ToddlerUpdate> updates_;
+  std::vector<control::Crossing> crossings_;
+  std::optional<double> reset_rate_;
+};
+
+/// The controller the robot runs around a roll controller: the roll controller alone, or 5.3.3's
+/// velocity controller wrapping it when `sagittal` is set (the optional holds that wrapper).
+Controller* with_sagittal(const LearningParams& p, Controller& roll,
+                          std::optional<control::VelocityController>& sagittal);
+
+/// The deterministic policy w under the noisy loop (no learning, no exploration noise; the
+/// learner's resets are ignored: after a halt it holds zero, the passive walker standing).
+std::unique_ptr<control::ToddlerLearner> frozen_learner(const LearningParams& p,
+                                                        std::span<const double> w);
+
+/// The true crossings of one run of a frozen policy, and whether the robot fell.
+struct PolicyRun {
+  std::vector<SectionCrossing> crossings;
+  bool fell = false;
+};
+
+/// Runs the frozen policy w from (θ = 0, θ̇ = rate) for `duration` s, its loop noise from stream
+/// kEvalStream + index; `observer` sees every physics step.
+PolicyRun run_policy(Environment& env, const LearningParams& p, std::span<const double> w,
+                     double rate, double duration, std::uint64_t seed, std::uint64_t index,
+                     const std::function<void(const Coordinates&)>& observer = {});
+
+/// Whether the frozen policy converges, from each evaluation push, to a walking gait whose
+/// return-map fixed point (the mean of the last crossings) is within tolerance of x_d; the
+/// worst fixed point (farthest from x_d) is reported.
+struct Evaluation {
+  bool converged = false;
+  double fixed_point = std::numeric_limits<double>::quiet_NaN();  // [rad/s], NaN: not walking
+};
+
+/// Evaluates w from each of p.eval_fractions × x_d for p.eval_time s (loop streams from index).
+Evaluation evaluate(Environment& env, const LearningParams& p, std::span<const double> w,
+                    std::uint64_t seed, std::uint64_t index);
+
+/// The measured x_d: the mean roll rate at the section of the passive gait down passive_slope.
+/// Throws std::runtime_error when the passive robot does not walk down it.
+double passive_desired_rate(const LearningParams& p, std::uint64_t seed);
+
+/// One learning run (one seed) and what the experiments report of it.
+struct SeedRun {
+  std::vector<double> cost;                   // g of each update (the fall cost for a fall)
+  std::vector<double> sim_time;               // simulated time at each update [s]
+  std::vector<std::array<double, 3>> checks;  // (step, fixed point or NaN, converged)
+  int converged_at = -1;  // first step of the first run of confirm_checks passing evaluations
+  int streak = 0, streak_start = -1;  // the current run of passing evaluations
+  int trials = 0, falls = 0;
+  double simulated = 0;  // [s]
+  std::vector<double> w, v;
+  std::vector<std::int64_t> visits;
+};
+
+/// The record of a SeedRun (not w, v, visits: the learner's checkpoint holds those).
+nlohmann::json seed_run_to_json(const SeedRun& r);
+void seed_run_from_json(const nlohmann::json& j, SeedRun& r);
+
+/// Learns on Toddler from the learner's current state (blank, or with a kept value estimate)
+/// for up to `max_steps` updates; stops at convergence when `stop_at_convergence`. Checkpoints
+/// the learner and the record at trial boundaries to `checkpoint` (if not empty) and resumes
+/// from it when p.resume and it exists. Throws std::runtime_error after
+/// p.interrupt_after_trials trials (> 0), with the checkpoint written.
+SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, control::ToddlerLearner& learner,
+                   int max_steps, bool stop_at_convergence, const std::string& checkpoint,
+                   io::Progress* progress);
+
+/// Pairs (x_n, x_{n+1}) of the roll rate on the return map from p.map_trials trials of the frozen
+/// policy w started across [0.2, value_rate_max] (the reset itself is x_0, on the section).
+io::CsvTable return_map_pairs(Environment& env, const LearningParams& p, std::span<const double> w,
+                              std::uint64_t seed, std::uint64_t stream);
+
+/// The fixed point x* and slope a of a one-dimensional return map by a least-squares line
+/// through the pairs with x_n > 0.2 (x_{n+1} = a x_n + b; x* = b/(1 − a)); NaN with < 3 pairs.
+std::pair<double, double> fitted_fixed_point(const io::CsvTable& t);
+
+}  // namespace gaitlab::models::walker3d

@@ -1,0 +1,69 @@
+#pragma once
+/// The experimental stability analysis of the 3D walker (thesis 4.5, 5.7): many noisy trials
+/// from random initial rolls, whose section crossings feed the least-squares return-map fit
+/// (analysis/fit_return_map.h). Used by fig4-10 and table5-7.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gaitlab/analysis/fit_return_map.h"
+#include "gaitlab/models/toddler/environment.h"
+
+namespace gaitlab::models::walker3d {
+
+/// The trials: initial roll of random side uniform in [roll_min, roll_max], roll rate uniform
+/// in ±roll_rate_max, each run for `duration`. Invariant: 0 <= roll_min <= roll_max.
+struct TrialSpec {
+  int trials = 60;
+  double roll_min = 0.08, roll_max = 0.2;  // [rad]
+  double roll_rate_max = 0.2;              // [rad/s]
+  double duration = 25;                    // [s]
+  int skip = 3;                            // first crossings left out of the fit
+  int resamples = 200;                     // bootstrap resamples
+};
+
+/// One trial: its section states in order, whether it fell, its footfalls and distance.
+struct TrialResult {
+  analysis::Trial crossings;  // section states, in order
+  bool fell = false;
+  int footfalls = 0;
+  double distance = 0;  // forward, along +x [m]
+};
+
+/// Makes a fresh controller for each trial (nullptr: the servos at zero).
+using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
+
+/// Runs s.trials trials in parallel on `threads` threads; trial i draws its start from
+/// Rng(seed, stream + 2i) and its environment from stream + 2i + 1, so the results are the same
+/// at any thread count. `label` names the progress line.
+std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o,
+                                    const TrialSpec& s, const ControllerFactory& make,
+                                    std::uint64_t seed, std::uint64_t stream, int threads,
+                                    const std::string& label);
+
+/// The domain of attraction in initial roll (4.5, Fig. 4-10): the robot started at rest from
+/// `points` rolls evenly in [0, roll_max], each run for `duration`.
+struct DomainOfAttractionSpec {
+  double roll_max = 0.6;  // [rad], in (0, 1.2)
+  int points = 25;        // >= 2
+  double duration = 20;   // [s], > 5 (the outcome looks at the last 5 s)
+};
+
+/// What became of one start: it stood (no steps in the last 5 s), walked (>= 4 footfalls in
+/// them) or fell.
+struct RestingStart {
+  enum class Outcome { kStands = 0, kWalks = 1, kFalls = 2 };
+  double initial_roll = 0;  // [rad]
+  Outcome outcome = Outcome::kStands;
+  int footfalls = 0;
+  double distance = 0;  // forward [m]
+};
+
+/// Runs every start of `s` in parallel; start i in an environment of Rng(seed, stream + i).
+std::vector<RestingStart> domain_of_attraction(const Params& p, const EnvironmentOptions& o,
+                                               const DomainOfAttractionSpec& s, std::uint64_t seed,
+                                               std::uint64_t stream, int threads);
+
+}  // namespace gaitlab::models::walker3d

@@ -1,0 +1,87 @@
+#include "gaitlab/experiments/fig4_10.h"
+
+#include <algorithm>
+#include <string>
+
+#include "gaitlab/experiments/walker_reports.h"
+#include "gaitlab/models/toddler/config.h"
+
+namespace gaitlab::experiments {
+
+namespace w3 = models::walker3d;
+
+namespace {
+
+// basin.csv and the basin_* metrics: where the robot started at rest stands, walks and falls.
+void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingStart>& starts,
+                                 double phi) {
+  using Outcome = w3::RestingStart::Outcome;
+  io::CsvTable csv{{"initial_roll", "outcome", "footfalls", "distance"}, {}};
+  double stand_max = -1, walk_min = -1, walk_max = -1, fall_min = -1;
+  for (const auto& s : starts) {
+    csv.add_row({s.initial_roll, static_cast<double>(s.outcome), static_cast<double>(s.footfalls),
+                 s.distance});
+    const double r = s.initial_roll;
+    if (s.outcome == Outcome::kStands && walk_min < 0) stand_max = r;
+    if (s.outcome == Outcome::kWalks) {
+      if (walk_min < 0) walk_min = r;
+      walk_max = r;
+    }
+    if (s.outcome == Outcome::kFalls && fall_min < 0) fall_min = r;
+  }
+  ctx.writer->write_csv("basin.csv", csv);
+  io::Metrics& m = *ctx.metrics;
+  auto& sm = m.add("basin_stands_below", stand_max, "rad");
+  sm.thesis = 1.25 * phi;
+  sm.note = "largest sampled initial roll that came to rest (thesis: below about 1.25φ)";
+  auto& wmin = m.add("basin_walks_from", walk_min, "rad");
+  wmin.thesis = 2 * phi;
+  wmin.note = "smallest sampled initial roll that walked (thesis: from 2φ)";
+  auto& wmax = m.add("basin_walks_to", walk_max, "rad");
+  wmax.thesis = 0.49;
+  wmax.note = "largest sampled initial roll that walked (thesis: up to ψ = 0.49 rad)";
+  m.add("basin_falls_from", fall_min, "rad").note =
+      "smallest sampled initial roll that fell (-1: none fell)";
+  m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
+}
+
+}  // namespace
+
+void run_fig4_10(io::Config& config, RunContext& ctx) {
+  const w3::Params walker = w3::read_walker(config.table("walker"), w3::passive_walker());
+  const auto env = w3::read_environment(config.table("environment"), walker.timestep);
+  const auto trajectory = w3::read_recording(config.table("trajectory"), {});
+  io::Config& stability = config.table("stability");
+  const w3::TrialSpec spec = w3::read_trials(stability, {});
+  w3::Params steep_walker = walker;
+  steep_walker.ramp_slope = stability.number("second_slope", io::Range::open(-0.2, 0.2));
+  const auto basin = w3::read_domain_of_attraction(config.table("basin"));
+  ctx.parameters_read();
+
+  // The traces and the roll limit cycle.
+  const w3::Recording rec =
+      w3::record(walker, env, nullptr, trajectory.initial_roll, trajectory.initial_roll_rate,
+                 trajectory.duration, ctx.seed, 1);
+  write_recording(ctx, walker, rec,
+                  "Passive walker down " + std::to_string(walker.ramp_slope) + " rad (Fig. 4-10)",
+                  "");
+  report_cycle(ctx, "trajectory", rec, std::min(10.0, trajectory.duration / 2));
+
+  // The experimental eigenvalues on the two slopes.
+  const w3::ControllerFactory none = [] { return std::unique_ptr<w3::Controller>(); };
+  const auto shallow = w3::run_trials(walker, env, spec, none, ctx.seed, 1000000, ctx.threads,
+                                      "fig4-10 trials, ramp");
+  report_eigenvalues(ctx, "slope_0_027", "noisy trials down the first slope", shallow, spec,
+                     {0.88, 0.87, 0.75, 0.70, 0.34}, 11);
+  const auto steep = w3::run_trials(steep_walker, env, spec, none, ctx.seed, 2000000, ctx.threads,
+                                    "fig4-10 trials, steeper ramp");
+  report_eigenvalues(ctx, "slope_0_035", "noisy trials down the second slope", steep, spec,
+                     {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
+
+  // The domain of attraction in initial roll: at rest, every other coordinate zero.
+  report_domain_of_attraction(
+      ctx, w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads),
+      walker.inner_edge_angle);
+}
+
+}  // namespace gaitlab::experiments

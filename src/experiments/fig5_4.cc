@@ -1,0 +1,240 @@
+#include "gaitlab/experiments/fig5_4.h"
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gaitlab/analysis/fit_return_map.h"
+#include "gaitlab/models/toddler/config.h"
+#include "gaitlab/models/toddler/policy.h"
+#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/util/median.h"
+#include "gaitlab/util/random.h"
+#include "gaitlab/version.h"
+
+namespace gaitlab::experiments {
+
+namespace w3 = models::walker3d;
+using control::ToddlerLearner;
+using control::ToddlerLearnerParams;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Learning from a blank slate, one seed per index, in parallel (one MuJoCo data per thread and
+// environment); seed 0 is the figure seed and learns figure_steps steps in full.
+std::vector<w3::SeedRun> learn_all_seeds(const w3::LearningParams& p, RunContext& ctx) {
+  std::vector<w3::SeedRun> runs(p.seeds);
+  io::Progress progress("fig5-4 learning steps",
+                        static_cast<std::size_t>(p.seeds - 1) * p.max_steps + p.figure_steps);
+  parallel::parallel_for(static_cast<std::size_t>(p.seeds), ctx.threads, [&](std::size_t i) {
+    ToddlerLearnerParams q = p.learner;
+    q.learner.seed = ctx.seed * 1000 + i;
+    ToddlerLearner learner(q);
+    const bool figure = i == 0;
+    runs[i] =
+        w3::learn_seed(p, q.learner.seed, learner, figure ? p.figure_steps : p.max_steps, !figure,
+                       ctx.checkpoint_path("seed-" + std::to_string(i) + ".json"), &progress);
+  });
+  return runs;
+}
+
+// steps_to_converge.csv and the metrics of convergence over the seeds.
+void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
+                              const std::vector<w3::SeedRun>& runs) {
+  io::Metrics& m = *ctx.metrics;
+  io::CsvTable steps{
+      {"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls", "simulated_s"},
+      {}};
+  std::vector<double> converged;
+  int all = 0;
+  for (int i = 0; i < p.seeds; ++i) {
+    const auto& r = runs[i];
+    const double at = r.converged_at < 0 ? kNaN : r.converged_at;
+    steps.add_row({static_cast<double>(i), static_cast<double>(ctx.seed * 1000 + i), at,
+                   static_cast<double>(r.cost.size()), static_cast<double>(r.trials),
+                   static_cast<double>(r.falls), r.simulated});
+    converged.push_back(r.converged_at < 0 ? std::numeric_limits<double>::infinity()
+                                           : r.converged_at);
+    all += r.converged_at >= 0;
+    m.add("steps_to_converge_seed_" + std::to_string(i), at, "steps");
+  }
+  ctx.writer->write_csv("steps_to_converge.csv", steps);
+  auto& med = m.add("median_steps_to_converge", median(converged), "steps");
+  med.thesis = 960;
+  med.note =
+      "first evaluation (every check_every steps) whose fixed point is within tolerance of "
+      "x_d and still walking; target <= 1000";
+  m.add("seeds_converged", all).reference = p.seeds;
+  m.add("seeds", p.seeds);
+}
+
+// Fig. 5-4: the learning curve of every seed (cost and its running average per step), and the
+// evaluations of the deterministic policy.
+void write_learning_curves(RunContext& ctx, const std::vector<w3::SeedRun>& runs) {
+  io::CsvTable curve{{"seed_index", "step", "cost", "average_cost", "sim_time"}, {}};
+  io::CsvTable checks{{"seed_index", "step", "fixed_point", "converged"}, {}};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& r = runs[i];
+    double sum = 0;
+    for (std::size_t n = 0; n < r.cost.size(); ++n) {
+      sum += r.cost[n];
+      curve.add_row({static_cast<double>(i), static_cast<double>(n + 1), r.cost[n],
+                     sum / static_cast<double>(n + 1), r.sim_time[n]});
+    }
+    for (const auto& c : r.checks) checks.add_row({static_cast<double>(i), c[0], c[1], c[2]});
+  }
+  ctx.writer->write_csv("learning_curve.csv", curve);
+  ctx.writer->write_csv("evaluations.csv", checks);
+}
+
+// Fig. 5-5: roll from standing still under the learned policy, sampled at 100 Hz.
+void write_roll_from_standing(RunContext& ctx, const w3::LearningParams& p, w3::Environment& env,
+                              const w3::SeedRun& fig) {
+  io::CsvTable roll{{"time", "roll", "roll_rate"}, {}};
+  double next_sample = 0;
+  const w3::PolicyRun standing = w3::run_policy(env, p, fig.w, 0.0, p.standing_time, ctx.seed,
+                                                900000, [&](const w3::Coordinates& c) {
+                                                  if (c.time + 1e-9 < next_sample) return;
+                                                  next_sample += 0.01;
+                                                  roll.add_row({c.time, c.roll, c.roll_rate});
+                                                });
+  ctx.writer->write_csv("roll_from_standing.csv", roll);
+  ctx.metrics->add("standing_start_crossings", static_cast<double>(standing.crossings.size()))
+      .note =
+      "return-map crossings in standing_time from θ = θ̇ = 0 (sensor noise breaks the "
+      "symmetry)";
+}
+
+// Fig. 5-6: the learned policy surface on a 41 × 41 grid over the policy's tile domain.
+void write_policy_surface(RunContext& ctx, const w3::LearningParams& p, const w3::SeedRun& fig) {
+  const auto& a = p.learner.learner;
+  io::CsvTable surface{{"roll", "roll_rate", "u"}, {}};
+  control::ToddlerActorCritic view(a);
+  view.set_w(fig.w);
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 40; ++j) {
+      const double th = -a.roll_limit + 2 * a.roll_limit * i / 40;
+      const double thd = -a.rate_limit + 2 * a.rate_limit * j / 40;
+      surface.add_row({th, thd, view.policy(th, thd)});
+    }
+  }
+  ctx.writer->write_csv("policy.csv", surface);
+}
+
+// Fig. 5-7: the return maps before (w = 0) and after learning, and the fitted fixed point.
+void write_return_maps(RunContext& ctx, const w3::LearningParams& p, w3::Environment& env,
+                       const w3::SeedRun& fig) {
+  const double xd = p.learner.learner.desired_rate;
+  const std::vector<double> zero(fig.w.size(), 0.0);
+  const io::CsvTable before = w3::return_map_pairs(env, p, zero, ctx.seed, 910000);
+  const io::CsvTable after = w3::return_map_pairs(env, p, fig.w, ctx.seed, 920000);
+  ctx.writer->write_csv("return_map_before.csv", before);
+  ctx.writer->write_csv("return_map_after.csv", after);
+  const auto [fp_after, slope_after] = w3::fitted_fixed_point(after);
+  io::Metrics& m = *ctx.metrics;
+  auto& fpm = m.add("fixed_point_after", fp_after, "rad/s");
+  fpm.note =
+      "least-squares line through the after-learning return map (thesis: 1.0 rad/s, its "
+      "robot's x_d; ours is x_d of our passive gait)";
+  fpm.reference = xd;
+  fpm.reference_source = "x_d";
+  fpm.tolerance = p.tolerance * xd;
+  m.add("return_map_slope_after", slope_after).thesis = 0.5;
+}
+
+// Table 5.7, learned row: the least-squares return map of the section state from noisy trials.
+// Random disturbance torques D(t) (eq. 5.1) excite every direction of the section, as the
+// robot's own imperfections do (the noise-free simulation keeps yaw exactly symmetric).
+void report_learned_eigenvalues(RunContext& ctx, const w3::LearningParams& p,
+                                const w3::SeedRun& fig) {
+  const double xd = p.learner.learner.desired_rate;
+  w3::EnvironmentOptions disturbed = w3::plain_options(p.robot);
+  disturbed.disturbance_torque = p.table_disturbance;
+  w3::Environment noisy(p.robot, disturbed, ctx.seed, 8);
+  std::vector<analysis::Trial> trials;
+  Rng pick(ctx.seed, 930000);
+  for (int k = 0; k < p.table_trials; ++k) {
+    const double rate = pick.uniform(0.5 * xd, 1.5 * xd);
+    const w3::PolicyRun r =
+        w3::run_policy(noisy, p, fig.w, rate, p.table_time, ctx.seed, 940000 + k);
+    analysis::Trial t;
+    for (const auto& c : r.crossings) t.push_back(c.state);
+    if (!r.fell && t.size() >= 4) trials.push_back(std::move(t));
+  }
+  io::Metrics& m = *ctx.metrics;
+  m.add("table_trials_used", static_cast<double>(trials.size()));
+  try {
+    analysis::ReturnMapFitOptions fo;
+    fo.skip = 1;
+    const auto b =
+        analysis::bootstrap_eigenvalues(trials, fo, p.bootstrap, 0.95, ctx.seed, ctx.threads);
+    io::CsvTable eig{{"rank", "real", "imag", "modulus", "modulus_low", "modulus_high"}, {}};
+    for (std::size_t k = 0; k < b.intervals.size(); ++k) {
+      const auto& iv = b.intervals[k];
+      eig.add_row({static_cast<double>(k), iv.estimate.real(), iv.estimate.imag(),
+                   std::abs(iv.estimate), iv.modulus_low, iv.modulus_high});
+    }
+    ctx.writer->write_csv("eigenvalues_learned.csv", eig);
+    auto& lam = m.add("learned_largest_eigenvalue_modulus", std::abs(b.intervals[0].estimate));
+    lam.thesis = std::abs(std::complex<double>(0.74, 0.05));
+    lam.note = "95% bootstrap interval [" + std::to_string(b.intervals[0].modulus_low) + ", " +
+               std::to_string(b.intervals[0].modulus_high) + "]";
+  } catch (const std::invalid_argument& e) {
+    m.add("learned_largest_eigenvalue_modulus", kNaN).note = std::string("fit failed: ") + e.what();
+  }
+}
+
+// learned_policy.json (with its provenance) and learned_value.json of the figure seed.
+void write_learned(RunContext& ctx, const w3::LearningParams& p, const w3::SeedRun& fig) {
+  w3::ToddlerPolicyFile f;
+  f.params = p.learner.learner;
+  f.w = fig.w;
+  f.provenance = {{"experiment", "fig5-4"},
+                  {"seed", ctx.seed * 1000},
+                  {"steps", fig.cost.size()},
+                  {"simulated_s", fig.simulated},
+                  {"desired_rate", p.learner.learner.desired_rate},
+                  {"version", std::string(kVersion) + " " + kGitDescribe}};
+  ctx.writer->write_json("learned_policy.json", f.to_json());
+  nlohmann::ordered_json value;
+  value["v"] = fig.v;
+  value["value_rate_max"] = p.learner.learner.value_rate_max;
+  value["visits"] = fig.visits;
+  ctx.writer->write_json("learned_value.json", value);
+}
+
+}  // namespace
+
+void run_fig5_4(io::Config& config, RunContext& ctx) {
+  w3::LearningParams p = w3::read_learning(config);
+  ctx.parameters_read();
+  if (p.measure_desired) p.learner.learner.desired_rate = w3::passive_desired_rate(p, ctx.seed);
+  ctx.metrics->add("desired_rate", p.learner.learner.desired_rate, "rad/s").note =
+      p.measure_desired ? "x_d: mean roll rate at the section, passive gait down passive_slope"
+                        : "x_d from the config";
+
+  const std::vector<w3::SeedRun> runs = learn_all_seeds(p, ctx);
+  report_steps_to_converge(ctx, p, runs);
+  write_learning_curves(ctx, runs);
+
+  const w3::SeedRun& fig = runs[0];
+  w3::Environment env(p.robot, w3::plain_options(p.robot), ctx.seed, 7);
+  write_roll_from_standing(ctx, p, env, fig);
+  write_policy_surface(ctx, p, fig);
+  write_return_maps(ctx, p, env, fig);
+  if (p.table_trials > 0) report_learned_eigenvalues(ctx, p, fig);
+  write_learned(ctx, p, fig);
+
+  // The checkpoints of a completed run are no longer needed.
+  std::error_code ignored;
+  std::filesystem::remove_all(std::filesystem::path(ctx.checkpoint_path("x")).parent_path(),
+                              ignored);
+}
+
+}  // namespace gaitlab::experiments

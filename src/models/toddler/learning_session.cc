@@ -1,0 +1,298 @@
+#include "gaitlab/models/toddler/learning_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace gaitlab::models::walker3d {
+
+using control::ToddlerLearner;
+using control::ToddlerLearnerParams;
+
+EnvironmentOptions plain_options(const Params& robot) {
+  EnvironmentOptions o;
+  o.timing.kind = ControlTiming::Kind::kFixed;
+  o.timing.mean = robot.timestep;
+  o.timing.spread = 0;
+  o.angle_noise = 0;
+  o.rate_noise = 0;
+  o.disturbance_torque = 0;
+  return o;
+}
+
+double LearnerLoop::begin_trial(std::uint64_t trial, double rate) {
+  rng_ = Rng(seed_, kLoopStream + trial);
+  next_ = 0;
+  held_ = {};
+  reset_rate_.reset();
+  return rate + rng_.normal(0, loop_.rate_noise);
+}
+
+AnkleCommand LearnerLoop::command(const Estimate& x, double t) {
+  if (t + 1e-9 < next_) return held_;
+  next_ = t + rng_.uniform(loop_.interval - loop_.spread, loop_.interval + loop_.spread);
+  const double roll = x.roll + rng_.normal(0, loop_.angle_noise);
+  const double rate = x.roll_rate + rng_.normal(0, loop_.rate_noise);
+  const auto tick = learner_.tick(t, roll, rate);
+  if (tick.update) updates_.push_back(*tick.update);
+  if (tick.crossing) crossings_.push_back(*tick.crossing);
+  if (tick.reset_rate) reset_rate_ = tick.reset_rate;
+  // The learner's outputs are the thesis's u_ra, u_la (5.3.2): u_la = π_w(−θ, −θ̇) with
+  // mirror_sign = 1; ankle_roll_command maps them onto the ankle joints.
+  held_ = control::ankle_roll_command(tick.command.right, tick.command.left);
+  return held_;
+}
+
+Controller* with_sagittal(const LearningParams& p, Controller& roll,
+                          std::optional<control::VelocityController>& sagittal) {
+  if (!p.sagittal) return &roll;
+  sagittal.emplace(*p.sagittal, roll);
+  return &*sagittal;
+}
+
+std::unique_ptr<ToddlerLearner> frozen_learner(const LearningParams& p, std::span<const double> w) {
+  ToddlerLearnerParams q = p.learner;
+  q.learn = false;
+  q.reset_period = std::numeric_limits<double>::max();
+  q.detector.max_step_time = std::numeric_limits<double>::max();
+  q.detector.still_time = std::numeric_limits<double>::max();
+  auto l = std::make_unique<ToddlerLearner>(q);
+  l->core().set_w(w);
+  return l;
+}
+
+PolicyRun run_policy(Environment& env, const LearningParams& p, std::span<const double> w,
+                     double rate, double duration, std::uint64_t seed, std::uint64_t index,
+                     const std::function<void(const Coordinates&)>& observer) {
+  auto learner = frozen_learner(p, w);
+  LearnerLoop loop(*learner, p.loop, seed);
+  const double estimate = loop.begin_trial(kEvalStream + index, rate);
+  env.reset(0, rate);
+  learner->start_trial(0, estimate);
+  PolicyRun out;
+  std::optional<control::VelocityController> sagittal;
+  Controller* controller = with_sagittal(p, loop, sagittal);
+  out.fell = !env.run(duration, controller, observer);
+  out.crossings = env.crossings();
+  return out;
+}
+
+Evaluation evaluate(Environment& env, const LearningParams& p, std::span<const double> w,
+                    std::uint64_t seed, std::uint64_t index) {
+  const double xd = p.learner.learner.desired_rate;
+  Evaluation e;
+  e.converged = true;
+  double worst = -1;
+  for (std::size_t k = 0; k < p.eval_fractions.size(); ++k) {
+    const PolicyRun r =
+        run_policy(env, p, w, p.eval_fractions[k] * xd, p.eval_time, seed, index * 16 + k);
+    const int n = static_cast<int>(r.crossings.size());
+    const int tail = 5;
+    // Walking to the end: no fall, enough crossings, the last within 3 s of the end.
+    if (r.fell || n < tail + 3 || p.eval_time - r.crossings.back().at.time > 3.0) {
+      e.converged = false;
+      e.fixed_point = std::numeric_limits<double>::quiet_NaN();
+      return e;
+    }
+    double fp = 0;
+    for (int j = n - tail; j < n; ++j) fp += r.crossings[j].at.roll_rate / tail;
+    if (std::abs(fp - xd) > worst) {
+      worst = std::abs(fp - xd);
+      e.fixed_point = fp;
+    }
+    if (std::abs(fp - xd) > p.tolerance * xd) e.converged = false;
+  }
+  return e;
+}
+
+double passive_desired_rate(const LearningParams& p, std::uint64_t seed) {
+  Params robot = p.robot;
+  robot.ramp_slope = p.passive_slope;
+  Environment env(robot, plain_options(robot), seed, 0);
+  env.reset(0, 0.8);
+  const bool up = env.run(40.0, nullptr);
+  const auto& c = env.crossings();
+  if (!up || c.size() < 20) {
+    throw std::runtime_error("the passive Toddler does not walk down " +
+                             std::to_string(p.passive_slope) +
+                             " rad: set learner.measure_desired = false and learner.desired_rate");
+  }
+  double mean = 0;
+  for (std::size_t k = c.size() - 10; k < c.size(); ++k) mean += c[k].at.roll_rate / 10;
+  return mean;
+}
+
+nlohmann::json seed_run_to_json(const SeedRun& r) {
+  nlohmann::json j;
+  j["cost"] = r.cost;
+  j["sim_time"] = r.sim_time;
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& c : r.checks) {
+    checks.push_back({c[0], std::isfinite(c[1]) ? nlohmann::json(c[1]) : nlohmann::json(), c[2]});
+  }
+  j["checks"] = checks;
+  j["converged_at"] = r.converged_at;
+  j["streak"] = r.streak;
+  j["streak_start"] = r.streak_start;
+  j["trials"] = r.trials;
+  j["falls"] = r.falls;
+  j["simulated"] = r.simulated;
+  return j;
+}
+
+void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
+  r.cost = j.at("cost").get<std::vector<double>>();
+  r.sim_time = j.at("sim_time").get<std::vector<double>>();
+  r.checks.clear();
+  for (const auto& c : j.at("checks")) {
+    r.checks.push_back(
+        {c[0].get<double>(),
+         c[1].is_null() ? std::numeric_limits<double>::quiet_NaN() : c[1].get<double>(),
+         c[2].get<double>()});
+  }
+  r.converged_at = j.at("converged_at").get<int>();
+  r.streak = j.at("streak").get<int>();
+  r.streak_start = j.at("streak_start").get<int>();
+  r.trials = j.at("trials").get<int>();
+  r.falls = j.at("falls").get<int>();
+  r.simulated = j.at("simulated").get<double>();
+}
+
+SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& learner,
+                   int max_steps, bool stop_at_convergence, const std::string& checkpoint,
+                   io::Progress* progress) {
+  Environment env(p.robot, plain_options(p.robot), seed, 0);
+  Environment eval_env(p.robot, plain_options(p.robot), seed, 1);
+  LearnerLoop loop(learner, p.loop, seed);
+  std::optional<control::VelocityController> sagittal;
+  Controller* controller = with_sagittal(p, loop, sagittal);
+  SeedRun run;
+  double since_checkpoint = 0;
+  std::optional<double> first_rate;
+  int next_check = p.check_every;  // the step count of the next evaluation
+  if (p.resume && !checkpoint.empty() && std::filesystem::exists(checkpoint)) {
+    std::ifstream in(checkpoint);
+    std::stringstream s;
+    s << in.rdbuf();
+    const auto j = nlohmann::json::parse(s.str());
+    learner.from_json(j.at("learner"));
+    seed_run_from_json(j.at("record"), run);
+    first_rate = j.at("next_rate").get<double>();
+    next_check = j.at("next_check").get<int>();
+    if (progress) progress->advance(run.cost.size());
+  }
+  const auto start_trial = [&](double rate) {
+    const double estimate = loop.begin_trial(static_cast<std::uint64_t>(run.trials), rate);
+    env.reset(0, rate);
+    learner.start_trial(0, estimate);
+    ++run.trials;
+  };
+  // Saved at a trial boundary, with the initial rate of the trial about to start: the robot's
+  // state is then the reset itself, so learner + record + that rate are the whole state.
+  const auto save = [&](double next_rate) {
+    if (checkpoint.empty()) return;
+    nlohmann::json j;
+    j["next_rate"] = next_rate;
+    j["next_check"] = next_check;
+    j["learner"] = learner.to_json();
+    j["record"] = seed_run_to_json(run);
+    io::write_file_atomically(checkpoint, j.dump());
+  };
+  // A trial begins from the learner's exploration choice; the first from the blank histogram.
+  start_trial(first_rate ? *first_rate : learner.choose_reset());
+  const double chunk = 0.1;  // [s] of simulation between looks at the learner
+
+  while (static_cast<int>(run.cost.size()) < max_steps) {
+    const bool up = env.run(chunk, controller);
+    run.simulated += chunk;
+    since_checkpoint += chunk;
+    if (!up && !learner.waiting_for_reset()) {
+      const auto tick = learner.fallen(env.coordinates().time);
+      if (tick.update) loop.updates().push_back(*tick.update);
+      loop.reset_rate() = tick.reset_rate;
+      ++run.falls;
+    }
+    loop.crossings().clear();
+    for (const auto& u : loop.updates()) {
+      run.cost.push_back(u.cost);
+      run.sim_time.push_back(run.simulated);
+      if (progress) progress->advance();
+    }
+    loop.updates().clear();
+    if (static_cast<int>(run.cost.size()) >= next_check) {
+      // Once converged, a seed that learns on (the figure seed) is checked 4× less often.
+      next_check += run.converged_at < 0 ? p.check_every : 4 * p.check_every;
+      const Evaluation e = evaluate(eval_env, p, learner.core().w(), seed, run.checks.size());
+      const bool ok = e.converged;
+      run.checks.push_back({static_cast<double>(run.cost.size()), e.fixed_point, ok ? 1.0 : 0.0});
+      if (!ok) {
+        run.streak = 0;
+      } else if (run.streak++ == 0) {
+        run.streak_start = static_cast<int>(run.cost.size());
+      }
+      if (run.converged_at < 0 && run.streak >= p.confirm_checks) {
+        run.converged_at = run.streak_start;
+        if (stop_at_convergence) break;
+      }
+    }
+    if (loop.reset_rate()) {
+      const double rate = *loop.reset_rate();
+      if (since_checkpoint >= p.checkpoint_interval) {
+        save(rate);
+        since_checkpoint = 0;
+      }
+      if (p.interrupt_after_trials > 0 && run.trials >= p.interrupt_after_trials) {
+        save(rate);
+        throw std::runtime_error(std::string("interrupted after ") + std::to_string(run.trials) +
+                                 " trials (run.interrupt_after_trials); resume with run.resume");
+      }
+      start_trial(rate);
+    }
+  }
+  run.w.assign(learner.core().w().begin(), learner.core().w().end());
+  run.v.assign(learner.core().v().begin(), learner.core().v().end());
+  run.visits.assign(learner.resets().counts().begin(), learner.resets().counts().end());
+  return run;
+}
+
+io::CsvTable return_map_pairs(Environment& env, const LearningParams& p, std::span<const double> w,
+                              std::uint64_t seed, std::uint64_t stream) {
+  io::CsvTable t{{"trial", "x_n", "x_next"}, {}};
+  const double hi = p.learner.learner.value_rate_max;
+  for (int k = 0; k < p.map_trials; ++k) {
+    const double rate = 0.2 + (hi - 0.2) * (p.map_trials > 1 ? k / (p.map_trials - 1.0) : 0.5);
+    const PolicyRun r = run_policy(env, p, w, rate, p.map_time, seed, stream + k);
+    double prev = rate;
+    for (const auto& c : r.crossings) {
+      t.add_row({static_cast<double>(k), prev, c.at.roll_rate});
+      prev = c.at.roll_rate;
+    }
+    // Coming to rest is the standing fixed point x = 0 (thesis Fig. 5-7, before learning).
+    if (!r.fell && (r.crossings.empty() || p.map_time - r.crossings.back().at.time > 3.0)) {
+      t.add_row({static_cast<double>(k), prev, 0.0});
+    }
+  }
+  return t;
+}
+
+std::pair<double, double> fitted_fixed_point(const io::CsvTable& t) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const auto& r : t.rows) {
+    if (r[1] <= 0.2 || r[2] <= 0.2) continue;
+    sx += r[1];
+    sy += r[2];
+    sxx += r[1] * r[1];
+    sxy += r[1] * r[2];
+    ++n;
+  }
+  if (n < 3) return {std::numeric_limits<double>::quiet_NaN(), 0};
+  const double a = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const double b = (sy - a * sx) / n;
+  return {b / (1 - a), a};
+}
+
+}  // namespace gaitlab::models::walker3d

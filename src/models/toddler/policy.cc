@@ -1,0 +1,66 @@
+#include "gaitlab/models/toddler/policy.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "gaitlab/models/toddler/controllers.h"
+
+namespace gaitlab::models::walker3d {
+
+nlohmann::json ToddlerPolicyFile::to_json() const {
+  nlohmann::json j;
+  j["format"] = "gaitlab-toddler-policy-1";
+  j["roll_limit"] = params.roll_limit;
+  j["rate_limit"] = params.rate_limit;
+  j["roll_tiles"] = params.roll_tiles;
+  j["rate_tiles"] = params.rate_tiles;
+  j["tile_overlap"] = params.tile_overlap;
+  j["mirror_sign"] = params.mirror_sign;
+  j["max_command"] = params.max_command;
+  j["w"] = w;
+  j["provenance"] = provenance;
+  return j;
+}
+
+ToddlerPolicyFile ToddlerPolicyFile::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read policy file " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  ToddlerPolicyFile f;
+  try {
+    const auto j = nlohmann::json::parse(s.str());
+    if (j.value("format", std::string()) != "gaitlab-toddler-policy-1") {
+      throw std::runtime_error("not a gaitlab-toddler-policy-1 file");
+    }
+    f.params.roll_limit = j.at("roll_limit").get<double>();
+    f.params.rate_limit = j.at("rate_limit").get<double>();
+    f.params.roll_tiles = j.at("roll_tiles").get<int>();
+    f.params.rate_tiles = j.at("rate_tiles").get<int>();
+    f.params.tile_overlap = j.at("tile_overlap").get<double>();
+    f.params.mirror_sign = j.at("mirror_sign").get<double>();
+    f.params.max_command = j.at("max_command").get<double>();
+    f.w = j.at("w").get<std::vector<double>>();
+    f.provenance = j.value("provenance", nlohmann::json::object());
+    f.params.validate();
+    if (f.w.size() != static_cast<std::size_t>(f.params.roll_tiles * f.params.rate_tiles)) {
+      throw std::runtime_error("'w' must have roll_tiles × rate_tiles entries");
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error("policy file " + path + ": " + e.what());
+  }
+  return f;
+}
+
+ToddlerPolicyController::ToddlerPolicyController(const ToddlerPolicyFile& policy)
+    : policy_(policy.params) {
+  policy_.set_w(policy.w);
+}
+
+AnkleCommand ToddlerPolicyController::command(const Estimate& x, double /*t*/) {
+  const auto u = policy_.act(x.roll, x.roll_rate);
+  return control::ankle_roll_command(u.right, u.left);
+}
+
+}  // namespace gaitlab::models::walker3d

@@ -1,0 +1,56 @@
+#include "gaitlab/models/toddler/stability_trials.h"
+
+#include "gaitlab/io/progress.h"
+#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/util/random.h"
+
+namespace gaitlab::models::walker3d {
+
+std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o,
+                                    const TrialSpec& s, const ControllerFactory& make,
+                                    std::uint64_t seed, std::uint64_t stream, int threads,
+                                    const std::string& label) {
+  io::Progress progress(label, static_cast<std::size_t>(s.trials));
+  return parallel::parallel_map(static_cast<std::size_t>(s.trials), threads, [&](std::size_t i) {
+    Rng r(seed, stream + 2 * i);
+    const double side = r.uniform() < 0.5 ? -1.0 : 1.0;
+    const double roll = side * r.uniform(s.roll_min, s.roll_max);
+    const double rate = r.uniform(-s.roll_rate_max, s.roll_rate_max);
+    Environment env(p, o, seed, stream + 2 * i + 1);
+    env.reset(roll, rate);
+    auto controller = make();
+    TrialResult t;
+    t.fell = !env.run(s.duration, controller.get());
+    for (const auto& c : env.crossings()) t.crossings.push_back(c.state);
+    t.footfalls = env.footfalls();
+    t.distance = env.coordinates().forward;
+    progress.advance();
+    return t;
+  });
+}
+
+std::vector<RestingStart> domain_of_attraction(const Params& p, const EnvironmentOptions& o,
+                                               const DomainOfAttractionSpec& s, std::uint64_t seed,
+                                               std::uint64_t stream, int threads) {
+  io::Progress progress("domain of attraction", static_cast<std::size_t>(s.points));
+  return parallel::parallel_map(static_cast<std::size_t>(s.points), threads, [&](std::size_t i) {
+    RestingStart r;
+    r.initial_roll = s.roll_max * static_cast<double>(i) / (s.points - 1);
+    Environment e(p, o, seed, stream + i);
+    e.reset(r.initial_roll, 0);
+    int at_window = -1;
+    const bool up = e.run(s.duration, nullptr, [&](const Coordinates& c) {
+      if (at_window < 0 && c.time >= s.duration - 5) at_window = e.footfalls();
+    });
+    const int late_footfalls = at_window >= 0 ? e.footfalls() - at_window : 0;
+    r.outcome = !up                   ? RestingStart::Outcome::kFalls
+                : late_footfalls >= 4 ? RestingStart::Outcome::kWalks
+                                      : RestingStart::Outcome::kStands;
+    r.footfalls = e.footfalls();
+    r.distance = e.coordinates().forward;
+    progress.advance();
+    return r;
+  });
+}
+
+}  // namespace gaitlab::models::walker3d
