@@ -47,13 +47,13 @@ void run_cart_pole_lqr(io::Config& config, RunContext& ctx) {
   p.pole_length = plant.number("pole_length", p.pole_length, Range::greater_than(0));
   p.gravity = plant.number("gravity", p.gravity, Range::at_least(0));
   io::Config& cost = config.table("cost");
-  const auto q = cost.numbers("q_diagonal", {10, 10, 1, 1}, Range::at_least(0), 4, 4);
-  const double r = cost.number("r", 1.0, Range::greater_than(0));
+  const auto q = cost.required_numbers("q_diagonal", Range::at_least(0), 4, 4);
+  const double r = cost.number("r", Range::greater_than(0));
   io::Config& run = config.table("run");
-  const double small_tilt = run.number("small_tilt", 0.05, Range::open(0, 1));
-  const double large_tilt = run.number("large_tilt", 0.6, Range::open(0, M_PI));
-  const double duration = run.number("duration", 10.0, Range::greater_than(0));
-  const double sample = run.number("sample_interval", 0.01, Range::open(0, 1));
+  const double small_tilt = run.number("small_tilt", Range::open(0, 1));
+  const double large_tilt = run.number("large_tilt", Range::open(0, M_PI));
+  const double duration = run.number("duration", Range::greater_than(0));
+  const double sample = run.number("sample_interval", Range::open(0, 1));
   ctx.parameters_read();
 
   const CartPole cp(p);

@@ -57,8 +57,9 @@ inline SolverParams read_solver_params(io::Config& c, SolverParams d, bool perio
   p.vi.substeps = static_cast<int>(s.integer("substeps", d.vi.substeps, 1, 1000));
   p.vi.tolerance = s.number("tolerance", d.vi.tolerance, io::Range::open(0, 1));
   p.vi.max_sweeps = static_cast<int>(s.integer("max_sweeps", d.vi.max_sweeps, 1, 10'000'000));
-  const std::string interp =
-      s.string("interpolation", "multilinear", {"multilinear", "barycentric"});
+  const bool barycentric = d.vi.interpolation == control::Interpolation::kBarycentric;
+  const std::string interp = s.string("interpolation", barycentric ? "barycentric" : "multilinear",
+                                      {"multilinear", "barycentric"});
   p.vi.interpolation = interp == "barycentric" ? control::Interpolation::kBarycentric
                                                : control::Interpolation::kMultilinear;
   io::Config& t = c.table("trajectory");

@@ -32,7 +32,7 @@ void run_fig2_1(io::Config& config, RunContext& ctx) {
   defaults.duration = 8;
   chapter2::SolverParams p = chapter2::read_solver_params(config, defaults, false);
   const double interior =
-      config.table("comparison").number("interior_fraction", 0.4, io::Range::open(0, 1));
+      config.table("comparison").number("interior_fraction", io::Range::open(0, 1));
   ctx.parameters_read();
   p.vi.threads = ctx.threads;
 

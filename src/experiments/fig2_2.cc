@@ -85,9 +85,9 @@ void run_fig2_2(io::Config& config, RunContext& ctx) {
   defaults.duration = 60;
   chapter2::SolverParams p = chapter2::read_solver_params(config, defaults, false);
   io::Config& second = config.table("second_trajectory");
-  const double x2 = second.number("initial_position", -2.0, io::Range::any());
-  const double v2 = second.number("initial_velocity", 9.0, io::Range::any());
-  const double tail = config.table("cycle").number("tail_fraction", 0.5, io::Range::open(0, 1));
+  const double x2 = second.number("initial_position", io::Range::any());
+  const double v2 = second.number("initial_velocity", io::Range::any());
+  const double tail = config.table("cycle").number("tail_fraction", io::Range::open(0, 1));
   ctx.parameters_read();
   p.vi.threads = ctx.threads;
 

@@ -40,8 +40,8 @@ void run_fig2_3(io::Config& config, RunContext& ctx) {
   defaults.duration = 10;
   chapter2::SolverParams p = chapter2::read_solver_params(config, defaults, true);
   io::Config& goal = config.table("goal");
-  const double goal_angle = goal.number("angle", 0.1, io::Range::greater_than(0));
-  const double goal_rate = goal.number("rate", 0.2, io::Range::greater_than(0));
+  const double goal_angle = goal.number("angle", io::Range::greater_than(0));
+  const double goal_rate = goal.number("rate", io::Range::greater_than(0));
   ctx.parameters_read();
   p.vi.threads = ctx.threads;
   p.position.periodic = true;

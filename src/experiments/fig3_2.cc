@@ -21,38 +21,39 @@ using Coords = Eigen::Matrix<double, 1, 1>;
 
 /// The typed parameters of fig3-2, read and validated once from the TOML file.
 struct Fig32Params {
-  double mu;                     // Van der Pol μ, >= 0
-  VanDerPol::State inner_start;  // (x, ẋ)(0) of the trajectory spiralling out onto the cycle
-  VanDerPol::State outer_start;  // (x, ẋ)(0) of the trajectory spiralling in onto it
-  double trajectory_duration;    // [time] of the sample trajectory
-  double sample_interval;        // [time] between trajectory samples
-  double map_min, map_max;       // range of ẋ_n drawn for the return map curve, 0 < min < max
-  int map_points;                // points on the return map curve, >= 2
-  double tolerance;              // integrator rtol = atol, and event time tolerance
+  double mu = 0.2;                    // Van der Pol μ, >= 0
+  VanDerPol::State inner_start;       // (x, ẋ)(0) of the trajectory spiralling out onto the cycle
+  VanDerPol::State outer_start;       // (x, ẋ)(0) of the trajectory spiralling in onto it
+  double trajectory_duration = 60.0;  // [time] of the sample trajectory
+  double sample_interval = 0.02;      // [time] between trajectory samples
+  double map_min = 0.05,
+         map_max = 4.0;      // range of ẋ_n drawn for the return map curve, 0 < min < max
+  int map_points = 80;       // points on the return map curve, >= 2
+  double tolerance = 1e-10;  // integrator rtol = atol, and event time tolerance
 };
 
 Fig32Params read_params(io::Config& c) {
   Fig32Params p;
   io::Config& model = c.table("model");
-  p.mu = model.number("mu", 0.2, io::Range::at_least(0));
+  p.mu = model.number("mu", p.mu, io::Range::at_least(0));
   io::Config& traj = c.table("trajectory");
-  const auto inner = traj.numbers("inner_start", {0.1, 0.0}, io::Range::closed(-10, 10), 2, 2);
-  const auto outer = traj.numbers("outer_start", {0.0, 3.5}, io::Range::closed(-10, 10), 2, 2);
+  const auto inner = traj.required_numbers("inner_start", io::Range::closed(-10, 10), 2, 2);
+  const auto outer = traj.required_numbers("outer_start", io::Range::closed(-10, 10), 2, 2);
   p.inner_start = VanDerPol::State(inner[0], inner[1]);
   p.outer_start = VanDerPol::State(outer[0], outer[1]);
-  p.trajectory_duration = traj.number("duration", 60.0, io::Range::open(0, 1e4));
-  p.sample_interval = traj.number("sample_interval", 0.02, io::Range::open(0, 1));
+  p.trajectory_duration = traj.number("duration", p.trajectory_duration, io::Range::open(0, 1e4));
+  p.sample_interval = traj.number("sample_interval", p.sample_interval, io::Range::open(0, 1));
   io::Config& map = c.table("return_map");
-  p.map_min = map.number("min_velocity", 0.05, io::Range::greater_than(0));
-  p.map_max = map.number("max_velocity", 4.0, io::Range::greater_than(0));
+  p.map_min = map.number("min_velocity", p.map_min, io::Range::greater_than(0));
+  p.map_max = map.number("max_velocity", p.map_max, io::Range::greater_than(0));
   if (p.map_max <= p.map_min) {
     throw io::ConfigError(
         c.source() + ": key 'return_map.max_velocity' = " + std::to_string(p.map_max) +
         " must be greater than 'return_map.min_velocity' = " + std::to_string(p.map_min));
   }
-  p.map_points = static_cast<int>(map.integer("points", 80, 2, 100000));
+  p.map_points = static_cast<int>(map.integer("points", p.map_points, 2, 100000));
   io::Config& integ = c.table("integrator");
-  p.tolerance = integ.number("tolerance", 1e-10, io::Range::closed(1e-14, 1e-3));
+  p.tolerance = integ.number("tolerance", p.tolerance, io::Range::closed(1e-14, 1e-3));
   return p;
 }
 

@@ -9,9 +9,10 @@
 
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/io/animation.h"
+#include "gaitlab/io/simulation_config.h"
+#include "gaitlab/models/rimless_wheel/config.h"
 #include "gaitlab/models/rimless_wheel/rimless_wheel.h"
 #include "gaitlab/models/rimless_wheel/step_map.h"
-#include "rimless_wheel_params.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -104,12 +105,12 @@ io::Animation wheel_animation(const RimlessWheel& w,
 }  // namespace
 
 void run_fig4_3(io::Config& config, RunContext& ctx) {
-  const RimlessWheel wheel(detail::read_rimless_wheel(config));
-  const sim::SimulationOptions options = detail::read_integrator(config);
+  const RimlessWheel wheel(models::read_rimless_wheel(config));
+  const sim::SimulationOptions options = io::read_integrator(config);
   io::Config& traj = config.table("trajectory");
-  const double rate0 = traj.number("initial_rate", 2.5, io::Range::closed(-50, 50));
-  const double duration = traj.number("duration", 8.0, io::Range::open(0, 1e4));
-  const double interval = traj.number("sample_interval", 0.005, io::Range::open(0, 1));
+  const double rate0 = traj.number("initial_rate", io::Range::closed(-50, 50));
+  const double duration = traj.number("duration", io::Range::open(0, 1e4));
+  const double interval = traj.number("sample_interval", io::Range::open(0, 1));
   ctx.parameters_read();
 
   // The trajectory from θ = −α (the thesis's red dot), in the thesis's section convention.

@@ -10,10 +10,11 @@
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/io/simulation_config.h"
+#include "gaitlab/models/rimless_wheel/config.h"
 #include "gaitlab/models/rimless_wheel/rimless_wheel.h"
 #include "gaitlab/models/rimless_wheel/step_map.h"
 #include "gaitlab/parallel/parallel_for.h"
-#include "rimless_wheel_params.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -29,32 +30,35 @@ constexpr int kRoll = 1;
 
 /// The typed parameters of fig4-4 beyond the model and integrator tables.
 struct Fig44Params {
-  double rate_min, rate_max;  // θ̇_n range of the map and basin [rad/s], min < 0 < max
-  int map_points;             // analytic curve points, >= 10
-  int simulated_points;       // simulated map points, >= 2
-  int basin_points;           // points of the 1-D basin along θ̇_n (analytic and simulated)
-  int max_steps;              // iterations before a basin point is undecided
-  double slope_max;           // bifurcation diagram γ range [0, slope_max] [rad]
-  int slope_points;           // γ values of the bifurcation diagram, >= 2
-  int simulated_slopes;       // of which this many also get the simulated fixed point
-  int plane_points;           // the (γ, θ̇_n) basin plane is plane_points², >= 2
+  double rate_min = -10.0,
+         rate_max = 10.0;      // θ̇_n range of the map and basin [rad/s], min < 0 < max
+  int map_points = 4001;       // analytic curve points, >= 10
+  int simulated_points = 161;  // simulated map points, >= 2
+  int basin_points = 2001;     // points of the 1-D basin along θ̇_n (analytic and simulated)
+  int max_steps = 200;         // iterations before a basin point is undecided
+  double slope_max = 0.6;      // bifurcation diagram γ range [0, slope_max] [rad]
+  int slope_points = 301;      // γ values of the bifurcation diagram, >= 2
+  int simulated_slopes = 31;   // of which this many also get the simulated fixed point
+  int plane_points = 300;      // the (γ, θ̇_n) basin plane is plane_points², >= 2
 };
 
 Fig44Params read_params(io::Config& c) {
   Fig44Params p;
   io::Config& map = c.table("return_map");
-  p.rate_min = map.number("min_rate", -10.0, io::Range::closed(-100, -1e-3));
-  p.rate_max = map.number("max_rate", 10.0, io::Range::closed(1e-3, 100));
-  p.map_points = static_cast<int>(map.integer("points", 4001, 10, 1000000));
-  p.simulated_points = static_cast<int>(map.integer("simulated_points", 161, 2, 100000));
+  p.rate_min = map.number("min_rate", p.rate_min, io::Range::closed(-100, -1e-3));
+  p.rate_max = map.number("max_rate", p.rate_max, io::Range::closed(1e-3, 100));
+  p.map_points = static_cast<int>(map.integer("points", p.map_points, 10, 1000000));
+  p.simulated_points =
+      static_cast<int>(map.integer("simulated_points", p.simulated_points, 2, 100000));
   io::Config& basin = c.table("basin");
-  p.basin_points = static_cast<int>(basin.integer("points", 2001, 2, 1000000));
-  p.max_steps = static_cast<int>(basin.integer("max_steps", 200, 1, 100000));
-  p.plane_points = static_cast<int>(basin.integer("plane_points", 300, 2, 4000));
+  p.basin_points = static_cast<int>(basin.integer("points", p.basin_points, 2, 1000000));
+  p.max_steps = static_cast<int>(basin.integer("max_steps", p.max_steps, 1, 100000));
+  p.plane_points = static_cast<int>(basin.integer("plane_points", p.plane_points, 2, 4000));
   io::Config& bif = c.table("bifurcation");
-  p.slope_max = bif.number("max_slope", 0.6, io::Range::open(0, 1.5));
-  p.slope_points = static_cast<int>(bif.integer("points", 301, 2, 100000));
-  p.simulated_slopes = static_cast<int>(bif.integer("simulated_points", 31, 0, 100000));
+  p.slope_max = bif.number("max_slope", p.slope_max, io::Range::open(0, 1.5));
+  p.slope_points = static_cast<int>(bif.integer("points", p.slope_points, 2, 100000));
+  p.simulated_slopes =
+      static_cast<int>(bif.integer("simulated_points", p.simulated_slopes, 0, 100000));
   return p;
 }
 
@@ -89,8 +93,8 @@ int classify_simulated(const analysis::RimlessWheelSimulatedMap& map, const Riml
 }  // namespace
 
 void run_fig4_4(io::Config& config, RunContext& ctx) {
-  const RimlessWheel wheel(detail::read_rimless_wheel(config));
-  const sim::SimulationOptions options = detail::read_integrator(config);
+  const RimlessWheel wheel(models::read_rimless_wheel(config));
+  const sim::SimulationOptions options = io::read_integrator(config);
   const Fig44Params p = read_params(config);
   ctx.parameters_read();
 

@@ -92,56 +92,55 @@ io::Animation walk_animation(const CompassGait& w,
 /// The typed parameters of fig4-6.
 struct Fig46Params {
   CompassGait::Params model;
-  double tolerance;          // integrator rtol = atol = event time tolerance
-  std::array<double, 4> q0;  // thesis order (θsw, θst, θ̇sw, θ̇st), thesis sign convention
-  int trajectory_steps;      // steps simulated from q0, >= 1
-  double sample_interval;    // [s]
-  int basin_points;          // per axis of the basin slice, >= 2
-  double basin_half_width;   // slice half-widths in θ̇st and θ̇sw around the fixed point
-  int basin_max_steps;       // iterations before undecided
-  double basin_tolerance;    // max-norm distance to the fixed point counted as converged
-  double bif_min_deg, bif_max_deg;  // slope range of the bifurcation diagram [deg]
-  int bif_points;                   // slopes, >= 2
-  int brute_points;                 // slopes of the brute-force diagram, >= 2
-  int transient_steps;              // steps discarded before recording, >= 0
-  int recorded_steps;               // step periods recorded per slope, >= 1
+  double tolerance = 1e-10;   // integrator rtol = atol = event time tolerance
+  std::array<double, 4> q0;   // thesis order (θsw, θst, θ̇sw, θ̇st), thesis sign convention
+  int trajectory_steps = 30;  // steps simulated from q0, >= 1
+  double sample_interval = 0.005;  // [s]
+  int basin_points = 200;          // per axis of the basin slice, >= 2
+  double basin_half_width = 1.2;   // slice half-widths in θ̇st and θ̇sw around the fixed point
+  int basin_max_steps = 60;        // iterations before undecided
+  double basin_tolerance = 1e-4;   // max-norm distance to the fixed point counted as converged
+  double bif_min_deg = 2.0, bif_max_deg = 5.4;  // slope range of the bifurcation diagram [deg]
+  int bif_points = 200;                         // slopes, >= 2
+  int brute_points = 200;                       // slopes of the brute-force diagram, >= 2
+  int transient_steps = 300;                    // steps discarded before recording, >= 0
+  int recorded_steps = 32;                      // step periods recorded per slope, >= 1
 };
 
 Fig46Params read_params(io::Config& c) {
   Fig46Params p;
   io::Config& m = c.table("model");
-  p.model.hip_mass = m.number("hip_mass", 10.0, io::Range::greater_than(0));
-  p.model.leg_mass = m.number("leg_mass", 5.0, io::Range::greater_than(0));
-  p.model.a = m.number("a", 0.5, io::Range::greater_than(0));
-  p.model.b = m.number("b", 0.5, io::Range::greater_than(0));
+  p.model.hip_mass = m.number("hip_mass", p.model.hip_mass, io::Range::greater_than(0));
+  p.model.leg_mass = m.number("leg_mass", p.model.leg_mass, io::Range::greater_than(0));
+  p.model.a = m.number("a", p.model.a, io::Range::greater_than(0));
+  p.model.b = m.number("b", p.model.b, io::Range::greater_than(0));
   p.model.leg_length = p.model.a + p.model.b;
-  p.model.gravity = m.number("gravity", 9.81, io::Range::greater_than(0));
-  p.model.slope = m.number("slope_deg", 3.0, io::Range::closed(0, 30)) * kDeg;
-  p.model.scuff_margin = m.number("scuff_margin", 0.05, io::Range::open(0, 0.5));
+  p.model.gravity = m.number("gravity", p.model.gravity, io::Range::greater_than(0));
+  p.model.slope = m.number("slope_deg", p.model.slope / kDeg, io::Range::closed(0, 30)) * kDeg;
+  p.model.scuff_margin = m.number("scuff_margin", p.model.scuff_margin, io::Range::open(0, 0.5));
   io::Config& i = c.table("integrator");
-  p.tolerance = i.number("tolerance", 1e-10, io::Range::closed(1e-14, 1e-4));
+  p.tolerance = i.number("tolerance", p.tolerance, io::Range::closed(1e-14, 1e-4));
   io::Config& t = c.table("trajectory");
-  const auto q0 =
-      t.numbers("initial_state", {0.0, 0.0, 2.0, -0.4}, io::Range::closed(-20, 20), 4, 4);
+  const auto q0 = t.required_numbers("initial_state", io::Range::closed(-20, 20), 4, 4);
   std::copy(q0.begin(), q0.end(), p.q0.begin());
-  p.trajectory_steps = static_cast<int>(t.integer("steps", 30, 1, 100000));
-  p.sample_interval = t.number("sample_interval", 0.005, io::Range::open(0, 1));
+  p.trajectory_steps = static_cast<int>(t.integer("steps", p.trajectory_steps, 1, 100000));
+  p.sample_interval = t.number("sample_interval", p.sample_interval, io::Range::open(0, 1));
   io::Config& b = c.table("basin");
-  p.basin_points = static_cast<int>(b.integer("points", 200, 2, 4000));
-  p.basin_half_width = b.number("half_width", 1.2, io::Range::open(0, 10));
-  p.basin_max_steps = static_cast<int>(b.integer("max_steps", 60, 1, 10000));
-  p.basin_tolerance = b.number("tolerance", 1e-4, io::Range::open(0, 1));
+  p.basin_points = static_cast<int>(b.integer("points", p.basin_points, 2, 4000));
+  p.basin_half_width = b.number("half_width", p.basin_half_width, io::Range::open(0, 10));
+  p.basin_max_steps = static_cast<int>(b.integer("max_steps", p.basin_max_steps, 1, 10000));
+  p.basin_tolerance = b.number("tolerance", p.basin_tolerance, io::Range::open(0, 1));
   io::Config& f = c.table("bifurcation");
-  p.bif_min_deg = f.number("min_slope_deg", 2.0, io::Range::closed(0, 30));
-  p.bif_max_deg = f.number("max_slope_deg", 5.4, io::Range::closed(0, 30));
+  p.bif_min_deg = f.number("min_slope_deg", p.bif_min_deg, io::Range::closed(0, 30));
+  p.bif_max_deg = f.number("max_slope_deg", p.bif_max_deg, io::Range::closed(0, 30));
   if (p.bif_max_deg <= p.bif_min_deg) {
     throw io::ConfigError(c.source() +
                           ": key 'bifurcation.max_slope_deg' must exceed 'min_slope_deg'");
   }
-  p.bif_points = static_cast<int>(f.integer("points", 200, 2, 100000));
-  p.brute_points = static_cast<int>(f.integer("brute_force_points", 200, 2, 100000));
-  p.transient_steps = static_cast<int>(f.integer("transient_steps", 300, 0, 1000000));
-  p.recorded_steps = static_cast<int>(f.integer("recorded_steps", 32, 1, 100000));
+  p.bif_points = static_cast<int>(f.integer("points", p.bif_points, 2, 100000));
+  p.brute_points = static_cast<int>(f.integer("brute_force_points", p.brute_points, 2, 100000));
+  p.transient_steps = static_cast<int>(f.integer("transient_steps", p.transient_steps, 0, 1000000));
+  p.recorded_steps = static_cast<int>(f.integer("recorded_steps", p.recorded_steps, 1, 100000));
   return p;
 }
 

@@ -20,43 +20,44 @@ namespace {
 /// The typed parameters of fig4-8.
 struct Fig48Params {
   WalkerProperties walker;
-  double rs;               // sagittal foot radius [m]
-  double rf;               // frontal foot radius [m]
-  double slope;            // [rad]
-  double roll_amplitude;   // peak roll of the frontal rocking that sets the step period [rad]
-  int steps;               // steps of the trajectory from rest
-  double sample_interval;  // [s]
-  double rs_min, rs_max;   // sweep of the step length against Rs [m]
-  int rs_points;
-  double tolerance;     // integrator rtol = atol and event time tolerance
-  int basin_points;     // per axis of the basin slice (θst, θ̇st) just after an impact
-  int basin_steps;      // steps allowed to come within basin_radius of the fixed point
-  double basin_radius;  // [rad, rad/s], max-norm
+  double rs = 0.25;              // sagittal foot radius [m]
+  double rf = 0.75;              // frontal foot radius [m]
+  double slope = 0.027;          // [rad]
+  double roll_amplitude = 0.08;  // peak roll of the frontal rocking that sets the step period [rad]
+  int steps = 40;                // steps of the trajectory from rest
+  double sample_interval = 0.005;       // [s]
+  double rs_min = 0.08, rs_max = 0.72;  // sweep of the step length against Rs [m]
+  int rs_points = 15;
+  double tolerance = 1e-10;    // integrator rtol = atol and event time tolerance
+  int basin_points = 31;       // per axis of the basin slice (θst, θ̇st) just after an impact
+  int basin_steps = 300;       // steps allowed to come within basin_radius of the fixed point
+  double basin_radius = 0.05;  // [rad, rad/s], max-norm
 };
 
 Fig48Params read_params(io::Config& c) {
   Fig48Params p;
   p.walker = read_walker(c.table("walker"));
   io::Config& feet = c.table("feet");
-  p.rs = feet.number("rs", 0.25, io::Range::open(0, 10));
-  p.rf = feet.number("rf", 0.75, io::Range::open(0, 100));
+  p.rs = feet.number("rs", p.rs, io::Range::open(0, 10));
+  p.rf = feet.number("rf", p.rf, io::Range::open(0, 100));
   io::Config& gait = c.table("gait");
-  p.slope = gait.number("slope", 0.027, io::Range::half_open(0, 0.7));
-  p.roll_amplitude = gait.number("roll_amplitude", 0.08, io::Range::open(0, 1));
-  p.steps = static_cast<int>(gait.integer("steps", 40, 1, 100000));
-  p.sample_interval = gait.number("sample_interval", 0.005, io::Range::open(0, 1));
+  p.slope = gait.number("slope", p.slope, io::Range::half_open(0, 0.7));
+  p.roll_amplitude = gait.number("roll_amplitude", p.roll_amplitude, io::Range::open(0, 1));
+  p.steps = static_cast<int>(gait.integer("steps", p.steps, 1, 100000));
+  p.sample_interval = gait.number("sample_interval", p.sample_interval, io::Range::open(0, 1));
   io::Config& sweep = c.table("rs_sweep");
-  p.rs_min = sweep.number("min", 0.08, io::Range::open(0, 10));
-  p.rs_max = sweep.number("max", 0.72, io::Range::open(0, 10));
-  p.rs_points = static_cast<int>(sweep.integer("points", 15, 2, 10000));
+  p.rs_min = sweep.number("min", p.rs_min, io::Range::open(0, 10));
+  p.rs_max = sweep.number("max", p.rs_max, io::Range::open(0, 10));
+  p.rs_points = static_cast<int>(sweep.integer("points", p.rs_points, 2, 10000));
   if (p.rs_max <= p.rs_min) {
     throw io::ConfigError(c.source() + ": key 'rs_sweep.max' must be greater than 'rs_sweep.min'");
   }
-  p.tolerance = c.table("integrator").number("tolerance", 1e-10, io::Range::closed(1e-13, 1e-4));
+  p.tolerance =
+      c.table("integrator").number("tolerance", p.tolerance, io::Range::closed(1e-13, 1e-4));
   io::Config& basin = c.table("basin");
-  p.basin_points = static_cast<int>(basin.integer("points", 31, 2, 2000));
-  p.basin_steps = static_cast<int>(basin.integer("steps", 300, 1, 100000));
-  p.basin_radius = basin.number("radius", 0.05, io::Range::open(0, 10));
+  p.basin_points = static_cast<int>(basin.integer("points", p.basin_points, 2, 2000));
+  p.basin_steps = static_cast<int>(basin.integer("steps", p.basin_steps, 1, 100000));
+  p.basin_radius = basin.number("radius", p.basin_radius, io::Range::open(0, 10));
   return p;
 }
 

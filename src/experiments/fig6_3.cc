@@ -34,7 +34,7 @@ io::CsvTable frame_table(const HopperTask& task, const HopperTrace& tr, double i
 
 void run_fig6_3(io::Config& config, RunContext& ctx) {
   HopperTaskOptions o = read_hopper_task_options(config);
-  const std::string weights_path = config.string("weights", "experiments/data/hopper-weights.json");
+  const std::string weights_path = config.required_string("weights");
   const HopperFall fall = read_hopper_fall(config);
   const HopperInitialCondition& start = fall.start;
   const double duration = fall.duration, sample = fall.sample_interval;

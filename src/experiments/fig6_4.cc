@@ -16,15 +16,14 @@ using io::Range;
 
 void run_fig6_4(io::Config& config, RunContext& ctx) {
   HopperTaskOptions o = read_hopper_task_options(config);
-  const std::string weights_key = config.string("weights", "experiments/data/hopper-weights.json");
+  const std::string weights_key = config.required_string("weights");
   io::Config& plane = config.table("plane");
-  constexpr double kPi = std::numbers::pi;
-  const double phi_lo = plane.number("body_angle_min", -kPi / 2, Range::closed(-4, 4));
-  const double phi_hi = plane.number("body_angle_max", kPi / 2, Range::closed(-4, 4));
-  const double th_lo = plane.number("leg_angle_min", -kPi / 2, Range::closed(-4, 4));
-  const double th_hi = plane.number("leg_angle_max", kPi / 2, Range::closed(-4, 4));
-  const int points = static_cast<int>(plane.integer("points", 81, 2, 2000));
-  const double height = plane.number("height", 2.5, Range::greater_than(0));
+  const double phi_lo = plane.number("body_angle_min", Range::closed(-4, 4));
+  const double phi_hi = plane.number("body_angle_max", Range::closed(-4, 4));
+  const double th_lo = plane.number("leg_angle_min", Range::closed(-4, 4));
+  const double th_hi = plane.number("leg_angle_max", Range::closed(-4, 4));
+  const int points = static_cast<int>(plane.required_integer("points", 2, 2000));
+  const double height = plane.number("height", Range::greater_than(0));
   if (phi_hi <= phi_lo || th_hi <= th_lo) {
     throw io::ConfigError(config.source() +
                           ": keys 'plane.*_max' must be greater than 'plane.*_min'");

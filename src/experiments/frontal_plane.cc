@@ -16,25 +16,26 @@ namespace {
 /// The typed parameters of frontal-plane.
 struct FrontalParams {
   WalkerProperties walker;
-  double rf_min, rf_max;  // sweep of the foot radius [m], above the COM height
-  int rf_points;
-  std::vector<double> amplitudes;  // peak rolls at which the frequency is drawn [rad]
-  double rf;                       // radius of the sample trajectory [m]
-  double initial_roll;             // of the sample trajectory, at rest [rad]
-  double duration;                 // of the sample trajectory [s]
-  double sample_interval;          // [s]
-  double target_frequency;         // the Rf giving this frequency is reported [Hz]
-  double tolerance;
+  double rf_min = 0.3, rf_max = 2.0;  // sweep of the foot radius [m], above the COM height
+  int rf_points = 60;
+  std::vector<double> amplitudes{0.05, 0.1,
+                                 0.2};  // peak rolls at which the frequency is drawn [rad]
+  double rf = 0.75;                     // radius of the sample trajectory [m]
+  double initial_roll = 0.15;           // of the sample trajectory, at rest [rad]
+  double duration = 4;                  // of the sample trajectory [s]
+  double sample_interval = 0.002;       // [s]
+  double target_frequency = 1.4;        // the Rf giving this frequency is reported [Hz]
+  double tolerance = 1e-10;
 };
 
 FrontalParams read_params(io::Config& c) {
   FrontalParams p;
   p.walker = read_walker(c.table("walker"));
   io::Config& sweep = c.table("rf_sweep");
-  p.rf_min = sweep.number("min", 0.3, io::Range::open(0, 100));
-  p.rf_max = sweep.number("max", 2.0, io::Range::open(0, 100));
-  p.rf_points = static_cast<int>(sweep.integer("points", 60, 2, 100000));
-  p.amplitudes = sweep.numbers("amplitudes", {0.05, 0.1, 0.2}, io::Range::open(0, 1), 1, 16);
+  p.rf_min = sweep.number("min", p.rf_min, io::Range::open(0, 100));
+  p.rf_max = sweep.number("max", p.rf_max, io::Range::open(0, 100));
+  p.rf_points = static_cast<int>(sweep.integer("points", p.rf_points, 2, 100000));
+  p.amplitudes = sweep.numbers("amplitudes", p.amplitudes, io::Range::open(0, 1), 1, 16);
   if (p.rf_max <= p.rf_min || p.rf_min <= p.walker.com_height()) {
     throw io::ConfigError(c.source() +
                           ": keys 'rf_sweep.min' < 'rf_sweep.max' must lie above "
@@ -42,12 +43,14 @@ FrontalParams read_params(io::Config& c) {
                           std::to_string(p.walker.com_height()) + " m");
   }
   io::Config& traj = c.table("trajectory");
-  p.rf = traj.number("rf", 0.75, io::Range::open(0, 100));
-  p.initial_roll = traj.number("initial_roll", 0.15, io::Range::open(0, 1));
-  p.duration = traj.number("duration", 4.0, io::Range::open(0, 1e3));
-  p.sample_interval = traj.number("sample_interval", 0.002, io::Range::open(0, 1));
-  p.target_frequency = c.table("design").number("target_frequency", 1.4, io::Range::open(0, 100));
-  p.tolerance = c.table("integrator").number("tolerance", 1e-10, io::Range::closed(1e-13, 1e-4));
+  p.rf = traj.number("rf", p.rf, io::Range::open(0, 100));
+  p.initial_roll = traj.number("initial_roll", p.initial_roll, io::Range::open(0, 1));
+  p.duration = traj.number("duration", p.duration, io::Range::open(0, 1e3));
+  p.sample_interval = traj.number("sample_interval", p.sample_interval, io::Range::open(0, 1));
+  p.target_frequency =
+      c.table("design").number("target_frequency", p.target_frequency, io::Range::open(0, 100));
+  p.tolerance =
+      c.table("integrator").number("tolerance", p.tolerance, io::Range::closed(1e-13, 1e-4));
   return p;
 }
 

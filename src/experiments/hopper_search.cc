@@ -26,10 +26,34 @@ using optimization::Method;
 using optimization::SearchOptions;
 using optimization::SearchResult;
 
+/// The [search] table: the drops, the budget, checkpointing and the start.
+struct SearchSettings {
+  std::int64_t initial_conditions = 50;     // drops per cost evaluation, in [1, 1e5]
+  std::int64_t simulations = 1'000'000;     // budget per method (thesis ~10^6), >= drops
+  std::int64_t checkpoint_every = 20;       // evaluations between checkpoints, >= 1
+  double initial_input_weights = 1.0;       // scale of the random W1 of the start, >= 0
+  std::int64_t stop_after_evaluations = 0;  // > 0: stop early (tests of resume)
+};
+
+SearchSettings read_search(io::Config& config) {
+  constexpr std::int64_t kHuge = std::int64_t{1} << 40;
+  io::Config& t = config.table("search");
+  SearchSettings s;
+  s.initial_conditions = t.integer("initial_conditions", s.initial_conditions, 1, 100000);
+  s.simulations = t.integer("simulations", s.simulations, 1, kHuge);
+  s.checkpoint_every = t.integer("checkpoint_every", s.checkpoint_every, 1, kHuge);
+  s.initial_input_weights =
+      t.number("initial_input_weights", s.initial_input_weights, io::Range::at_least(0));
+  s.stop_after_evaluations =
+      t.integer("stop_after_evaluations", s.stop_after_evaluations, 0, kHuge);
+  return s;
+}
+
 /// One configured method of the comparison.
 struct MethodPlan {
   Method method;
   SearchOptions options;
+  bool enabled = true;  // [<method>] enabled
 };
 
 /// Reads the [simplex], [cmaes] and [spsa-adam] tables: which methods run, with what settings.
@@ -37,25 +61,27 @@ struct MethodPlan {
 std::vector<MethodPlan> read_methods(io::Config& config) {
   std::vector<MethodPlan> plans;
   io::Config& simplex = config.table("simplex");
-  MethodPlan sp{Method::kSimplex, {}};
-  sp.options.step = simplex.number("step", 0.1, io::Range::greater_than(0));
-  if (simplex.boolean("enabled", true)) plans.push_back(sp);
+  MethodPlan sp{Method::kSimplex, {}, true};
+  sp.options.step = simplex.number("step", sp.options.step, io::Range::greater_than(0));
+  if (simplex.boolean("enabled", sp.enabled)) plans.push_back(sp);
 
   io::Config& cmaes = config.table("cmaes");
-  MethodPlan cp{Method::kCmaes, {}};
-  cp.options.step = cmaes.number("sigma", 0.1, io::Range::greater_than(0));
-  cp.options.population = static_cast<int>(cmaes.integer("population", 0, 0, 100000));
+  MethodPlan cp{Method::kCmaes, {}, true};
+  cp.options.step = cmaes.number("sigma", cp.options.step, io::Range::greater_than(0));
+  cp.options.population =
+      static_cast<int>(cmaes.integer("population", cp.options.population, 0, 100000));
   if (cp.options.population != 0 && cp.options.population < 5) {
     throw io::ConfigError(config.source() +
                           ": key 'cmaes.population' must be 0 (automatic) or in [5, 100000]");
   }
-  if (cmaes.boolean("enabled", true)) plans.push_back(cp);
+  if (cmaes.boolean("enabled", cp.enabled)) plans.push_back(cp);
 
   io::Config& spsa = config.table("spsa-adam");
-  MethodPlan ap{Method::kSpsaAdam, {}};
-  ap.options.step = spsa.number("perturbation", 0.01, io::Range::greater_than(0));
-  ap.options.learning_rate = spsa.number("learning_rate", 0.01, io::Range::greater_than(0));
-  if (spsa.boolean("enabled", true)) plans.push_back(ap);
+  MethodPlan ap{Method::kSpsaAdam, {}, true};
+  ap.options.step = spsa.number("perturbation", ap.options.step, io::Range::greater_than(0));
+  ap.options.learning_rate =
+      spsa.number("learning_rate", ap.options.learning_rate, io::Range::greater_than(0));
+  if (spsa.boolean("enabled", ap.enabled)) plans.push_back(ap);
   if (plans.empty()) {
     throw io::ConfigError(config.source() +
                           ": at least one of 'simplex.enabled', 'cmaes.enabled', "
@@ -100,15 +126,12 @@ std::string checkpoint_name(Method m) {
 
 void run_hopper_search(io::Config& config, RunContext& ctx) {
   const HopperTask task = HopperTask(read_hopper_task_options(config));
-  io::Config& s = config.table("search");
-  const auto n_ic = static_cast<std::size_t>(s.integer("initial_conditions", 50, 1, 100000));
-  const auto budget =
-      static_cast<std::uint64_t>(s.integer("simulations", 1'000'000, 1, std::int64_t{1} << 40));
-  const auto checkpoint_every =
-      static_cast<std::uint64_t>(s.integer("checkpoint_every", 20, 1, std::int64_t{1} << 40));
-  const double input_scale = s.number("initial_input_weights", 1.0, io::Range::at_least(0));
-  const auto stop_after =
-      static_cast<std::uint64_t>(s.integer("stop_after_evaluations", 0, 0, std::int64_t{1} << 40));
+  const SearchSettings search = read_search(config);
+  const auto n_ic = static_cast<std::size_t>(search.initial_conditions);
+  const auto budget = static_cast<std::uint64_t>(search.simulations);
+  const auto checkpoint_every = static_cast<std::uint64_t>(search.checkpoint_every);
+  const double input_scale = search.initial_input_weights;
+  const auto stop_after = static_cast<std::uint64_t>(search.stop_after_evaluations);
   std::vector<MethodPlan> plans = read_methods(config);
   if (budget < n_ic) {
     throw io::ConfigError(config.source() + ": key 'search.simulations' must be at least " +

@@ -356,6 +356,15 @@ Config Config::from_string(std::string_view text, std::string source_name, bool 
   return config;
 }
 
+Config Config::load_file_with_overrides(const std::filesystem::path& path,
+                                        std::string_view overrides, bool quick) {
+  Config config = load_file(path, quick);
+  const Config over = from_string(overrides, "overrides", /*quick=*/false);
+  merge_over(config.impl_->shared->root, over.impl_->shared->root);
+  config.impl_->shared->source = path.string() + " with overrides";
+  return config;
+}
+
 Config Config::load_file(const std::filesystem::path& path, bool quick) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -410,6 +419,36 @@ double Config::number(std::string_view key, double fallback, const Range& range)
   }
   impl_->consume(key);
   return v;
+}
+
+std::int64_t Config::required_integer(std::string_view key, std::int64_t lo, std::int64_t hi) {
+  if (!has(key)) {
+    impl_->fail("key '" + impl_->full(key) + "' is required (an integer in [" + std::to_string(lo) +
+                ", " + std::to_string(hi) + "])");
+  }
+  return integer(key, 0, lo, hi);
+}
+
+bool Config::required_boolean(std::string_view key) {
+  if (!has(key)) impl_->fail("key '" + impl_->full(key) + "' is required (true or false)");
+  return boolean(key, false);
+}
+
+std::string Config::required_string(std::string_view key, const std::vector<std::string>& allowed) {
+  if (!has(key)) {
+    impl_->fail("key '" + impl_->full(key) + "' is required (a string" +
+                (allowed.empty() ? std::string() : ": one of " + quoted_list(allowed)) + ")");
+  }
+  return string(key, "", allowed);
+}
+
+std::vector<double> Config::required_numbers(std::string_view key, const Range& range,
+                                             std::size_t min_len, std::size_t max_len) {
+  if (!has(key)) {
+    impl_->fail("key '" + impl_->full(key) + "' is required (an array of numbers in " +
+                range.describe() + ")");
+  }
+  return numbers(key, {}, range, min_len, max_len);
 }
 
 double Config::number(std::string_view key, const Range& range) {

@@ -50,9 +50,10 @@ TEST(Fig21, TimeConstantIsTheContinuousDiscount) {
     const fs::path dir =
         fs::temp_directory_path() / ("gaitlab-fig2-1-tau-" + std::to_string(::getpid()));
     fs::remove_all(dir);
+    // Its own file, not the committed one: that sets `discount`, which excludes `time_constant`.
     io::Config config = io::Config::from_string(
         "[grid]\nposition_points = 21\nvelocity_points = 21\n[actions]\ncount = 11\n"
-        "[solver]\ntolerance = 1e-9\n" +
+        "[comparison]\ninterior_fraction = 0.4\n[solver]\ntolerance = 1e-9\n" +
             solver,
         "test.toml");
     io::RunWriter writer(dir);

@@ -149,17 +149,23 @@ inline io::Config committed_config(std::string_view name) {
   return c;
 }
 
-/// run_experiment_on with the configuration parsed from `toml` at quick settings. The folder is
-/// kept: the caller reads it and removes it.
+/// run_experiment_on with the committed configuration experiments/`name`.toml at quick settings
+/// and `toml` merged over it (the test's changes), so that a test runs what `reproduce` runs
+/// but for the keys it names. The folder is kept: the caller reads it and removes it.
 inline QuickRun run_experiment_kept(void (*fn)(io::Config&, experiments::RunContext&),
                                     const std::string& name, const std::string& toml,
                                     int threads = 2) {
-  io::Config config = io::Config::from_string(toml, "test.toml", /*quick=*/true);
+  io::Config config = io::Config::load_file_with_overrides(
+      std::filesystem::path(GAITLAB_SOURCE_DIR) / "experiments" / (name + ".toml"), toml,
+      /*quick=*/true);
+  config.string("experiment", "");
+  config.integer("seed", 1);
   return run_experiment_on(fn, name, config, threads);
 }
 
-/// Runs experiment function `fn` on `toml` at quick settings into a fresh folder, expects each
-/// of `files` to have been written there, removes the folder and returns the metrics.
+/// Runs experiment function `fn` on its committed file with `toml` merged over it (quick) into a
+/// fresh folder, expects each of `files` to have been written there, removes the folder and returns
+/// the metrics.
 inline io::Metrics run_experiment_quick(void (*fn)(io::Config&, experiments::RunContext&),
                                         const std::string& name, const std::string& toml,
                                         const std::vector<std::string>& files, int threads = 2) {

@@ -69,6 +69,11 @@ class Config {
   static Config load_file(const std::filesystem::path& path, bool quick = false);
   /// Parses text; `source_name` stands in for the file name in messages.
   static Config from_string(std::string_view text, std::string source_name, bool quick = false);
+  /// The file at `path` (its [quick] table merged when `quick`) with the TOML text `overrides`
+  /// merged over it (sub-tables merge, values replace): a committed experiment file with a
+  /// test's or a user's changes. Messages name both sources.
+  static Config load_file_with_overrides(const std::filesystem::path& path,
+                                         std::string_view overrides, bool quick = false);
 
   /// A copy is independent of the original: its own tree and its own record of reads. A
   /// moved-from Config may only be assigned to or destroyed.
@@ -90,14 +95,24 @@ class Config {
   std::int64_t integer(std::string_view key, std::int64_t fallback,
                        std::int64_t lo = std::numeric_limits<std::int64_t>::min(),
                        std::int64_t hi = std::numeric_limits<std::int64_t>::max());
+  /// A required integer in [lo, hi].
+  std::int64_t required_integer(std::string_view key, std::int64_t lo, std::int64_t hi);
   bool boolean(std::string_view key, bool fallback);
+  /// A required boolean.
+  bool required_boolean(std::string_view key);
   /// A string; if `allowed` is non-empty the value must be one of them.
   std::string string(std::string_view key, std::string fallback,
                      const std::vector<std::string>& allowed = {});
+  /// A required string; if `allowed` is non-empty the value must be one of them.
+  std::string required_string(std::string_view key, const std::vector<std::string>& allowed = {});
   /// An array of numbers, each in `range`, with a length in [min_len, max_len].
   std::vector<double> numbers(std::string_view key, std::vector<double> fallback,
                               const Range& range = Range::any(), std::size_t min_len = 0,
                               std::size_t max_len = std::numeric_limits<std::size_t>::max());
+  /// A required array of numbers, each in `range`, with a length in [min_len, max_len].
+  std::vector<double> required_numbers(
+      std::string_view key, const Range& range, std::size_t min_len = 0,
+      std::size_t max_len = std::numeric_limits<std::size_t>::max());
   /// A sub-table (an empty one when absent). Its unknown keys are reported by this table's
   /// finish(), with their full dotted path.
   Config& table(std::string_view key);

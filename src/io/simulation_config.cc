@@ -1,0 +1,15 @@
+#include "gaitlab/io/simulation_config.h"
+
+namespace gaitlab::io {
+
+sim::SimulationOptions read_integrator(Config& c) {
+  Config& i = c.table("integrator");
+  sim::SimulationOptions o;
+  const double tol = i.number("tolerance", Range::closed(1e-14, 1e-4));
+  o.integrator.rtol = o.integrator.atol = tol;
+  o.events.time_tolerance = tol;
+  o.t_final = i.number("max_return_time", o.t_final, Range::open(0, 1e5));
+  return o;
+}
+
+}  // namespace gaitlab::io
