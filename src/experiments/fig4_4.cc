@@ -90,23 +90,25 @@ int classify_simulated(const analysis::RimlessWheelSimulatedMap& map, const Riml
   return analysis::kUndecided;
 }
 
-}  // namespace
+// The wheel with another slope γ [rad].
+RimlessWheel at_slope(const RimlessWheel& wheel, double gamma) {
+  RimlessWheel::Params q = wheel.p;
+  q.slope = gamma;
+  return RimlessWheel(q);
+}
 
-void run_fig4_4(io::Config& config, RunContext& ctx) {
-  const RimlessWheel wheel(models::read_rimless_wheel(config));
-  const sim::SimulationOptions options = io::read_integrator(config);
-  const Fig44Params p = read_params(config);
-  ctx.parameters_read();
-
-  const RimlessWheelMap analytic(wheel);
-  const analysis::RimlessWheelSimulatedMap simulated(wheel, analysis::RimlessWheelSection(wheel),
-                                                     options);
-
-  // The analytic map, by region, with its contraction measure.
-  io::CsvTable curve{{"rate_n", "rate_next", "region", "contraction", "two_step_contraction"}, {}};
-  double worst_contraction = -1;  // max A outside the rocking-forward region
-  double worst_two_step = -1;     // max of the two-step measure (f'(f(v))·f'(v))² − 1
+// What the analytic map's curve shows of the contraction claims of 4.1.3.
+struct ContractionSummary {
+  double worst = -1;           // max A outside the rocking-forward region
+  double worst_two_step = -1;  // max of the two-step measure (f'(f(v))·f'(v))² − 1
   double expanding_lo = kNaN, expanding_hi = kNaN;  // where A > 0 with θ̇ < ω2
+};
+
+// return_map.csv: the analytic map, by region, with its contraction measure.
+ContractionSummary write_analytic_map(RunContext& ctx, const Fig44Params& p,
+                                      const RimlessWheelMap& analytic) {
+  ContractionSummary c;
+  io::CsvTable curve{{"rate_n", "rate_next", "region", "contraction", "two_step_contraction"}, {}};
   for (int i = 0; i < p.map_points; ++i) {
     const double v = lerp(p.rate_min, p.rate_max, i, p.map_points);
     const auto r = analytic(Coords(v));
@@ -116,20 +118,25 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
     if (v != 0 && r.returned && analytic(r.next).returned) {  // 0: the kink of ω*_stand
       const double j = analytic.jacobian(r.next)[0] * analytic.jacobian(Coords(v))[0];
       a2 = j * j - 1;
-      worst_two_step = std::max(worst_two_step, a2);
+      c.worst_two_step = std::max(c.worst_two_step, a2);
     }
     if (r.returned && region != analysis::RimlessWheelRegion::kRockForward) {
-      worst_contraction = std::max(worst_contraction, a);
+      c.worst = std::max(c.worst, a);
     }
     if (region == analysis::RimlessWheelRegion::kRollBackward && a > 0) {
-      expanding_lo = std::isnan(expanding_lo) ? v : std::min(expanding_lo, v);
-      expanding_hi = std::isnan(expanding_hi) ? v : std::max(expanding_hi, v);
+      c.expanding_lo = std::isnan(c.expanding_lo) ? v : std::min(c.expanding_lo, v);
+      c.expanding_hi = std::isnan(c.expanding_hi) ? v : std::max(c.expanding_hi, v);
     }
     curve.add_row({v, r.returned ? r.next[0] : kNaN, static_cast<double>(region), a, a2});
   }
   ctx.writer->write_csv("return_map.csv", curve);
+  return c;
+}
 
-  // The simulated map at a coarser set of points, drawn over the analytic one.
+// simulated_map.csv: the simulated map at a coarser set of points, drawn over the analytic one;
+// returns the largest gap between the two [rad/s].
+double write_simulated_map(RunContext& ctx, const Fig44Params& p, const RimlessWheelMap& analytic,
+                           const analysis::RimlessWheelSimulatedMap& simulated) {
   const auto sim_rows = parallel::parallel_map(
       static_cast<std::size_t>(p.simulated_points), ctx.threads, [&](std::size_t i) {
         // Offset by a fraction of the spacing so no point lands exactly on ω1 or ω2.
@@ -149,8 +156,15 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
     }
   }
   ctx.writer->write_csv("simulated_map.csv", sim_table);
+  return worst_gap;
+}
 
-  // Fixed points: analytic (exact Jacobian) and simulated (finite differences).
+// fixed_points.csv and the metrics of the fixed points (analytic with the exact Jacobian,
+// simulated with finite differences), of contraction and of the simulated map's gap.
+void report_fixed_points(RunContext& ctx, const RimlessWheel& wheel,
+                         const sim::SimulationOptions& options, const RimlessWheelMap& analytic,
+                         const analysis::RimlessWheelSimulatedMap& simulated,
+                         const ContractionSummary& c, double worst_gap) {
   io::CsvTable marks{{"omega1", "omega2", "rolling", "half_angle"}, {}};
   marks.add_row({analytic.omega1(), analytic.omega2(),
                  analytic.rolling_exists() ? analytic.rolling_fixed_point() : kNaN,
@@ -179,21 +193,25 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
     mu.reference_source = "cos²2α";
     mu.tolerance = 1e-5;
   }
-  m.add("max_contraction_measure", worst_contraction).note =
+  m.add("max_contraction_measure", c.worst).note =
       "max of A = f'² − 1 over the map outside 0 <= θ̇ < ω1. The thesis states A < 0 there; "
       "it fails just below ω2, where |f'| = |θ̇| cos²2α / sqrt(θ̇² cos²2α − K) > 1 for "
       "θ̇² < K / (cos²2α sin²2α)";
-  m.add("max_two_step_contraction_measure", worst_two_step).note =
+  m.add("max_two_step_contraction_measure", c.worst_two_step).note =
       "max of (f'(f(θ̇))·f'(θ̇))² − 1: < 0 means the two-step map contracts everywhere";
-  m.add("one_step_expanding_from", expanding_lo, "rad/s").note =
+  m.add("one_step_expanding_from", c.expanding_lo, "rad/s").note =
       "lowest θ̇_n < ω2 on the grid where A > 0 (NaN if none)";
-  m.add("one_step_expanding_to", expanding_hi, "rad/s");
+  m.add("one_step_expanding_to", c.expanding_hi, "rad/s");
   auto& gap = m.add("simulated_vs_analytic_max_gap", worst_gap, "rad/s");
   gap.reference = 0;
   gap.reference_source = "the analytic map of thesis 4.1.3";
   gap.tolerance = 1e-7;
+}
 
-  // Basins along θ̇_n (thesis Fig. 4-4): analytic on a fine grid, simulated on the same grid.
+// basin.csv: the basins along θ̇_n (thesis Fig. 4-4), analytic and simulated on one grid.
+void write_basins(RunContext& ctx, const Fig44Params& p, const RimlessWheelMap& analytic,
+                  const analysis::RimlessWheelSimulatedMap& simulated) {
+  io::Metrics& m = *ctx.metrics;
   analysis::Grid line{{analysis::GridAxis{p.rate_min, p.rate_max, p.basin_points}}};
   const auto basin_a = analysis::basin_sweep(
       line,
@@ -224,18 +242,18 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
   ag.reference_source = "the analytic map's labels";
   ag.tolerance = 2.0 / p.basin_points;  // a grid point may sit on a stripe's edge
   ag.note = "fraction of basin points where the simulated and analytic labels agree";
+}
 
-  // Bifurcation of the fixed points as γ goes from 0 past α.
+// bifurcation.csv: the fixed points as γ goes from 0 past α, and where rolling appears.
+void write_bifurcation(RunContext& ctx, const Fig44Params& p, const RimlessWheel& wheel,
+                       const sim::SimulationOptions& options) {
+  io::Metrics& m = *ctx.metrics;
   const int every = p.simulated_slopes > 0 ? std::max(1, p.slope_points / p.simulated_slopes)
                                            : p.slope_points + 1;
   const auto bif_rows = parallel::parallel_map(
       static_cast<std::size_t>(p.slope_points), ctx.threads, [&](std::size_t i) {
         const double gamma = lerp(0, p.slope_max, static_cast<int>(i), p.slope_points);
-        const RimlessWheel w({.mass = wheel.p.mass,
-                              .leg_length = wheel.p.leg_length,
-                              .gravity = wheel.p.gravity,
-                              .half_angle = wheel.p.half_angle,
-                              .slope = gamma});
+        const RimlessWheel w = at_slope(wheel, gamma);
         const RimlessWheelMap am(w);
         const double roll = am.rolling_exists() ? am.rolling_fixed_point() : kNaN;
         double roll_sim = kNaN;
@@ -262,11 +280,7 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
     double lo = 0, hi = wheel.p.half_angle;
     for (int k = 0; k < 200; ++k) {
       const double mid = 0.5 * (lo + hi);
-      const RimlessWheelMap mm(RimlessWheel({.mass = wheel.p.mass,
-                                             .leg_length = wheel.p.leg_length,
-                                             .gravity = wheel.p.gravity,
-                                             .half_angle = wheel.p.half_angle,
-                                             .slope = mid}));
+      const RimlessWheelMap mm(at_slope(wheel, mid));
       (mm.rolling_exists() ? hi : lo) = mid;
     }
     on.reference = hi;
@@ -274,18 +288,16 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
     on.tolerance = p.slope_max / (p.slope_points - 1);
   }
   m.add("standing_disappears_slope", wheel.p.half_angle, "rad").note = "γ = α";
+}
 
-  // Beyond the thesis: the basins over (γ, θ̇_n), from the analytic map.
+// basin_plane.csv, beyond the thesis: the basins over (γ, θ̇_n), from the analytic map.
+void write_basin_plane(RunContext& ctx, const Fig44Params& p, const RimlessWheel& wheel) {
   analysis::Grid plane{{analysis::GridAxis{0, p.slope_max, p.plane_points},
                         analysis::GridAxis{p.rate_min, p.rate_max, p.plane_points}}};
   const auto basin_p = analysis::basin_sweep(
       plane,
       [&](const Eigen::VectorXd& x) {
-        const RimlessWheelMap am(RimlessWheel({.mass = wheel.p.mass,
-                                               .leg_length = wheel.p.leg_length,
-                                               .gravity = wheel.p.gravity,
-                                               .half_angle = wheel.p.half_angle,
-                                               .slope = x[0]}));
+        const RimlessWheelMap am(at_slope(wheel, x[0]));
         return classify_analytic(am, x[1], p.max_steps);
       },
       ctx.threads);
@@ -295,6 +307,26 @@ void run_fig4_4(io::Config& config, RunContext& ctx) {
     plane_table.add_row({x[0], x[1], static_cast<double>(basin_p.labels[i])});
   }
   ctx.writer->write_csv("basin_plane.csv", plane_table);
+}
+
+}  // namespace
+
+void run_fig4_4(io::Config& config, RunContext& ctx) {
+  const RimlessWheel wheel(models::read_rimless_wheel(config));
+  const sim::SimulationOptions options = io::read_integrator(config);
+  const Fig44Params p = read_params(config);
+  ctx.parameters_read();
+
+  const RimlessWheelMap analytic(wheel);
+  const analysis::RimlessWheelSimulatedMap simulated(wheel, analysis::RimlessWheelSection(wheel),
+                                                     options);
+
+  const ContractionSummary contraction = write_analytic_map(ctx, p, analytic);
+  const double worst_gap = write_simulated_map(ctx, p, analytic, simulated);
+  report_fixed_points(ctx, wheel, options, analytic, simulated, contraction, worst_gap);
+  write_basins(ctx, p, analytic, simulated);
+  write_bifurcation(ctx, p, wheel, options);
+  write_basin_plane(ctx, p, wheel);
 }
 
 }  // namespace gaitlab::experiments

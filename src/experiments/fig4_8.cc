@@ -146,24 +146,22 @@ io::Animation walk_animation(const models::CurvedFoot& model,
   return anim;
 }
 
-}  // namespace
-
-void run_fig4_8(io::Config& config, RunContext& ctx) {
-  const Fig48Params p = read_params(config);
-  ctx.parameters_read();
-  const auto frontal = frontal_model(p.walker, p.rf);
-  const double rocking = rocking_period(frontal, p.roll_amplitude, p.tolerance);
-  const double step_period = rocking / 2;
-  const auto model = sagittal_model(p.walker, p.rs, p.slope, step_period);
-
-  // The trajectory from rest with every variable zero (thesis Fig. 4-8), the left leg in
-  // stance first; the legs' pitch is recovered from (θst, θsw) by book-keeping of the swaps.
+// The integrator settings of every simulation of fig4-8, sampled for the figures.
+sim::SimulationOptions options_for(const Fig48Params& p, double step_period) {
   sim::SimulationOptions o;
   o.t_final = (p.steps + 1) * step_period;
   o.integrator.rtol = o.integrator.atol = p.tolerance;
   o.events.time_tolerance = p.tolerance;
   o.sampling = sim::Sampling::kInterval;
   o.sample_interval = p.sample_interval;
+  return o;
+}
+
+// trajectory.csv, steps.csv and animation.json: the walk from rest with every variable zero
+// (thesis Fig. 4-8), the left leg in stance first; the legs' pitch is recovered from
+// (θst, θsw) by book-keeping of the swaps.
+void write_walk_from_rest(RunContext& ctx, const Fig48Params& p, const models::CurvedFoot& model,
+                          const sim::SimulationOptions& o, double step_period) {
   const auto run = sim::simulate(model, models::CurvedFoot::State(), 0.0, o,
                                  sim::GuardStop{models::CurvedFoot::kStepGuard, p.steps});
   if (run.status != sim::Status::kStopConditionMet) {
@@ -197,32 +195,33 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
     previous_contact = e.after.contact_x();
   }
   ctx.writer->write_csv("steps.csv", steps);
+}
 
-  // The fixed point of the step map, its multipliers, and the gait it predicts.
-  const SagittalGait gait = find_sagittal_gait(model, p.steps, p.tolerance);
-  if (!gait.found) throw std::runtime_error("fig4-8: no steady gait: " + gait.message);
-
-  // The limit cycle itself: two steps (left stance, then right) from the fixed point.
-  {
-    sim::SimulationOptions lo = o;
-    lo.t_final = 3 * step_period;
-    const CurvedFootStepSection section;
-    const auto cycle = sim::simulate(model, section.lift(gait.fixed_point.x), 0.0, lo,
-                                     sim::GuardStop{models::CurvedFoot::kStepGuard, 2});
-    io::CsvTable table{{"t", "left_pitch", "left_rate"}, {}};
-    bool left = true;
-    double last = 0;
-    for (std::size_t i = 0; i < cycle.trajectory.t.size(); ++i) {
-      const auto& x = cycle.trajectory.x[i];
-      if (x.clock() < last - 0.5 * step_period) left = !left;
-      last = x.clock();
-      table.add_row({cycle.trajectory.t[i], left ? x.stance() : x.swing(),
-                     left ? x.stance_rate() : x.swing_rate()});
-    }
-    ctx.writer->write_csv("limit_cycle.csv", table);
+// limit_cycle.csv: two steps (left stance, then right) from the fixed point.
+void write_limit_cycle(RunContext& ctx, const models::CurvedFoot& model,
+                       const sim::SimulationOptions& o, double step_period,
+                       const CurvedFootStepSection::Coords& fixed_point) {
+  sim::SimulationOptions lo = o;
+  lo.t_final = 3 * step_period;
+  const CurvedFootStepSection section;
+  const auto cycle = sim::simulate(model, section.lift(fixed_point), 0.0, lo,
+                                   sim::GuardStop{models::CurvedFoot::kStepGuard, 2});
+  io::CsvTable table{{"t", "left_pitch", "left_rate"}, {}};
+  bool left = true;
+  double last = 0;
+  for (std::size_t i = 0; i < cycle.trajectory.t.size(); ++i) {
+    const auto& x = cycle.trajectory.x[i];
+    if (x.clock() < last - 0.5 * step_period) left = !left;
+    last = x.clock();
+    table.add_row({cycle.trajectory.t[i], left ? x.stance() : x.swing(),
+                   left ? x.stance_rate() : x.swing_rate()});
   }
+  ctx.writer->write_csv("limit_cycle.csv", table);
+}
 
-  // Step length and speed against Rs at the same step period (the design curve of 4.3).
+// rs_sweep.csv: step length and speed against Rs at the same step period (the design curve of
+// 4.3).
+void write_rs_sweep(RunContext& ctx, const Fig48Params& p, double step_period) {
   io::Progress progress("fig4-8 Rs sweep", static_cast<std::size_t>(p.rs_points));
   const auto sweep = parallel::parallel_map(
       static_cast<std::size_t>(p.rs_points), ctx.threads, [&](std::size_t i) {
@@ -240,16 +239,21 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
   io::CsvTable sweep_table{{"rs", "step_length", "speed", "spectral_radius"}, {}};
   for (const auto& r : sweep) sweep_table.add_row({r[0], r[1], r[2], r[3]});
   ctx.writer->write_csv("rs_sweep.csv", sweep_table);
+}
 
-  // A basin slice through the post-impact section: initial stance angle and rate, the swing
-  // leg at −θst (both feet on the ground) and at rest; the same basin_sweep as every model.
+// basin.csv: a basin slice through the post-impact section: initial stance angle and rate, the
+// swing leg at −θst (both feet on the ground) and at rest; the same basin_sweep as every model.
+analysis::BasinResult write_basin_slice(RunContext& ctx, const Fig48Params& p,
+                                        const models::CurvedFoot& model,
+                                        const sim::SimulationOptions& o, double step_period,
+                                        const CurvedFootStepSection::Coords& x) {
   const CurvedFootStepSection section;
   sim::SimulationOptions map_options = o;
   map_options.t_final = 20 * step_period;
   map_options.sampling = sim::Sampling::kNone;
   const analysis::ReturnMap step_map(model, section, map_options);
   const analysis::Grid grid{{{-0.4, 0.4, p.basin_points}, {-1.0, 3.0, p.basin_points}}};
-  const std::array<CurvedFootStepSection::Coords, 1> attractors{gait.fixed_point.x};
+  const std::array<CurvedFootStepSection::Coords, 1> attractors{x};
   io::Progress basin_progress("fig4-8 basin", grid.size());
   const auto basin = analysis::basin_sweep(
       grid,
@@ -265,6 +269,27 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
     basin_table.add_row({q[0], q[1], static_cast<double>(basin.labels[i])});
   }
   ctx.writer->write_csv("basin.csv", basin_table);
+  return basin;
+}
+
+}  // namespace
+
+void run_fig4_8(io::Config& config, RunContext& ctx) {
+  const Fig48Params p = read_params(config);
+  ctx.parameters_read();
+  const auto frontal = frontal_model(p.walker, p.rf);
+  const double rocking = rocking_period(frontal, p.roll_amplitude, p.tolerance);
+  const double step_period = rocking / 2;
+  const auto model = sagittal_model(p.walker, p.rs, p.slope, step_period);
+
+  const sim::SimulationOptions o = options_for(p, step_period);
+  write_walk_from_rest(ctx, p, model, o, step_period);
+  // The fixed point of the step map, its multipliers, and the gait it predicts.
+  const SagittalGait gait = find_sagittal_gait(model, p.steps, p.tolerance);
+  if (!gait.found) throw std::runtime_error("fig4-8: no steady gait: " + gait.message);
+  write_limit_cycle(ctx, model, o, step_period, gait.fixed_point.x);
+  write_rs_sweep(ctx, p, step_period);
+  const auto basin = write_basin_slice(ctx, p, model, o, step_period, gait.fixed_point.x);
 
   io::Metrics& m = *ctx.metrics;
   m.add("walker_mass", p.walker.total_mass(), "kg").note =
