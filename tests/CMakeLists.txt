@@ -19,3 +19,10 @@ gtest_discover_tests(gaitlab_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVE
 add_test(NAME layering.includes
          COMMAND ${CMAKE_COMMAND} -DGAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR} -P
                  ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
+
+# docs/results.md: generated from the stored full run (docs/results/), which must match the
+# committed experiment files; the fast experiments are rerun in full and must give its numbers.
+add_test(NAME docs.results
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/results-doc --check
+                 $<TARGET_FILE:gaitlab>)
+set_tests_properties(docs.results PROPERTIES TIMEOUT 600)
