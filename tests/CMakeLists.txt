@@ -20,6 +20,13 @@ add_test(NAME layering.includes
          COMMAND ${CMAKE_COMMAND} -DGAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR} -P
                  ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
 
+# docs/results.md: generated from the stored full run (docs/results/), which must match the
+# committed experiment files; the fast experiments are rerun in full and must give its numbers.
+add_test(NAME docs.results
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/results-doc --check
+                 $<TARGET_FILE:gaitlab>)
+set_tests_properties(docs.results PROPERTIES TIMEOUT 600)
+
 # The Python suite (tests/python/): one CTest test per file, run by the interpreter the module
 # was built for, with the package assembled in <build>/python. A file whose every test needs an
 # absent optional package (gymnasium) exits 77 and is reported skipped.

@@ -20,43 +20,44 @@ namespace {
 /// The typed parameters of fig4-8.
 struct Fig48Params {
   WalkerProperties walker;
-  double rs;               // sagittal foot radius [m]
-  double rf;               // frontal foot radius [m]
-  double slope;            // [rad]
-  double roll_amplitude;   // peak roll of the frontal rocking that sets the step period [rad]
-  int steps;               // steps of the trajectory from rest
-  double sample_interval;  // [s]
-  double rs_min, rs_max;   // sweep of the step length against Rs [m]
-  int rs_points;
-  double tolerance;     // integrator rtol = atol and event time tolerance
-  int basin_points;     // per axis of the basin slice (θst, θ̇st) just after an impact
-  int basin_steps;      // steps allowed to come within basin_radius of the fixed point
-  double basin_radius;  // [rad, rad/s], max-norm
+  double rs = 0.25;              // sagittal foot radius [m]
+  double rf = 0.75;              // frontal foot radius [m]
+  double slope = 0.027;          // [rad]
+  double roll_amplitude = 0.08;  // peak roll of the frontal rocking that sets the step period [rad]
+  int steps = 40;                // steps of the trajectory from rest
+  double sample_interval = 0.005;       // [s]
+  double rs_min = 0.08, rs_max = 0.72;  // sweep of the step length against Rs [m]
+  int rs_points = 15;
+  double tolerance = 1e-10;    // integrator rtol = atol and event time tolerance
+  int basin_points = 31;       // per axis of the basin slice (θst, θ̇st) just after an impact
+  int basin_steps = 300;       // steps allowed to come within basin_radius of the fixed point
+  double basin_radius = 0.05;  // [rad, rad/s], max-norm
 };
 
 Fig48Params read_params(io::Config& c) {
   Fig48Params p;
   p.walker = read_walker(c.table("walker"));
   io::Config& feet = c.table("feet");
-  p.rs = feet.number("rs", 0.25, io::Range::open(0, 10));
-  p.rf = feet.number("rf", 0.75, io::Range::open(0, 100));
+  p.rs = feet.number("rs", p.rs, io::Range::open(0, 10));
+  p.rf = feet.number("rf", p.rf, io::Range::open(0, 100));
   io::Config& gait = c.table("gait");
-  p.slope = gait.number("slope", 0.027, io::Range::half_open(0, 0.7));
-  p.roll_amplitude = gait.number("roll_amplitude", 0.08, io::Range::open(0, 1));
-  p.steps = static_cast<int>(gait.integer("steps", 40, 1, 100000));
-  p.sample_interval = gait.number("sample_interval", 0.005, io::Range::open(0, 1));
+  p.slope = gait.number("slope", p.slope, io::Range::half_open(0, 0.7));
+  p.roll_amplitude = gait.number("roll_amplitude", p.roll_amplitude, io::Range::open(0, 1));
+  p.steps = static_cast<int>(gait.integer("steps", p.steps, 1, 100000));
+  p.sample_interval = gait.number("sample_interval", p.sample_interval, io::Range::open(0, 1));
   io::Config& sweep = c.table("rs_sweep");
-  p.rs_min = sweep.number("min", 0.08, io::Range::open(0, 10));
-  p.rs_max = sweep.number("max", 0.72, io::Range::open(0, 10));
-  p.rs_points = static_cast<int>(sweep.integer("points", 15, 2, 10000));
+  p.rs_min = sweep.number("min", p.rs_min, io::Range::open(0, 10));
+  p.rs_max = sweep.number("max", p.rs_max, io::Range::open(0, 10));
+  p.rs_points = static_cast<int>(sweep.integer("points", p.rs_points, 2, 10000));
   if (p.rs_max <= p.rs_min) {
     throw io::ConfigError(c.source() + ": key 'rs_sweep.max' must be greater than 'rs_sweep.min'");
   }
-  p.tolerance = c.table("integrator").number("tolerance", 1e-10, io::Range::closed(1e-13, 1e-4));
+  p.tolerance =
+      c.table("integrator").number("tolerance", p.tolerance, io::Range::closed(1e-13, 1e-4));
   io::Config& basin = c.table("basin");
-  p.basin_points = static_cast<int>(basin.integer("points", 31, 2, 2000));
-  p.basin_steps = static_cast<int>(basin.integer("steps", 300, 1, 100000));
-  p.basin_radius = basin.number("radius", 0.05, io::Range::open(0, 10));
+  p.basin_points = static_cast<int>(basin.integer("points", p.basin_points, 2, 2000));
+  p.basin_steps = static_cast<int>(basin.integer("steps", p.basin_steps, 1, 100000));
+  p.basin_radius = basin.number("radius", p.basin_radius, io::Range::open(0, 10));
   return p;
 }
 
@@ -145,24 +146,22 @@ io::Animation walk_animation(const models::CurvedFoot& model,
   return anim;
 }
 
-}  // namespace
-
-void run_fig4_8(io::Config& config, RunContext& ctx) {
-  const Fig48Params p = read_params(config);
-  ctx.parameters_read();
-  const auto frontal = frontal_model(p.walker, p.rf);
-  const double rocking = rocking_period(frontal, p.roll_amplitude, p.tolerance);
-  const double step_period = rocking / 2;
-  const auto model = sagittal_model(p.walker, p.rs, p.slope, step_period);
-
-  // The trajectory from rest with every variable zero (thesis Fig. 4-8), the left leg in
-  // stance first; the legs' pitch is recovered from (θst, θsw) by book-keeping of the swaps.
+// The integrator settings of every simulation of fig4-8, sampled for the figures.
+sim::SimulationOptions options_for(const Fig48Params& p, double step_period) {
   sim::SimulationOptions o;
   o.t_final = (p.steps + 1) * step_period;
   o.integrator.rtol = o.integrator.atol = p.tolerance;
   o.events.time_tolerance = p.tolerance;
   o.sampling = sim::Sampling::kInterval;
   o.sample_interval = p.sample_interval;
+  return o;
+}
+
+// trajectory.csv, steps.csv and animation.json: the walk from rest with every variable zero
+// (thesis Fig. 4-8), the left leg in stance first; the legs' pitch is recovered from
+// (θst, θsw) by book-keeping of the swaps.
+void write_walk_from_rest(RunContext& ctx, const Fig48Params& p, const models::CurvedFoot& model,
+                          const sim::SimulationOptions& o, double step_period) {
   const auto run = sim::simulate(model, models::CurvedFoot::State(), 0.0, o,
                                  sim::GuardStop{models::CurvedFoot::kStepGuard, p.steps});
   if (run.status != sim::Status::kStopConditionMet) {
@@ -196,32 +195,33 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
     previous_contact = e.after.contact_x();
   }
   ctx.writer->write_csv("steps.csv", steps);
+}
 
-  // The fixed point of the step map, its multipliers, and the gait it predicts.
-  const SagittalGait gait = find_sagittal_gait(model, p.steps, p.tolerance);
-  if (!gait.found) throw std::runtime_error("fig4-8: no steady gait: " + gait.message);
-
-  // The limit cycle itself: two steps (left stance, then right) from the fixed point.
-  {
-    sim::SimulationOptions lo = o;
-    lo.t_final = 3 * step_period;
-    const CurvedFootStepSection section;
-    const auto cycle = sim::simulate(model, section.lift(gait.fixed_point.x), 0.0, lo,
-                                     sim::GuardStop{models::CurvedFoot::kStepGuard, 2});
-    io::CsvTable table{{"t", "left_pitch", "left_rate"}, {}};
-    bool left = true;
-    double last = 0;
-    for (std::size_t i = 0; i < cycle.trajectory.t.size(); ++i) {
-      const auto& x = cycle.trajectory.x[i];
-      if (x.clock() < last - 0.5 * step_period) left = !left;
-      last = x.clock();
-      table.add_row({cycle.trajectory.t[i], left ? x.stance() : x.swing(),
-                     left ? x.stance_rate() : x.swing_rate()});
-    }
-    ctx.writer->write_csv("limit_cycle.csv", table);
+// limit_cycle.csv: two steps (left stance, then right) from the fixed point.
+void write_limit_cycle(RunContext& ctx, const models::CurvedFoot& model,
+                       const sim::SimulationOptions& o, double step_period,
+                       const CurvedFootStepSection::Coords& fixed_point) {
+  sim::SimulationOptions lo = o;
+  lo.t_final = 3 * step_period;
+  const CurvedFootStepSection section;
+  const auto cycle = sim::simulate(model, section.lift(fixed_point), 0.0, lo,
+                                   sim::GuardStop{models::CurvedFoot::kStepGuard, 2});
+  io::CsvTable table{{"t", "left_pitch", "left_rate"}, {}};
+  bool left = true;
+  double last = 0;
+  for (std::size_t i = 0; i < cycle.trajectory.t.size(); ++i) {
+    const auto& x = cycle.trajectory.x[i];
+    if (x.clock() < last - 0.5 * step_period) left = !left;
+    last = x.clock();
+    table.add_row({cycle.trajectory.t[i], left ? x.stance() : x.swing(),
+                   left ? x.stance_rate() : x.swing_rate()});
   }
+  ctx.writer->write_csv("limit_cycle.csv", table);
+}
 
-  // Step length and speed against Rs at the same step period (the design curve of 4.3).
+// rs_sweep.csv: step length and speed against Rs at the same step period (the design curve of
+// 4.3).
+void write_rs_sweep(RunContext& ctx, const Fig48Params& p, double step_period) {
   io::Progress progress("fig4-8 Rs sweep", static_cast<std::size_t>(p.rs_points));
   const auto sweep = parallel::parallel_map(
       static_cast<std::size_t>(p.rs_points), ctx.threads, [&](std::size_t i) {
@@ -239,16 +239,21 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
   io::CsvTable sweep_table{{"rs", "step_length", "speed", "spectral_radius"}, {}};
   for (const auto& r : sweep) sweep_table.add_row({r[0], r[1], r[2], r[3]});
   ctx.writer->write_csv("rs_sweep.csv", sweep_table);
+}
 
-  // A basin slice through the post-impact section: initial stance angle and rate, the swing
-  // leg at −θst (both feet on the ground) and at rest; the same basin_sweep as every model.
+// basin.csv: a basin slice through the post-impact section: initial stance angle and rate, the
+// swing leg at −θst (both feet on the ground) and at rest; the same basin_sweep as every model.
+analysis::BasinResult write_basin_slice(RunContext& ctx, const Fig48Params& p,
+                                        const models::CurvedFoot& model,
+                                        const sim::SimulationOptions& o, double step_period,
+                                        const CurvedFootStepSection::Coords& x) {
   const CurvedFootStepSection section;
   sim::SimulationOptions map_options = o;
   map_options.t_final = 20 * step_period;
   map_options.sampling = sim::Sampling::kNone;
   const analysis::ReturnMap step_map(model, section, map_options);
   const analysis::Grid grid{{{-0.4, 0.4, p.basin_points}, {-1.0, 3.0, p.basin_points}}};
-  const std::array<CurvedFootStepSection::Coords, 1> attractors{gait.fixed_point.x};
+  const std::array<CurvedFootStepSection::Coords, 1> attractors{x};
   io::Progress basin_progress("fig4-8 basin", grid.size());
   const auto basin = analysis::basin_sweep(
       grid,
@@ -264,6 +269,27 @@ void run_fig4_8(io::Config& config, RunContext& ctx) {
     basin_table.add_row({q[0], q[1], static_cast<double>(basin.labels[i])});
   }
   ctx.writer->write_csv("basin.csv", basin_table);
+  return basin;
+}
+
+}  // namespace
+
+void run_fig4_8(io::Config& config, RunContext& ctx) {
+  const Fig48Params p = read_params(config);
+  ctx.parameters_read();
+  const auto frontal = frontal_model(p.walker, p.rf);
+  const double rocking = rocking_period(frontal, p.roll_amplitude, p.tolerance);
+  const double step_period = rocking / 2;
+  const auto model = sagittal_model(p.walker, p.rs, p.slope, step_period);
+
+  const sim::SimulationOptions o = options_for(p, step_period);
+  write_walk_from_rest(ctx, p, model, o, step_period);
+  // The fixed point of the step map, its multipliers, and the gait it predicts.
+  const SagittalGait gait = find_sagittal_gait(model, p.steps, p.tolerance);
+  if (!gait.found) throw std::runtime_error("fig4-8: no steady gait: " + gait.message);
+  write_limit_cycle(ctx, model, o, step_period, gait.fixed_point.x);
+  write_rs_sweep(ctx, p, step_period);
+  const auto basin = write_basin_slice(ctx, p, model, o, step_period, gait.fixed_point.x);
 
   io::Metrics& m = *ctx.metrics;
   m.add("walker_mass", p.walker.total_mass(), "kg").note =

@@ -1,22 +1,19 @@
 #pragma once
-/// Toddler learning to walk (thesis 5.4–5.8): the online actor–critic (models/toddler/
-/// actor_critic.h) driving the MuJoCo Toddler (models/toddler) through its noisy, irregular
-/// control loop. Experiments fig5-4 (Figs. 5-4 … 5-7: learning curve, roll from
-/// standing still, learned policy, return maps before and after; steps to converge over seeds)
-/// and toddler-adaptation (slope and sole friction changed mid-run; warm-started value).
-#include <memory>
+/// A learned Toddler policy (thesis 5.5–5.6) as a file and as a controller: what fig5-4 writes
+/// (`learned_policy.json`) and table5-7 and toddler-adaptation read.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "gaitlab/experiments/experiment.h"
 #include "gaitlab/models/toddler/actor_critic.h"
 #include "gaitlab/models/toddler/environment.h"
 
-namespace gaitlab::experiments {
+namespace gaitlab::models::walker3d {
 
 /// A learned Toddler policy as written to `learned_policy.json` (format
 /// "gaitlab-toddler-policy-1"): the tile geometry, mirror sign, command limit and weights w.
+/// Invariant after load(): params validate and w has roll_tiles × rate_tiles entries.
 struct ToddlerPolicyFile {
   control::ToddlerActorCriticParams params;  // geometry fields and max_command, mirror_sign
   std::vector<double> w;
@@ -30,19 +27,13 @@ struct ToddlerPolicyFile {
 /// The learned policy as a controller of the environment (deterministic, no learning): the
 /// thesis's ankle roll commands u_ra = π_w(θ̂, θ̂̇), u_la = s·π_w(−θ̂, −θ̂̇) (5.3.2's convention,
 /// mapped onto the joints by control::ankle_roll_command); ankle pitch held at zero.
-class ToddlerPolicyController : public models::walker3d::Controller {
+class ToddlerPolicyController : public Controller {
  public:
   explicit ToddlerPolicyController(const ToddlerPolicyFile& policy);
-  models::walker3d::AnkleCommand command(const models::walker3d::Estimate& x, double t) override;
+  AnkleCommand command(const Estimate& x, double t) override;
 
  private:
   control::ToddlerActorCritic policy_;
 };
 
-/// fig5-4: learning from a blank slate on flat ground over several seeds.
-void run_fig5_4(io::Config& config, RunContext& ctx);
-/// toddler-adaptation: a learned policy under a mid-run change of slope or sole friction, and
-/// learning again with the value estimate kept.
-void run_toddler_adaptation(io::Config& config, RunContext& ctx);
-
-}  // namespace gaitlab::experiments
+}  // namespace gaitlab::models::walker3d
