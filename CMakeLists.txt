@@ -34,6 +34,14 @@ set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION ${GAITLAB_MUJO
 find_package(NLopt 2.7 REQUIRED)
 find_package(Pagmo 2.18 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
+# LCM (Debian liblcm-dev, liblcm-bin): the hardware bridge's middleware. No CMake package is
+# shipped, so the library and lcm-gen are found directly.
+find_library(LCM_LIBRARY lcm REQUIRED)
+find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
+find_program(LCM_GEN lcm-gen REQUIRED)
+add_library(lcm::lcm UNKNOWN IMPORTED)
+set_target_properties(lcm::lcm PROPERTIES IMPORTED_LOCATION ${LCM_LIBRARY}
+                                          INTERFACE_INCLUDE_DIRECTORIES ${LCM_INCLUDE_DIR})
 
 # The version recorded in every run's output: the project version plus the git commit, written
 # at build time (cmake/write_version.cmake), so it names the commit built.
@@ -61,6 +69,7 @@ add_custom_target(gaitlab_version
 #   gaitlab_optimization  optimization/ and parallel/mpi: core, io, NLopt, pagmo, MPI
 #   gaitlab_experiments   experiments/: all of the above
 #   gaitlab_report        report/: experiments
+#   gaitlab_bridge        bridge/: the LCM hardware bridge: mujoco, io, core, LCM
 add_library(gaitlab_headers INTERFACE)
 add_dependencies(gaitlab_headers gaitlab_version)
 target_include_directories(gaitlab_headers INTERFACE ${CMAKE_SOURCE_DIR}/include
@@ -101,6 +110,7 @@ file(GLOB_RECURSE GAITLAB_OPTIMIZATION_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/optimization/*.cc ${CMAKE_SOURCE_DIR}/src/parallel/*.cc)
 file(GLOB_RECURSE GAITLAB_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/experiments/*.cc)
+file(GLOB_RECURSE GAITLAB_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bridge/*.cc)
 file(GLOB_RECURSE GAITLAB_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/report/*.cc)
 
 gaitlab_layer(gaitlab_core SOURCES ${GAITLAB_CORE_SOURCES}
@@ -111,6 +121,23 @@ gaitlab_layer(gaitlab_mujoco SOURCES ${GAITLAB_MUJOCO_SOURCES}
               DEPENDS gaitlab_io gaitlab_core mujoco::mujoco)
 gaitlab_layer(gaitlab_optimization SOURCES ${GAITLAB_OPTIMIZATION_SOURCES}
               DEPENDS gaitlab_io gaitlab_core NLopt::nlopt Pagmo::pagmo MPI::MPI_CXX)
+# The bridge's message types, generated from lcm/*.lcm into <build>/generated/gaitlab_lcm/.
+file(GLOB GAITLAB_LCM_TYPES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcm/*.lcm)
+set(GAITLAB_LCM_HEADERS "")
+foreach(type IN LISTS GAITLAB_LCM_TYPES)
+  get_filename_component(stem ${type} NAME_WE)
+  list(APPEND GAITLAB_LCM_HEADERS ${CMAKE_BINARY_DIR}/generated/gaitlab_lcm/${stem}.hpp)
+endforeach()
+add_custom_command(OUTPUT ${GAITLAB_LCM_HEADERS}
+                   COMMAND ${LCM_GEN} -x --cpp-hpath ${CMAKE_BINARY_DIR}/generated
+                           ${GAITLAB_LCM_TYPES}
+                   DEPENDS ${GAITLAB_LCM_TYPES}
+                   COMMENT "Generating the LCM message types (lcm-gen)"
+                   VERBATIM)
+add_custom_target(gaitlab_lcm_types DEPENDS ${GAITLAB_LCM_HEADERS})
+gaitlab_layer(gaitlab_bridge SOURCES ${GAITLAB_BRIDGE_SOURCES}
+              DEPENDS gaitlab_mujoco gaitlab_io gaitlab_core lcm::lcm)
+add_dependencies(gaitlab_bridge_objects gaitlab_lcm_types)
 gaitlab_layer(gaitlab_experiments SOURCES ${GAITLAB_EXPERIMENTS_SOURCES}
               DEPENDS gaitlab_optimization gaitlab_mujoco gaitlab_io gaitlab_core
                       gaitlab_source_dir)
@@ -138,7 +165,8 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/io/viewer.cc PROPERTIES COMP
 # The program.
 file(GLOB GAITLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)
 add_executable(gaitlab ${GAITLAB_APP_SOURCES})
-target_link_libraries(gaitlab PRIVATE gaitlab_report gaitlab_experiments CLI11::CLI11)
+target_link_libraries(gaitlab PRIVATE gaitlab_report gaitlab_experiments gaitlab_bridge
+                                      CLI11::CLI11)
 
 if(GAITLAB_BUILD_TESTS)
   enable_testing()

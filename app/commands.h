@@ -57,6 +57,10 @@ Command add_animate_command(CLI::App& parent);
 
 /// Writes OUTDIR/index.html with report::write_report, printing its path and warnings.
 int write_report_and_tell(const std::filesystem::path& out_dir);
+/// `gaitlab sim-robot`: the simulated Toddler as a robot on LCM (bridge/sim_robot.h).
+Command add_sim_robot_command(CLI::App& parent);
+/// `gaitlab bridge`: the online learner against a robot's state on LCM (bridge/learner_node.h).
+Command add_bridge_command(CLI::App& parent);
 /// `gaitlab model toddler|passive --out FILE.xml`: the MJCF of a 3D walker (thesis 4.5, 5.1).
 Command add_model_command(CLI::App& parent);
 

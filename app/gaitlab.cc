@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       app::add_list_command(app),      app::add_run_command(app),
       app::add_reproduce_command(app), app::add_design_feet_command(app),
       app::add_report_command(app),    app::add_animate_command(app),
-      app::add_model_command(app)};
+      app::add_model_command(app),     app::add_sim_robot_command(app),
+      app::add_bridge_command(app)};
   // Set after the subcommands exist, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
       "  gaitlab report out\n"
       "  gaitlab animate out/fig4-6 --mp4 walk.mp4 --strip walk.png\n"
       "  gaitlab model toddler --out toddler.xml\n"
+      "  gaitlab sim-robot & gaitlab bridge --steps 200 --out out/bridge\n"
       "\n"
       "Exit codes: 0 success, 1 a run failed, 2 bad command line or configuration.");
   try {

@@ -11,6 +11,7 @@
 #   io/                                                                       io
 #   experiments/                                                              experiments
 #   report/                                                                   report
+#   bridge/                                                                   bridge
 cmake_minimum_required(VERSION 3.22)
 if(NOT GAITLAB_SOURCE_DIR)
   message(FATAL_ERROR "set -DGAITLAB_SOURCE_DIR=<the gaitlab source tree>")
@@ -33,6 +34,8 @@ function(layer_of path out)
     set(layer experiments)
   elseif(path MATCHES "^report/")
     set(layer report)
+  elseif(path MATCHES "^bridge/")
+    set(layer bridge)
   else()
     set(layer unknown)
   endif()
@@ -48,9 +51,11 @@ set(allowed_mujoco core io mujoco)
 set(allowed_optimization core io optimization)
 set(allowed_experiments core io mujoco optimization experiments)
 set(allowed_report core io mujoco optimization experiments report)
+set(allowed_bridge core io mujoco bridge)
 set(external_io "toml\\+\\+/|nlohmann/")
 set(external_mujoco "mujoco/")
 set(external_optimization "nlopt|pagmo/|mpi\\.h")
+set(external_bridge "lcm/|gaitlab_lcm/")
 
 set(violations "")
 file(GLOB_RECURSE files RELATIVE ${GAITLAB_SOURCE_DIR}
@@ -80,7 +85,7 @@ foreach(file IN LISTS files)
       endif()
     elseif(line MATCHES "#[ \t]*include[ \t]*<([^>]+)>")
       set(header "${CMAKE_MATCH_1}")
-      foreach(owner io mujoco optimization)
+      foreach(owner io mujoco optimization bridge)
         if(header MATCHES "^(${external_${owner}})" AND NOT owner IN_LIST allowed_${layer})
           list(APPEND violations "${file} (${layer}) includes <${header}> (${owner})")
         endif()

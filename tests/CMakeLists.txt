@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable for the whole suite; tests/ mirrors src/.
 file(GLOB_RECURSE GAITLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES})
-target_link_libraries(gaitlab_tests PRIVATE gaitlab_report gaitlab_experiments GTest::gtest
+target_link_libraries(gaitlab_tests PRIVATE gaitlab_report gaitlab_experiments gaitlab_bridge GTest::gtest
                                             GTest::gtest_main)
 target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>"
                            GAITLAB_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/test-screenshots")

@@ -1,0 +1,159 @@
+// The hardware bridge over LCM: in-process (memq://) the learner sees every estimate and the robot
+// every command, and the session is deterministic; a silent or late learner never blocks the robot
+// past its deadline nor changes its command; a session resumes from its checkpoint; and across
+// processes over UDP multicast on loopback it learns exactly what it learns in-process.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include "../support/test_support.h"
+#include "gaitlab/bridge/learner_node.h"
+#include "gaitlab/bridge/sim_robot.h"
+#include "gaitlab_lcm/toddler_command_t.hpp"
+
+namespace gaitlab::bridge {
+namespace {
+
+namespace w3 = models::walker3d;
+
+control::ToddlerLearnerParams learner_params() {
+  control::ToddlerLearnerParams p;
+  p.learner.desired_rate = 0.8;
+  p.learner.mirror_sign = 1;
+  p.learner.seed = 7;
+  return p;
+}
+
+struct Session {
+  std::vector<double> costs;
+  RemoteStats stats;
+  SimRobotResult robot;
+};
+
+// Robot and learner on one in-process bus until the learner has made `steps` updates.
+Session memq_session(std::int64_t steps, const std::string& checkpoint = "", bool resume = false) {
+  LcmBus bus("memq://");
+  control::ToddlerLearner learner(learner_params());
+  LearnerNode node(bus, {}, learner, checkpoint);
+  if (resume) node.resume();
+  w3::Environment env(w3::toddler_on_flat_ground(), w3::EnvironmentOptions{}, 1);
+  RemoteController remote(bus, {}, 1000);
+  Session s;
+  s.robot = run_sim_robot(env, remote, {},
+                          [&] { return static_cast<std::int64_t>(node.costs().size()) >= steps; });
+  s.costs = node.costs();
+  s.stats = remote.stats();
+  return s;
+}
+
+TEST(Bridge, InProcessTheLearnerAnswersEveryEstimate) {
+  const Session s = memq_session(25);
+  ASSERT_GE(s.costs.size(), 25u);
+  EXPECT_GT(s.stats.states, 1000);  // ~100 ticks per simulated second
+  EXPECT_EQ(s.stats.answered, s.stats.states);
+  EXPECT_EQ(s.stats.stale, 0);
+  EXPECT_EQ(s.stats.late, 0);
+  EXPECT_GE(s.robot.trials, 2);  // the learner's exploration resets reached the robot
+  EXPECT_EQ(s.stats.round_trip_us.size(), static_cast<std::size_t>(s.stats.answered));
+}
+
+TEST(Bridge, InProcessSessionsAreDeterministic) {
+  const Session a = memq_session(15), b = memq_session(15);
+  EXPECT_EQ(a.costs, b.costs);
+}
+
+TEST(Bridge, WithoutALearnerTheRobotHoldsItsCommandAndCountsStaleTicks) {
+  LcmBus bus("memq://");
+  w3::Environment env(w3::toddler_on_flat_ground(), w3::EnvironmentOptions{}, 1);
+  RemoteController remote(bus, {}, 5);
+  env.reset(0, 0.8);
+  const auto start = std::chrono::steady_clock::now();
+  env.run(0.2, &remote);  // ~20 ticks of 5 ms each at most
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(remote.stats().answered, 0);
+  EXPECT_EQ(remote.stats().stale, remote.stats().states);
+  EXPECT_GT(remote.stats().states, 10);
+  EXPECT_LT(seconds, 5.0);  // bounded by the deadline, not blocked
+}
+
+TEST(Bridge, ALateCommandIsDroppedNotApplied) {
+  LcmBus bus("memq://");
+  RemoteController remote(bus, {}, 5);
+  w3::Estimate x;
+  EXPECT_EQ(remote.command(x, 0).left_roll, 0.0);  // seq 1: no answer, stale
+  gaitlab_lcm::toddler_command_t late{};
+  late.state_seq = 1;  // answers the first state, after its deadline
+  late.left_roll = 0.3;
+  bus.lcm().publish(Channels{}.command(), &late);
+  const auto c = remote.command(x, 0.01);  // seq 2: the late answer arrives while waiting
+  EXPECT_EQ(c.left_roll, 0.0);
+  EXPECT_EQ(remote.stats().late, 1);
+  EXPECT_EQ(remote.stats().stale, 2);
+}
+
+TEST(Bridge, ASessionResumesFromItsCheckpoint) {
+  testing_support::TempDir dir;
+  const std::string checkpoint = (dir.path() / "learner.json").string();
+  const Session first = memq_session(12, checkpoint);
+  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+  // Written at the last reset request: a prefix of the first session's record.
+  const auto saved = nlohmann::json::parse(testing_support::read_file(checkpoint))
+                         .at("costs")
+                         .get<std::vector<double>>();
+  ASSERT_FALSE(saved.empty());
+  ASSERT_LE(saved.size(), first.costs.size());
+  EXPECT_TRUE(std::equal(saved.begin(), saved.end(), first.costs.begin()));
+  // A new process (a new learner and robot) continues from it to 24 updates in all.
+  const Session resumed = memq_session(24, checkpoint, /*resume=*/true);
+  ASSERT_GE(resumed.costs.size(), 24u);
+  EXPECT_TRUE(std::equal(saved.begin(), saved.end(), resumed.costs.begin()));
+  EXPECT_GE(resumed.robot.trials, 2);  // it asked the robot for a fresh trial
+}
+
+// Two processes on UDP multicast (loopback): `gaitlab sim-robot` publishes, this test learns.
+// With the learner subscribed before the robot starts and a generous deadline, no tick is
+// stale, so the session is exactly the in-process one.
+TEST(Bridge, AcrossProcessesOverUdpItLearnsWhatItLearnsInProcess) {
+  const std::string prefix = "GAITLAB_TEST_" + std::to_string(::getpid()) + "_";
+  const std::string url = "udpm://239.255.76.67:7667?ttl=0";
+  std::unique_ptr<LcmBus> bus;
+  try {
+    bus = std::make_unique<LcmBus>(url);
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "no multicast on this machine: " << e.what();
+  }
+  control::ToddlerLearner learner(learner_params());
+  LearnerNode node(*bus, {prefix}, learner);
+  testing_support::TempDir dir;
+  const auto stats = dir.path() / "robot.json";
+  std::thread robot([&] {
+    testing_support::run_command(testing_support::single_quoted(GAITLAB_BINARY) +
+                                 " sim-robot --lcm '" + url + "' --prefix " + prefix +
+                                 " --deadline-ms 2000 --max-time 300 --stats " + stats.string());
+  });
+  const bool reached = node.serve(15, 10000);
+  robot.join();
+  ASSERT_TRUE(reached);
+  const Session in_process = memq_session(15);
+  const std::size_t n = std::min(node.costs().size(), in_process.costs.size());
+  ASSERT_GE(n, 15u);
+  for (std::size_t k = 0; k < 15; ++k) EXPECT_EQ(node.costs()[k], in_process.costs[k]) << k;
+  const auto j = nlohmann::json::parse(testing_support::read_file(stats));
+  EXPECT_EQ(j.at("stale").get<int>(), 0);
+  EXPECT_TRUE(j.at("stopped_by_learner").get<bool>());
+  EXPECT_GT(j.at("round_trip_median_us").get<double>(), 0);
+  std::cout << "round trip over UDP loopback: median " << j.at("round_trip_median_us")
+            << " µs, p99 " << j.at("round_trip_p99_us") << " µs\n";
+}
+
+}  // namespace
+}  // namespace gaitlab::bridge
