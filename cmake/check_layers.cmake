@@ -11,6 +11,7 @@
 #   io/                                                                       io
 #   experiments/                                                              experiments
 #   report/                                                                   report
+#   bridge/                                                                   bridge
 #   python/ (the binding helpers, include/gaitlab/python/bind.h)              python
 cmake_minimum_required(VERSION 3.22)
 if(NOT GAITLAB_SOURCE_DIR)
@@ -34,6 +35,8 @@ function(layer_of path out)
     set(layer experiments)
   elseif(path MATCHES "^report/")
     set(layer report)
+  elseif(path MATCHES "^bridge/")
+    set(layer bridge)
   elseif(path MATCHES "^python/")
     set(layer python)
   else()
@@ -51,10 +54,12 @@ set(allowed_mujoco core io mujoco)
 set(allowed_optimization core io optimization)
 set(allowed_experiments core io mujoco optimization experiments)
 set(allowed_report core io mujoco optimization experiments report)
+set(allowed_bridge core io mujoco bridge)
 set(allowed_python core io mujoco python)
 set(external_io "toml\\+\\+/|nlohmann/")
 set(external_mujoco "mujoco/")
 set(external_optimization "nlopt|pagmo/|mpi\\.h")
+set(external_bridge "lcm/|gaitlab_lcm/")
 
 set(violations "")
 file(GLOB_RECURSE files RELATIVE ${GAITLAB_SOURCE_DIR}
@@ -84,7 +89,7 @@ foreach(file IN LISTS files)
       endif()
     elseif(line MATCHES "#[ \t]*include[ \t]*<([^>]+)>")
       set(header "${CMAKE_MATCH_1}")
-      foreach(owner io mujoco optimization)
+      foreach(owner io mujoco optimization bridge)
         if(header MATCHES "^(${external_${owner}})" AND NOT owner IN_LIST allowed_${layer})
           list(APPEND violations "${file} (${layer}) includes <${header}> (${owner})")
         endif()
