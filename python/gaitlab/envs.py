@@ -122,7 +122,10 @@ class GaitlabEnv(_EnvBase):
 
     def _act(self, a) -> np.ndarray:
         space = self.action_space
-        a = np.asarray(a, dtype=np.float64).reshape(space.shape)
+        a = np.asarray(a, dtype=np.float64)
+        if a.size != int(np.prod(space.shape)):
+            raise ValueError(f"action: expected shape {space.shape}, got {a.shape}")
+        a = a.reshape(space.shape)
         if not np.all(np.isfinite(a)):
             raise ValueError("action: must be finite")
         return np.clip(a, space.low, space.high)

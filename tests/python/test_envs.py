@@ -25,6 +25,15 @@ def test_conformance(env_id):
     env.close()
 
 
+def test_a_wrong_action_is_named():
+    env = envs.make("gaitlab/CompassGait-v0")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="^action: expected shape"):
+        env.step([0.0, 1.0])
+    with pytest.raises(ValueError, match="^action: must be finite"):
+        env.step([float("nan")])
+
+
 def test_unknown_id_is_named():
     with pytest.raises(ValueError, match="env_id"):
         envs.make("gaitlab/Nope-v0")
