@@ -29,12 +29,23 @@ nlohmann::json latency_json(const bridge::RemoteStats& s) {
           {"round_trip_max_us", l.max_us}};
 }
 
+// The bus and channel options both commands take.
+struct BusFlags {
+  std::string url = bridge::kDefaultUrl;
+  std::string prefix = bridge::Channels{}.prefix;
+};
+
+void add_bus_options(CLI::App& cmd, BusFlags& f) {
+  cmd.add_option("--lcm", f.url, "LCM URL (memq:// is in-process only)")->capture_default_str();
+  cmd.add_option("--prefix", f.prefix, "Channel prefix (STATE, COMMAND, RESET follow it)")
+      ->capture_default_str();
+}
+
 }  // namespace
 
 Command add_sim_robot_command(CLI::App& parent) {
   struct Flags {
-    std::string url = "udpm://239.255.76.67:7667?ttl=0";
-    std::string prefix = "TODDLER_";
+    BusFlags bus;
     std::uint64_t seed = 1;
     int deadline_ms = 200;
     bridge::SimRobotOptions robot;
@@ -45,9 +56,7 @@ Command add_sim_robot_command(CLI::App& parent) {
       "sim-robot",
       "Run the simulated Toddler as a robot on LCM: publish its state estimate at every control "
       "tick, apply the commands that answer it, reset it when the learner asks");
-  cmd->add_option("--lcm", f->url, "LCM URL (memq:// is in-process only)")->capture_default_str();
-  cmd->add_option("--prefix", f->prefix, "Channel prefix (STATE, COMMAND, RESET follow it)")
-      ->capture_default_str();
+  add_bus_options(*cmd, f->bus);
   cmd->add_option("--seed", f->seed, "Seed of the robot's noise and disturbances")
       ->capture_default_str();
   cmd->add_option("--deadline-ms", f->deadline_ms,
@@ -63,11 +72,12 @@ Command add_sim_robot_command(CLI::App& parent) {
       ->capture_default_str();
   cmd->add_option("--stats", f->stats, "Write the session's message statistics here (JSON)");
   return {cmd, [f] {
-            bridge::LcmBus bus(f->url);
+            bridge::LcmBus bus(f->bus.url);
             const w3::Params robot = w3::toddler_on_flat_ground();
             w3::Environment env(robot, w3::EnvironmentOptions{}, f->seed);
-            bridge::RemoteController remote(bus, {f->prefix}, f->deadline_ms);
-            std::cerr << "sim-robot: publishing " << f->prefix << "STATE on " << f->url << "\n";
+            bridge::RemoteController remote(bus, {f->bus.prefix}, f->deadline_ms);
+            std::cerr << "sim-robot: publishing " << f->bus.prefix << "STATE on " << f->bus.url
+                      << "\n";
             const auto r = bridge::run_sim_robot(env, remote, f->robot);
             nlohmann::json j = latency_json(remote.stats());
             j["simulated_s"] = r.simulated;
@@ -82,8 +92,7 @@ Command add_sim_robot_command(CLI::App& parent) {
 
 Command add_bridge_command(CLI::App& parent) {
   struct Flags {
-    std::string url = "udpm://239.255.76.67:7667?ttl=0";
-    std::string prefix = "TODDLER_";
+    BusFlags bus;
     std::string config = "experiments/fig5-4.toml";
     std::int64_t steps = 200;
     std::uint64_t seed = 1;
@@ -96,8 +105,7 @@ Command add_bridge_command(CLI::App& parent) {
       "bridge",
       "Run Toddler's online learner (thesis 5.4-5.6) against whatever publishes the robot's "
       "state on LCM; checkpoints at every reset, resumable");
-  cmd->add_option("--lcm", f->url, "LCM URL")->capture_default_str();
-  cmd->add_option("--prefix", f->prefix, "Channel prefix")->capture_default_str();
+  add_bus_options(*cmd, f->bus);
   cmd->add_option("--config", f->config,
                   "Experiment file whose [learner] and [exploration] tables configure the "
                   "learner (x_d measured from the passive gait when measure_desired)")
@@ -124,10 +132,11 @@ Command add_bridge_command(CLI::App& parent) {
             p.learner.learner.seed = f->seed;
             control::ToddlerLearner learner(p.learner);
             const std::string checkpoint = f->out + ".checkpoint.json";
-            bridge::LcmBus bus(f->url);
-            bridge::LearnerNode node(bus, {f->prefix}, learner, checkpoint);
+            bridge::LcmBus bus(f->bus.url);
+            bridge::LearnerNode node(bus, {f->bus.prefix}, learner, checkpoint);
             if (f->resume) node.resume();
-            std::cerr << "bridge: learning from " << f->prefix << "STATE on " << f->url << "\n";
+            std::cerr << "bridge: learning from " << f->bus.prefix << "STATE on " << f->bus.url
+                      << "\n";
             const bool reached = node.serve(f->steps, f->idle_ms);
             io::RunWriter writer(f->out);
             io::CsvTable curve{{"step", "cost"}, {}};
@@ -139,7 +148,7 @@ Command add_bridge_command(CLI::App& parent) {
             policy.params = p.learner.learner;
             policy.w.assign(learner.core().w().begin(), learner.core().w().end());
             policy.provenance = {{"experiment", "bridge"},
-                                 {"lcm", f->url},
+                                 {"lcm", f->bus.url},
                                  {"seed", f->seed},
                                  {"steps", node.costs().size()}};
             writer.write_json("learned_policy.json", policy.to_json());

@@ -25,6 +25,16 @@ RemoteController::~RemoteController() {
   bus_.lcm().unsubscribe(reset_sub_);
 }
 
+void RemoteController::handle_until(int timeout_ms, const std::function<bool()>& done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (!done()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return;
+    bus_.handle(static_cast<int>(left.count()));
+  }
+}
+
 void RemoteController::publish_state(const w3::Estimate& x, double t, bool fallen) {
   gaitlab_lcm::toddler_state_t m;
   m.seq = ++seq_;
@@ -51,13 +61,7 @@ void RemoteController::publish_state(const w3::Estimate& x, double t, bool falle
 w3::AnkleCommand RemoteController::command(const w3::Estimate& x, double t) {
   if (stopped_) return held_;  // the session is over: nothing is published or awaited
   publish_state(x, t, false);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(deadline_ms_);
-  while (!answered_ && !stopped_) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) break;
-    bus_.handle(static_cast<int>(left.count()));
-  }
+  handle_until(deadline_ms_, [&] { return answered_ || stopped_; });
   if (!answered_ && !stopped_) ++stats_.stale;  // the last command is held
   return held_;
 }
@@ -73,13 +77,7 @@ std::optional<double> RemoteController::take_reset() {
 }
 
 std::optional<double> RemoteController::wait_for_reset(int timeout_ms) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-  while (!reset_ && !stopped_) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) break;
-    bus_.handle(static_cast<int>(left.count()));
-  }
+  handle_until(timeout_ms, [&] { return reset_.has_value() || stopped_; });
   return take_reset();
 }
 

@@ -23,12 +23,14 @@ struct Channels {
   std::string reset() const { return prefix + "RESET"; }
 };
 
+/// LCM's own default URL: UDP multicast with ttl 0 (this host only).
+inline constexpr const char* kDefaultUrl = "udpm://239.255.76.67:7667?ttl=0";
+
 /// One LCM instance. Invariant: usable (a bad URL or a network without multicast throws at
 /// construction, naming the URL).
 class LcmBus {
  public:
-  /// Default URL: LCM's own default (udpm://239.255.76.67:7667?ttl=0, loopback only).
-  explicit LcmBus(const std::string& url = "udpm://239.255.76.67:7667?ttl=0");
+  explicit LcmBus(const std::string& url = kDefaultUrl);
   ~LcmBus();
   LcmBus(const LcmBus&) = delete;
   LcmBus& operator=(const LcmBus&) = delete;

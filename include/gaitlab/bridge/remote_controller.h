@@ -5,6 +5,7 @@
 /// last one held (counted as stale), one that comes later is dropped (counted as late). It never
 /// blocks past its deadline and never crashes on a missing or foreign message.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,8 @@ class RemoteController : public models::walker3d::Controller {
 
  private:
   void publish_state(const models::walker3d::Estimate& x, double t, bool fallen);
+  /// Dispatches messages until `done()` or `timeout_ms` has passed.
+  void handle_until(int timeout_ms, const std::function<bool()>& done);
   void on_command(const lcm::ReceiveBuffer* rbuf, const std::string& channel,
                   const gaitlab_lcm::toddler_command_t* msg);
   void on_reset(const lcm::ReceiveBuffer* rbuf, const std::string& channel,
