@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include "gaitlab/control/overlapping_tiles.h"
 #include "gaitlab/models/toddler/actor_critic.h"
@@ -59,43 +60,35 @@ Array observation(const w3::Estimate& e) {
 struct ToddlerSettings {
   w3::Params robot = w3::toddler();
   w3::EnvironmentOptions loop;
+  /// The settings a keyword argument may name, and where each lives.
+  using Field = double& (*)(ToddlerSettings&);
+  static constexpr std::pair<const char*, Field> kFields[] = {
+      {"slope", [](ToddlerSettings& s) -> double& { return s.robot.ramp_slope; }},
+      {"sole_friction", [](ToddlerSettings& s) -> double& { return s.robot.sole_friction; }},
+      {"timestep", [](ToddlerSettings& s) -> double& { return s.robot.timestep; }},
+      {"control_interval", [](ToddlerSettings& s) -> double& { return s.loop.timing.mean; }},
+      {"control_interval_spread",
+       [](ToddlerSettings& s) -> double& { return s.loop.timing.spread; }},
+      {"angle_noise", [](ToddlerSettings& s) -> double& { return s.loop.angle_noise; }},
+      {"rate_noise", [](ToddlerSettings& s) -> double& { return s.loop.rate_noise; }},
+      {"disturbance_torque",
+       [](ToddlerSettings& s) -> double& { return s.loop.disturbance_torque; }},
+      {"fall_roll", [](ToddlerSettings& s) -> double& { return s.loop.fall_roll; }},
+      {"fall_pitch", [](ToddlerSettings& s) -> double& { return s.loop.fall_pitch; }},
+  };
   bool take(const std::string& k, py::handle v) {
-    if (k == "slope")
-      robot.ramp_slope = py::cast<double>(v);
-    else if (k == "sole_friction")
-      robot.sole_friction = py::cast<double>(v);
-    else if (k == "timestep")
-      robot.timestep = py::cast<double>(v);
-    else if (k == "control_interval")
-      loop.timing.mean = py::cast<double>(v);
-    else if (k == "control_interval_spread")
-      loop.timing.spread = py::cast<double>(v);
-    else if (k == "angle_noise")
-      loop.angle_noise = py::cast<double>(v);
-    else if (k == "rate_noise")
-      loop.rate_noise = py::cast<double>(v);
-    else if (k == "disturbance_torque")
-      loop.disturbance_torque = py::cast<double>(v);
-    else if (k == "fall_roll")
-      loop.fall_roll = py::cast<double>(v);
-    else if (k == "fall_pitch")
-      loop.fall_pitch = py::cast<double>(v);
-    else
-      return false;
-    return true;
+    for (const auto& [name, field] : kFields) {
+      if (k == name) {
+        field(*this) = py::cast<double>(v);
+        return true;
+      }
+    }
+    return false;
   }
   py::dict to_dict() const {
     py::dict d;
-    d["slope"] = robot.ramp_slope;
-    d["sole_friction"] = robot.sole_friction;
-    d["timestep"] = robot.timestep;
-    d["control_interval"] = loop.timing.mean;
-    d["control_interval_spread"] = loop.timing.spread;
-    d["angle_noise"] = loop.angle_noise;
-    d["rate_noise"] = loop.rate_noise;
-    d["disturbance_torque"] = loop.disturbance_torque;
-    d["fall_roll"] = loop.fall_roll;
-    d["fall_pitch"] = loop.fall_pitch;
+    ToddlerSettings copy = *this;
+    for (const auto& [name, field] : kFields) d[name] = field(copy);
     d["ankle_range"] = robot.ankle_range;
     return d;
   }
