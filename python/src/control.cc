@@ -170,34 +170,36 @@ py::dict fit_to_dict(const analysis::ReturnMapFit& f) {
   return d;
 }
 
+/// (K, S) of an LQR problem as pydrake returns them: the matrices checked for shape (a
+/// ValueError naming the argument), the Riccati equation solved by `solve` without the GIL.
+template <class Solve>
+py::tuple solve_riccati(py::handle A, py::handle B, py::handle Q, py::handle R, Solve solve) {
+  const Eigen::MatrixXd a = to_matrix(A, "A"), b = to_matrix(B, "B", a.rows());
+  const Eigen::MatrixXd q = to_matrix(Q, "Q", a.rows(), a.rows());
+  const Eigen::MatrixXd r = to_matrix(R, "R", b.cols(), b.cols());
+  control::LqrSolution s;
+  {
+    py::gil_scoped_release release;
+    s = solve(a, b, q, r);
+  }
+  return py::make_tuple(to_numpy_matrix(s.K), to_numpy_matrix(s.S));
+}
+
 }  // namespace
 
 void init_control(py::module_& m) {
-  const auto pack = [](const control::LqrSolution& s) {
-    return py::make_tuple(to_numpy_matrix(s.K), to_numpy_matrix(s.S));
-  };
   m.def(
       "lqr",
-      [pack](py::handle A, py::handle B, py::handle Q, py::handle R, double discount_rate) {
-        const Eigen::MatrixXd a = to_matrix(A, "A"), b = to_matrix(B, "B", a.rows());
-        const Eigen::MatrixXd q = to_matrix(Q, "Q", a.rows(), a.rows());
-        const Eigen::MatrixXd r = to_matrix(R, "R", b.cols(), b.cols());
-        py::gil_scoped_release release;
-        const auto s = control::lqr(a, b, q, r, discount_rate);
-        py::gil_scoped_acquire acquire;
-        return pack(s);
+      [](py::handle A, py::handle B, py::handle Q, py::handle R, double discount_rate) {
+        return solve_riccati(A, B, Q, R,
+                             [&](const auto&... m) { return control::lqr(m..., discount_rate); });
       },
       py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("discount_rate") = 0.0);
   m.def(
       "dlqr",
-      [pack](py::handle A, py::handle B, py::handle Q, py::handle R, double discount) {
-        const Eigen::MatrixXd a = to_matrix(A, "A"), b = to_matrix(B, "B", a.rows());
-        const Eigen::MatrixXd q = to_matrix(Q, "Q", a.rows(), a.rows());
-        const Eigen::MatrixXd r = to_matrix(R, "R", b.cols(), b.cols());
-        py::gil_scoped_release release;
-        const auto s = control::dlqr(a, b, q, r, discount);
-        py::gil_scoped_acquire acquire;
-        return pack(s);
+      [](py::handle A, py::handle B, py::handle Q, py::handle R, double discount) {
+        return solve_riccati(A, B, Q, R,
+                             [&](const auto&... m) { return control::dlqr(m..., discount); });
       },
       py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("discount") = 1.0);
   m.def(
