@@ -95,7 +95,7 @@ add_library(gaitlab_headers INTERFACE)
 add_dependencies(gaitlab_headers gaitlab_version)
 target_include_directories(gaitlab_headers INTERFACE ${CMAKE_SOURCE_DIR}/include
                                                      ${CMAKE_BINARY_DIR}/generated)
-# Experiments find their TOML files, plot scripts and data in the source tree.
+# Experiments find their TOML files, figure package (python/gaitlab/plot) and data in the source tree.
 add_library(gaitlab_source_dir INTERFACE)
 target_compile_definitions(gaitlab_source_dir INTERFACE GAITLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

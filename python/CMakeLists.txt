@@ -10,16 +10,30 @@ target_compile_definitions(_gaitlab PRIVATE GAITLAB_PYTHON_VERSION="${PROJECT_VE
 set(GAITLAB_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/gaitlab)
 set_target_properties(_gaitlab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GAITLAB_PYTHON_PACKAGE_DIR})
 
-# The pure-Python files, copied (not linked) so that an installed copy is what the tests saw.
-file(GLOB GAITLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab/*.py)
+# Where Debian's python3 looks for packages installed by hand (/usr/local/lib/python3.X/
+# dist-packages): the first of site.getsitepackages() of that interpreter.
+if(NOT GAITLAB_PYTHON_INSTALL_DIR)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import site; print(site.getsitepackages()[0])"
+                  OUTPUT_VARIABLE GAITLAB_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(GAITLAB_PYTHON_INSTALL_DIR ${GAITLAB_PYTHON_SITE} CACHE PATH
+      "Where `cmake --install --component python` puts the gaitlab package")
+endif()
+# The pure-Python files (gaitlab/*.py and the subpackage gaitlab/plot), copied (not linked) so
+# that an installed copy is what the tests saw.
+file(GLOB GAITLAB_PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab
+     ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab/*.py ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab/plot/*.py)
 set(GAITLAB_PYTHON_COPIES)
-foreach(f ${GAITLAB_PYTHON_FILES})
-  get_filename_component(name ${f} NAME)
+foreach(name ${GAITLAB_PYTHON_FILES})
+  get_filename_component(subdir ${name} DIRECTORY)
   add_custom_command(OUTPUT ${GAITLAB_PYTHON_PACKAGE_DIR}/${name}
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f}
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${GAITLAB_PYTHON_PACKAGE_DIR}/${subdir}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different
+                             ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab/${name}
                              ${GAITLAB_PYTHON_PACKAGE_DIR}/${name}
-                     DEPENDS ${f} VERBATIM)
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab/${name} VERBATIM)
   list(APPEND GAITLAB_PYTHON_COPIES ${GAITLAB_PYTHON_PACKAGE_DIR}/${name})
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/gaitlab/${name}
+          DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab/${subdir} COMPONENT python)
 endforeach()
 add_custom_target(gaitlab_python_files ALL DEPENDS ${GAITLAB_PYTHON_COPIES})
 add_dependencies(_gaitlab gaitlab_python_files)
@@ -34,17 +48,7 @@ if(TARGET gaitlab_viewer)
   add_dependencies(gaitlab_python_viewer gaitlab_viewer)
 endif()
 
-# Where Debian's python3 looks for packages installed by hand (/usr/local/lib/python3.X/
-# dist-packages): the first of site.getsitepackages() of that interpreter.
-if(NOT GAITLAB_PYTHON_INSTALL_DIR)
-  execute_process(COMMAND ${Python_EXECUTABLE} -c "import site; print(site.getsitepackages()[0])"
-                  OUTPUT_VARIABLE GAITLAB_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(GAITLAB_PYTHON_INSTALL_DIR ${GAITLAB_PYTHON_SITE} CACHE PATH
-      "Where `cmake --install --component python` puts the gaitlab package")
-endif()
 install(TARGETS _gaitlab LIBRARY DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab
-        COMPONENT python)
-install(FILES ${GAITLAB_PYTHON_FILES} DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab
         COMPONENT python)
 install(FILES ${GAITLAB_PYTHON_PACKAGE_DIR}/viewer.js
         DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab COMPONENT python OPTIONAL)

@@ -16,6 +16,7 @@
 #include <map>
 #include <mutex>
 
+#include "gaitlab/util/interrupt.h"
 #include "gaitlab/version.h"
 
 extern char** environ;
@@ -200,26 +201,31 @@ RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
   writer.write_text("config.toml", config.to_toml());
 
   std::optional<std::string> skipped;
-  if (experiment.plot_script.empty()) {
-    skipped = "experiment has no plot script";
+  if (experiment.plot_module.empty()) {
+    skipped = "experiment has no figures";
   } else if (!options.plot) {
     skipped = "plotting disabled";
   } else if (!matplotlib_available(options.python)) {
     skipped = "matplotlib not available (install python3-matplotlib)";
     log << "figures skipped: " << *skipped << "\n";
   } else {
-    const fs::path script = options.plot_dir / std::string(experiment.plot_script);
+    const fs::path package = options.python_dir / "gaitlab" / "plot" / "__init__.py";
     std::error_code ec;
-    if (!fs::is_regular_file(script, ec)) {
-      skipped = "plot script not found: " + script.string();
+    if (!fs::is_regular_file(package, ec)) {
+      skipped = "figure package not found: " + package.string();
       log << "figures skipped: " << *skipped << "\n";
     } else {
+      // The package is imported from python_dir first, ahead of any installed copy.
+      static constexpr const char* kLauncher =
+          "import sys; sys.path.insert(0, sys.argv[1]); "
+          "from gaitlab.plot import main; sys.exit(main(sys.argv[2:]))";
       const auto result =
-          run_process({options.python.string(), script.string(), writer.staging_dir().string()});
+          run_process({options.python.string(), "-c", kLauncher, options.python_dir.string(),
+                       writer.staging_dir().string(), std::string(experiment.plot_module)});
       if (result.exit_code != 0) {
         log << result.output;
         if (!result.output.empty() && result.output.back() != '\n') log << "\n";
-        skipped = "plot script " + std::string(experiment.plot_script) + " failed (exit " +
+        skipped = "figures of " + std::string(experiment.plot_module) + " failed (exit " +
                   std::to_string(result.exit_code) + ")";
         log << "figures skipped: " << *skipped << "\n";
       }
@@ -245,6 +251,9 @@ RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
   r["figures"] = outcome.figures;
   r["figures_skipped_reason"] = skipped ? nlohmann::ordered_json(*skipped) : nullptr;
   r["metrics"] = outcome.metrics.to_json();
+  // A stop requested during the run (even one that only cut the figures short) commits nothing.
+  if (util::interrupt_requested())
+    throw util::Interrupted(std::string(experiment.name) + " stopped before it was committed");
   writer.write_json("metrics.json", r);
   writer.commit();
   outcome.dir = writer.destination();

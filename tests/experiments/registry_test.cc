@@ -1,5 +1,5 @@
 // One test over the registry, parameterised over every registered experiment: its committed
-// TOML loads and names it, its plot script exists, and its quick form run on that committed
+// TOML loads and names it, its figure module exists, and its quick form run on that committed
 // configuration reads no key the file leaves out and gives the same numbers at 1 and 2 threads.
 #include <gtest/gtest.h>
 
@@ -30,14 +30,15 @@ io::Config committed_config(const Experiment& e) {
 
 class EveryExperiment : public ::testing::TestWithParam<Experiment> {};
 
-TEST_P(EveryExperiment, CommittedTomlNamesItAndItsPlotScriptExists) {
+TEST_P(EveryExperiment, CommittedTomlNamesItAndItsFigureModuleExists) {
   const Experiment& e = GetParam();
   io::Config c = committed_config(e);
   EXPECT_EQ(c.string("experiment", ""), std::string(e.name));
   EXPECT_EQ(c.integer("seed", 1, 0, std::int64_t{1} << 62), 1) << "the committed seed";
-  ASSERT_FALSE(e.plot_script.empty()) << e.name << " draws no figure";
-  EXPECT_TRUE(fs::exists(source_dir() / "scripts" / "plot" / std::string(e.plot_script)))
-      << e.plot_script;
+  ASSERT_FALSE(e.plot_module.empty()) << e.name << " draws no figure";
+  const fs::path module =
+      source_dir() / "python" / "gaitlab" / "plot" / (std::string(e.plot_module) + ".py");
+  EXPECT_TRUE(fs::exists(module)) << module;
 }
 
 /// Two metrics are the same number (NaN equal to NaN), bit for bit.

@@ -46,7 +46,7 @@ void run_throwing(io::Config& config, RunContext& ctx) {
   throw std::runtime_error("deliberate failure");
 }
 
-const Experiment kFake{"fake", "Fig. 0-1", "A fake experiment", "fake_plot.py", &run_fake};
+const Experiment kFake{"fake", "Fig. 0-1", "A fake experiment", "fake_plot", &run_fake};
 const Experiment kThrowing{"throwing", "Fig. 0-2", "An experiment that throws", "", &run_throwing};
 
 RunOptions options_for(const fs::path& out) {
@@ -184,14 +184,23 @@ class PlotScript : public ::testing::Test {
       GTEST_SKIP() << "/usr/bin/python3 with matplotlib is not installed";
     }
   }
-  /// Installs `body` as the fake experiment's plot script in a plot folder under `tmp`.
+  /// A fake `gaitlab.plot` package under `tmp` whose main(argv) runs `body` as a script with
+  /// sys.argv = [script, RUN_DIR, MODULE], as the runner's launcher calls it.
   RunOptions with_script(const TempDir& tmp, const std::string& body) {
-    const fs::path plot_dir = tmp.path() / "plot";
-    fs::create_directories(plot_dir);
-    std::ofstream(plot_dir / "fake_plot.py") << body;
+    const fs::path package = tmp.path() / "py" / "gaitlab" / "plot";
+    fs::create_directories(package);
+    std::ofstream(package.parent_path() / "__init__.py") << "";
+    std::ofstream(package / "body.py") << body;
+    std::ofstream(package / "__init__.py")
+        << "import os, runpy, sys\n"
+           "def main(argv):\n"
+           "    assert argv[1] == 'fake_plot', argv\n"
+           "    sys.argv = ['body.py'] + list(argv)\n"
+           "    runpy.run_path(os.path.join(os.path.dirname(__file__), 'body.py'))\n"
+           "    return 0\n";
     RunOptions o = options_for(tmp.path() / "out");
     o.plot = true;
-    o.plot_dir = plot_dir;
+    o.python_dir = tmp.path() / "py";
     o.log = &log_;
     return o;
   }
@@ -232,11 +241,11 @@ TEST_F(PlotScript, FailingScriptIsReportedAndTheRunStillCommits) {
 TEST_F(PlotScript, MissingScriptIsReported) {
   TempDir tmp;
   auto o = with_script(tmp, "");
-  o.plot_dir = tmp.path() / "elsewhere";
+  o.python_dir = tmp.path() / "elsewhere";
   auto config = io::Config::from_string("", "fake.toml");
   const auto outcome = run_experiment(kFake, config, o);
   ASSERT_TRUE(outcome.figures_skipped_reason.has_value());
-  EXPECT_NE(outcome.figures_skipped_reason->find("plot script not found"), std::string::npos);
+  EXPECT_NE(outcome.figures_skipped_reason->find("figure package not found"), std::string::npos);
 }
 
 TEST(ExperimentFromConfig, MissingOrUnknownNameListsTheRegisteredOnes) {

@@ -41,13 +41,13 @@ struct RunContext {
 /// One registered experiment. `run` reads and validates its keys from `config`, calls
 /// ctx.parameters_read(), then writes CSV series through ctx.writer and its numbers into
 /// ctx.metrics. The runner then checks for unknown keys again, writes config.toml, draws the
-/// figures with `plot_script` (a file under scripts/plot/, run with /usr/bin/python3 on the
-/// staging folder), writes metrics.json last, and commits.
+/// figures with `plot_module` (a module of the Python package gaitlab.plot, run by
+/// /usr/bin/python3 on the staging folder), writes metrics.json last, and commits.
 struct Experiment {
   std::string_view name;         // "fig3-2": also the TOML file's stem and `experiment` key
   std::string_view thesis_ref;   // "Fig. 3-2"
   std::string_view title;        // one line
-  std::string_view plot_script;  // "fig3-2.py", or empty for none
+  std::string_view plot_module;  // "fig3_2" (python/gaitlab/plot/fig3_2.py), or empty for none
   void (*run)(io::Config& config, RunContext& ctx);
   bool writes_animation = false;  // writes animation.json (io/animation.h) for `gaitlab animate`
 };

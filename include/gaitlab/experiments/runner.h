@@ -23,8 +23,10 @@ struct RunOptions {
   int threads = 1;                    // >= 1
   bool quick = false;                 // passed to the experiment as ctx.quick
   bool resume = false;                // passed to the experiment as ctx.resume
-  bool plot = true;                   // run the experiment's plot script
-  std::filesystem::path plot_dir = GAITLAB_SOURCE_DIR "/scripts/plot";
+  bool plot = true;                   // draw the experiment's figures
+  /// The folder holding the Python package `gaitlab` whose gaitlab.plot draws the figures (the
+  /// source tree's: pure matplotlib, no compiled module needed).
+  std::filesystem::path python_dir = GAITLAB_SOURCE_DIR "/python";
   std::filesystem::path python = "/usr/bin/python3";
   std::ostream* log = nullptr;  // plot-script failures and skip notes; nullptr: std::cerr
 };
@@ -49,8 +51,8 @@ const Experiment& experiment_from_config(io::Config& config);
 ///     recorded in the effective config);
 ///  2. stages a RunWriter for out_dir and calls experiment.run(config, ctx);
 ///  3. config.finish() (unknown keys are a ConfigError), then writes config.toml;
-///  4. draws the figures with the plot script (skipped, with the reason recorded, when python3
-///     or matplotlib is missing or the script fails);
+///  4. draws the figures with gaitlab.plot (skipped, with the reason recorded, when python3
+///     or matplotlib is missing or the drawing fails);
 ///  5. writes metrics.json last and commits the folder.
 /// Any exception (io::ConfigError for bad configuration, others from the experiment or the
 /// writer) propagates, and then nothing is left at out_dir's place: no staging folder, and an

@@ -1,11 +1,12 @@
 """Fig. 6-3: from the start from which Raibert's controller falls (fig6-2), the augmented
 controller with the learned network. Top two rows: the robot's frames shaded darker as time goes
 on, for the original and the augmented controller; bottom: the body and leg angles of both."""
+
 import math
 
-from common import plt, read_csv, run_dir, save
+from ._source import plt
 
-folder = run_dir()
+
 HALF_W, HALF_H = 0.35, 0.15  # body box half-extents [m] (as in animation.json)
 
 
@@ -32,20 +33,22 @@ def draw_frames(ax, frames, color, title):
     ax.set_title(title)
 
 
-fig = plt.figure(figsize=(11, 11))
-draw_frames(fig.add_subplot(3, 1, 1), read_csv(folder, "frames_original.csv"), (0, 0, 0),
-            "Raibert's controller alone (darker = later)")
-draw_frames(fig.add_subplot(3, 1, 2), read_csv(folder, "frames.csv"), (0, 0, 0.6),
-            "Raibert's controller + the learned network, same start")
-traces = fig.add_subplot(3, 1, 3)
-orig = read_csv(folder, "trajectory_original.csv")
-aug = read_csv(folder, "trajectory.csv")
-traces.plot(orig["t"], orig["body_angle"], color="0.5", lw=1.0, label="φ, original")
-traces.plot(orig["t"], orig["leg_angle"], color="0.5", lw=1.0, ls="--", label="θ, original")
-traces.plot(aug["t"], aug["body_angle"], color="tab:blue", lw=1.2, label="φ, augmented")
-traces.plot(aug["t"], aug["leg_angle"], color="tab:blue", lw=1.2, ls="--", label="θ, augmented")
-traces.plot(aug["t"], aug["foot_z"], color="tab:green", lw=0.8, label="foot height, augmented [m]")
-traces.set_xlabel("t [s]")
-traces.set_ylabel("[rad]")
-traces.legend(fontsize=8, loc="best")
-save(fig, folder, "fig6-3.png")
+def draw(src):
+    """Draws the figures of fig6-3 from `src` (a run folder's series: see gaitlab.plot)."""
+    fig = plt.figure(figsize=(11, 11))
+    draw_frames(fig.add_subplot(3, 1, 1), src.csv("frames_original.csv"), (0, 0, 0),
+                "Raibert's controller alone (darker = later)")
+    draw_frames(fig.add_subplot(3, 1, 2), src.csv("frames.csv"), (0, 0, 0.6),
+                "Raibert's controller + the learned network, same start")
+    traces = fig.add_subplot(3, 1, 3)
+    orig = src.csv("trajectory_original.csv")
+    aug = src.csv("trajectory.csv")
+    traces.plot(orig["t"], orig["body_angle"], color="0.5", lw=1.0, label="φ, original")
+    traces.plot(orig["t"], orig["leg_angle"], color="0.5", lw=1.0, ls="--", label="θ, original")
+    traces.plot(aug["t"], aug["body_angle"], color="tab:blue", lw=1.2, label="φ, augmented")
+    traces.plot(aug["t"], aug["leg_angle"], color="tab:blue", lw=1.2, ls="--", label="θ, augmented")
+    traces.plot(aug["t"], aug["foot_z"], color="tab:green", lw=0.8, label="foot height, augmented [m]")
+    traces.set_xlabel("t [s]")
+    traces.set_ylabel("[rad]")
+    traces.legend(fontsize=8, loc="best")
+    src.save(fig, "fig6-3.png")

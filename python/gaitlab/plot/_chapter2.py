@@ -1,7 +1,7 @@
 """Shared drawing for the chapter 2 value-iteration figures (fig2-1, fig2-2, fig2-3): the
 instantaneous cost, the value function J and the greedy policy as images over the state grid,
 with closed-loop trajectories in white (a cross at each start), like thesis Figs. 2-1 to 2-3."""
-from common import plt, read_csv
+from ._source import plt
 
 
 def grid_image(maps, column):
@@ -29,10 +29,10 @@ def unwrap_breaks(xs, vs):
     return out_x, out_v
 
 
-def draw(folder, trajectories, labels, title, name, out):
+def value_maps(src, trajectories, labels, title, name, out):
     """Three panels (cost at u = 0, value, policy) with the trajectories overlaid."""
-    maps = read_csv(folder, "maps.csv")
-    runs = [read_csv(folder, t) for t in trajectories]
+    maps = src.csv("maps.csv")
+    runs = [src.csv(t) for t in trajectories]
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
     panels = [("cost_u0", "instantaneous cost g(x, u = 0)", "viridis"),
               ("value", "value function J", "viridis"),
@@ -52,13 +52,12 @@ def draw(folder, trajectories, labels, title, name, out):
         ax.set_ylabel(labels[1])
         ax.set_title(sub, fontsize=10)
     fig.suptitle(title, fontsize=11)
-    from common import save
-    save(fig, folder, out)
+    src.save(fig, out)
 
 
-def draw_time(folder, trajectory, labels, title, out):
+def time_series(src, trajectory, labels, title, out):
     """The closed-loop trajectory against time: state and input."""
-    run = read_csv(folder, trajectory)
+    run = src.csv(trajectory)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
     top.plot(run["t"], run["position"], label=labels[0])
     top.plot(run["t"], run["velocity"], label=labels[1])
@@ -70,5 +69,4 @@ def draw_time(folder, trajectory, labels, title, out):
     bottom.set_ylabel("input u")
     bottom.set_xlabel("t [s]")
     bottom.grid(alpha=0.3)
-    from common import save
-    save(fig, folder, out)
+    src.save(fig, out)

@@ -1,6 +1,6 @@
 """Shared drawing of the 3D walker experiments (fig4-10, fig5-2, fig5-3): the roll trace and
 the filtered roll limit cycle (Butterworth 8 Hz, computed by gaitlab)."""
-from common import plt
+from ._source import plt
 
 
 def roll_traces(ax, traj):

@@ -1,0 +1,41 @@
+"""Fig. 4-10: the 3D passive walker in MuJoCo: raw roll/pitch/yaw traces, the roll limit cycle
+low-pass filtered at 8 Hz, the return-map eigenvalues on two slopes with bootstrap intervals,
+and the outcome against the initial roll (domain of attraction)."""
+
+from ._source import plt
+from ._walker3d import eigenvalue_bars, limit_cycle, roll_traces
+
+
+def draw(src):
+    """Draws the figures of fig4-10 from `src` (a run folder's series: see gaitlab.plot)."""
+    traj = src.csv("trajectory.csv")
+    filt = src.csv("roll_filtered.csv")
+    basin = src.csv("basin.csv")
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8))
+    roll_traces(axes[0][0], traj)
+    axes[0][0].set_title("Raw traces, passive walker down the ramp")
+    limit_cycle(axes[0][1], filt, "Roll limit cycle (8 Hz low-pass)")
+    ax = axes[1][0]
+    for name, label, color, off in (("eigenvalues_slope_0_027.csv", "0.027 rad", "tab:blue", -0.1),
+                                    ("eigenvalues_slope_0_035.csv", "0.035 rad", "tab:orange", 0.1)):
+        eig = src.csv(name)
+        if eig["rank"]:
+            eigenvalue_bars(ax, eig, label, color, off)
+    ax.axhline(0.88, color="tab:red", ls=":", lw=0.8, label="thesis largest 0.88")
+    ax.axhline(1.0, color="k", lw=0.5)
+    ax.set_xlabel("rank")
+    ax.set_ylabel("|eigenvalue| (95% bootstrap)")
+    ax.set_title("Least-squares return map")
+    ax.legend(fontsize=8)
+    ax = axes[1][1]
+    colors = {0: "tab:green", 1: "tab:blue", 2: "tab:red"}
+    names = {0: "stands", 1: "walks", 2: "falls"}
+    for k in (0, 1, 2):
+        xs = [r for r, o in zip(basin["initial_roll"], basin["outcome"]) if o == k]
+        ax.scatter(xs, [k] * len(xs), color=colors[k], label=names[k])
+    ax.set_yticks([0, 1, 2])
+    ax.set_yticklabels(["stands", "walks", "falls"])
+    ax.set_xlabel("initial roll at rest [rad]")
+    ax.set_title("Domain of attraction in initial roll")
+    src.save(fig, "fig4-10.png")
