@@ -4,8 +4,9 @@
 //   the hopper's mean cost over 20 drops (seed 1) of 8 weight vectors
 //   w_jk = 0.01·(((31j + 17k) mod 101)/50 − 1) (exact in both languages, unlike a sine)
 // at 1 and 2 threads (parallel_for over evaluations, as the bindings and SampledObjective do),
-// each the best of `repeats` (argv[1], default 3) runs; the sum of the row means is printed to
-// check that Python's cost_batch computed the same numbers.
+// each the best of `repeats` (argv[1], default 3) runs, as the Python side times them; the sum of
+// the row means is printed to check that Python's cost_batch computed the same numbers.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,11 +42,14 @@ int main(int argc, char** argv) {
   }
   std::printf("{");
   for (int threads : {1, 2}) {
-    std::vector<double> out(kPoints);
-    const auto t0 = std::chrono::steady_clock::now();
-    parallel::parallel_for(kPoints, threads,
-                           [&](std::size_t i) { out[i] = map(points[i]).next[0]; });
-    std::printf("\"compass_map_10k_s_%d\": %.6f, ", threads, seconds_since(t0));
+    std::vector<analysis::MapResult<3>> out(kPoints);
+    double best = 1e300;
+    for (int r = 0; r < repeats; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      parallel::parallel_for(kPoints, threads, [&](std::size_t i) { out[i] = map(points[i]); });
+      best = std::min(best, seconds_since(t0));
+    }
+    std::printf("\"compass_map_10k_s_%d\": %.6f, ", threads, best);
   }
   const experiments::HopperTask task;
   const auto drops = task.sample_initial_conditions(20, 1);

@@ -1,11 +1,11 @@
 """The overhead of calling gaitlab from Python (issue 17's targets), against bench/python/
 cpp_peer.cc doing the same work in C++:
-  (each the best of 3 runs)
+  (each the best of --repeats runs, default 3, on both sides)
   - 10⁴ compass-gait step-map evaluations (one batch call), 1 and 2 threads;
   - HopperTask.cost_batch of 8 weight vectors over 20 drops, 1 and 2 threads;
   - Toddler-v0 steps per second through step() and simulated time over wall time.
 
-    PYTHONPATH=build/python python3 bench/python/python_overhead.py [--peer build/gaitlab_python_bench_peer]
+    PYTHONPATH=build/python python3 bench/python/python_overhead.py [--repeats 7] [--peer build/gaitlab_python_bench_peer]
 """
 import argparse
 import json
@@ -35,6 +35,7 @@ def main():
     parser.add_argument("--peer", default=os.path.join(here, "..", "..", "build",
                                                         "gaitlab_python_bench_peer"))
     parser.add_argument("--toddler-steps", type=int, default=3000)
+    parser.add_argument("--repeats", type=int, default=3, help="best of this many runs, both sides")
     args = parser.parse_args()
     out = {}
 
@@ -44,7 +45,8 @@ def main():
     i = np.arange(10000)
     X = fp.x + 0.05 * np.column_stack([np.sin(1.1 * i), np.sin(2.3 * i), np.sin(3.7 * i)])
     for threads in (1, 2):
-        out[f"compass_map_10k_s_{threads}"], _ = timed(lambda: step.batch(X, threads=threads))
+        out[f"compass_map_10k_s_{threads}"], _ = timed(lambda: step.batch(X, threads=threads),
+                                                       args.repeats)
 
     task = gaitlab.tasks.HopperTask()
     drops = task.sample_drops(20, seed=1)
@@ -52,7 +54,7 @@ def main():
     j, k = np.arange(8)[:, None], np.arange(n)[None, :]
     W = 0.01 * (((31 * j + 17 * k) % 101) / 50.0 - 1.0)
     for threads in (1, 2):
-        t, J = timed(lambda: task.cost_batch(W, drops, threads=threads))
+        t, J = timed(lambda: task.cost_batch(W, drops, threads=threads), args.repeats)
         out[f"hopper_cost_batch_s_{threads}"] = t
         out[f"hopper_cost_sum_{threads}"] = float(sum(J.tolist()))  # row means, in order
 
@@ -70,7 +72,7 @@ def main():
 
     peer = None
     if os.path.exists(args.peer):
-        peer = json.loads(subprocess.run([args.peer], capture_output=True, text=True,
+        peer = json.loads(subprocess.run([args.peer, str(args.repeats)], capture_output=True, text=True,
                                          check=True).stdout)
     print(f"{'':34s} {'python':>10s} {'c++':>10s} {'ratio':>7s}")
     for key in ("compass_map_10k_s_1", "compass_map_10k_s_2", "hopper_cost_batch_s_1",

@@ -18,7 +18,9 @@ struct PythonModel {
   using State = sim::StateVector<N>;
   py::object obj;
 
-  State derivative(double t, const State& x) const {
+  // noinline: a Python call gains nothing from being inlined, and the integrator's step
+  // (flattened, sim/dopri5.h) would otherwise inline all of pybind11's call machinery.
+  [[gnu::noinline]] State derivative(double t, const State& x) const {
     return State(to_vector<N>(obj.attr("derivative")(t, to_numpy(x)), "derivative(t, x)"));
   }
   std::array<double, K> guards(double t, const State& x) const {

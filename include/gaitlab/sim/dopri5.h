@@ -30,8 +30,12 @@ class Dopri5 {
   /// stage's dependency chain short and avoids the store-to-packet-load stalls that Eigen's
   /// 2-wide packets cost when a model writes its derivative one component at a time
   /// (bench/README.md measures the difference).
-  double attempt(const M& m, double t, const State& x, const State& f0, double h, double rtol,
-                 double atol) {
+  ///
+  /// `flatten` inlines the model's derivative (and all it calls) into the step whatever else
+  /// the translation unit instantiates: in a large unit, such as the Python module's, GCC's
+  /// unit-growth limits otherwise leave it out of line and the step runs ~20% slower.
+  [[gnu::flatten]] double attempt(const M& m, double t, const State& x, const State& f0, double h,
+                                  double rtol, double atol) {
     constexpr int N = State::RowsAtCompileTime;
     constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
     constexpr double a21 = 1.0 / 5;
