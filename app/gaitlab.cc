@@ -1,8 +1,10 @@
 /// The `gaitlab` program: runs the thesis experiments from TOML files.
 ///
 /// Exit codes: 0 success; 2 bad command line or configuration (`error: ...` on stderr);
-/// 1 a run failed (`error: experiment NAME failed: ...`).
+/// 1 a run failed (`error: experiment NAME failed: ...`); 130/143 stopped by SIGINT/SIGTERM
+/// (app/signals.h).
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 #include <thread>
 #include <vector>
@@ -11,7 +13,9 @@
 #include "gaitlab/io/config.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/parallel/mpi.h"
+#include "gaitlab/util/interrupt.h"
 #include "gaitlab/version.h"
+#include "signals.h"
 
 namespace gaitlab::app {
 
@@ -65,7 +69,9 @@ int main(int argc, char** argv) {
       "  gaitlab model toddler --out toddler.xml\n"
       "  gaitlab sim-robot & gaitlab bridge --steps 200 --out out/bridge\n"
       "\n"
-      "Exit codes: 0 success, 1 a run failed, 2 bad command line or configuration.");
+      "Exit codes: 0 success, 1 a run failed, 2 bad command line or configuration, 130/143\n"
+      "stopped by SIGINT/SIGTERM (at the next safe point: checkpoints written, nothing\n"
+      "half-written left; `gaitlab run FILE --resume` continues a run that checkpoints).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,12 +81,20 @@ int main(int argc, char** argv) {
   }
   if (quiet || parallel::mpi_rank() != 0)
     io::Progress::set_default_mode(io::Progress::Mode::kNever);
+  app::install_interrupt_handlers();
 
   try {
     for (const auto& command : commands) {
-      if (command.app->parsed()) return command.execute();
+      if (command.app->parsed()) {
+        const int code = command.execute();
+        return app::interrupt_exit_code() != 0 ? app::interrupt_exit_code() : code;
+      }
     }
     return app::kExitUsage;
+  } catch (const util::Interrupted& e) {
+    std::cerr << "interrupted: " << e.what() << "\n";
+    const int code = app::interrupt_exit_code();
+    return code != 0 ? code : 128 + SIGINT;
   } catch (const app::UsageError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return app::kExitUsage;

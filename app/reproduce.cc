@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "gaitlab/experiments/runner.h"
 #include "gaitlab/io/results.h"
+#include "gaitlab/util/interrupt.h"
 
 namespace gaitlab::app {
 namespace {
@@ -70,6 +71,8 @@ int execute_reproduce(const ReproduceArgs& args) {
       options.threads = args.flags.threads;
       options.quick = args.flags.quick;
       dir = experiments::run_experiment(experiment, config, options).dir;
+    } catch (const util::Interrupted&) {
+      throw;  // the whole reproduce stops; the runs finished so far keep their folders
     } catch (const std::exception& e) {
       error = e.what();
     }

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "gaitlab/experiments/runner.h"
 #include "gaitlab/parallel/mpi.h"
+#include "gaitlab/util/interrupt.h"
 
 namespace gaitlab::app {
 namespace {
@@ -46,6 +47,8 @@ int execute_run(const RunArgs& args) {
     outcome = experiments::run_experiment(experiment, config, options);
   } catch (const io::ConfigError&) {
     throw;
+  } catch (const util::Interrupted&) {
+    throw;
   } catch (const std::exception& e) {
     throw std::runtime_error("experiment " + name + " failed: " + e.what());
   }
@@ -77,8 +80,9 @@ Command add_run_command(CLI::App& parent) {
   cmd->add_option("-o,--out", args->out, "Output folder (default out/<experiment>)");
   add_run_flags(*cmd, args->flags);
   cmd->add_flag("--resume", args->resume,
-                "Continue an interrupted run from its checkpoints (experiments that write them, "
-                "e.g. hopper-search); the result equals an uninterrupted run's");
+                "Continue an interrupted or killed run from its checkpoints (the experiments "
+                "that write them: hopper-search, fig5-4, toddler-adaptation); the result equals "
+                "an uninterrupted run's");
   return {cmd, [args] { return execute_run(*args); }};
 }
 

@@ -75,12 +75,8 @@ py::dict value_iteration(const P& plant,
     while (k + 1 < static_cast<int>(actions.size()) && actions[k] != u) ++k;
     return cost(index, k);
   };
-  control::ValueIterationResult r;
-  {
-    py::gil_scoped_release release;
-    control::ValueIteration<P> vi(plant, grid, actions, lookup, o);
-    r = vi.solve();
-  }
+  const control::ValueIteration<P> vi(plant, grid, actions, lookup, o);
+  const control::ValueIterationResult r = interruptible([&] { return vi.solve(); });
   std::vector<py::ssize_t> shape;
   for (int d = 0; d < D; ++d) shape.push_back(grid.axis(d).points);
   Array J(shape);

@@ -207,9 +207,9 @@ void init_hopper(py::module_& m) {
               for (int j = 0; j < n; ++j) rows[i][j] = w(static_cast<Eigen::Index>(i), j);
             }
             std::vector<double> costs(M * D);
-            parallel_chunks(
-                M * D, threads,
-                [&](std::size_t k) { costs[k] = t.rollout(rows[k / D], ics[k % D]).cost; }, 64);
+            parallel_batch(M * D, threads, [&](std::size_t k) {
+              costs[k] = t.rollout(rows[k / D], ics[k % D]).cost;
+            });
             Array out(static_cast<py::ssize_t>(M));
             for (std::size_t i = 0; i < M; ++i) {
               double s = 0;

@@ -213,6 +213,7 @@ void write_learned(RunContext& ctx, const w3::LearningParams& p, const w3::SeedR
 
 void run_fig5_4(io::Config& config, RunContext& ctx) {
   w3::LearningParams p = w3::read_learning(config);
+  p.resume = ctx.resume;  // `gaitlab run --resume`
   ctx.parameters_read();
   if (p.measure_desired) p.learner.learner.desired_rate = w3::passive_desired_rate(p, ctx.seed);
   ctx.metrics->add("desired_rate", p.learner.learner.desired_rate, "rad/s").note =

@@ -240,6 +240,7 @@ void report_changes(RunContext& ctx, const w3::LearningParams& p, const Adaptati
 
 void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
   w3::LearningParams p = w3::read_learning(config);
+  p.resume = ctx.resume;  // `gaitlab run --resume`
   const AdaptationParams a = read_adaptation(config);
   ctx.parameters_read();
   io::Metrics& m = *ctx.metrics;

@@ -18,6 +18,7 @@
 
 #include "gaitlab/io/results.h"
 #include "gaitlab/parallel/mpi.h"
+#include "gaitlab/util/interrupt.h"
 #include "gaitlab/util/random.h"
 
 namespace gaitlab::optimization {
@@ -315,6 +316,9 @@ SearchResult minimize(const Objective& J, std::vector<double> w0, const SearchOp
   } catch (const Interrupted&) {
     rec.save(false);
     return rec.take();
+  } catch (const util::Interrupted&) {
+    rec.save(false);  // the evaluations done so far; --resume replays them
+    throw;
   }
   rec.save(true);
   return rec.take();

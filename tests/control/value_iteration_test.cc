@@ -114,6 +114,21 @@ TEST(ValueIteration, ResultIsIndependentOfThreadCount) {
   EXPECT_EQ(one.policy, two.policy);
 }
 
+TEST(ValueIteration, AnInterruptStopsAfterTheSweepAtAnyThreadCount) {
+  for (int threads : {1, 2}) {
+    const Fig21Setup setup(threads, 31);
+    util::request_interrupt();
+    try {
+      setup.vi.solve();
+      ADD_FAILURE() << "expected util::Interrupted at " << threads << " threads";
+    } catch (const util::Interrupted& e) {
+      EXPECT_STREQ(e.what(), "value iteration interrupted after 1 sweeps");
+    }
+    util::clear_interrupt();
+    EXPECT_TRUE(setup.vi.solve().converged);  // the request, withdrawn, stops nothing
+  }
+}
+
 TEST(ValueIteration, BarycentricAgreesWithMultilinear) {
   const StateGrid<2> grid({GridAxis{-4, 4, 61}, GridAxis{-4, 4, 61}});
   auto make = [&](Interpolation how) {

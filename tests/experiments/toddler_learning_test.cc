@@ -48,10 +48,11 @@ io::Config quick_config(const char* file,
 }
 
 /// One fig5-4 run into `dir` (kept), with its metrics.
-io::Metrics run_into(const fs::path& dir, io::Config& config) {
+io::Metrics run_into(const fs::path& dir, io::Config& config, bool resume = false) {
   io::Metrics metrics;
   io::RunWriter writer(dir);
   RunContext ctx{1, 2, true, &writer, &metrics, &config};
+  ctx.resume = resume;
   run_fig5_4(config, ctx);
   config.finish();
   writer.commit();
@@ -116,10 +117,8 @@ TEST(Fig54, ResumedFromCheckpointsEqualsUninterrupted) {
   EXPECT_THROW(run_into(tmp.path() / "resumed", interrupted), std::runtime_error);
   EXPECT_FALSE(fs::exists(tmp.path() / "resumed" / "learning_curve.csv"));
   EXPECT_TRUE(fs::exists(tmp.path() / "resumed.checkpoints" / "seed-0.json"));
-  auto resume = small;
-  resume.emplace_back("run.resume", "true");
-  io::Config resumed = quick_config("fig5-4.toml", resume);
-  run_into(tmp.path() / "resumed", resumed);
+  io::Config resumed = quick_config("fig5-4.toml", small);
+  run_into(tmp.path() / "resumed", resumed, /*resume=*/true);
 
   for (const char* f : {"learning_curve.csv", "learned_policy.json", "learned_value.json"}) {
     EXPECT_EQ(read_file(tmp.path() / "straight" / f), read_file(tmp.path() / "resumed" / f)) << f;

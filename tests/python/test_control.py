@@ -49,6 +49,39 @@ def test_linearize_the_pendulum_at_the_upright_and_a_python_function():
     np.testing.assert_allclose(B2, B, atol=1e-6)
 
 
+@pytest.mark.parametrize("threads", [1, 2])
+def test_ctrl_c_stops_one_long_value_iteration_between_sweeps(threads):
+    """One call, no chunks: the solve stops at its next sweep and KeyboardInterrupt is raised,
+    and a solve after it runs to the end (the stop request was withdrawn)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    code = ("import sys, numpy as np, gaitlab\n"
+            "from gaitlab import control, models\n"
+            "cost = lambda X, U: (X ** 2).sum(axis=1)[:, None] + 0.1 * (U[:, 0] ** 2)[None, :]\n"
+            "def solve(sweeps):\n"
+            "    return control.value_iteration(models.DoubleIntegrator(max_force=1),\n"
+            "        [(-2, 2, 301), (-2, 2, 301)], np.linspace(-1, 1, 3), cost, dt=0.1,\n"
+            "        discount=0.999999, tolerance=1e-300, max_sweeps=sweeps,\n"
+            f"        threads={threads})\n"
+            "print('start', flush=True)\n"
+            "try:\n"
+            "    solve(10 ** 8)\n"
+            "    print('ran to the end', flush=True)\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted', flush=True)\n"
+            "print('after', solve(3)['sweeps'], flush=True)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(1.0)
+    t0 = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert time.perf_counter() - t0 < 5, "not stopped within a few sweeps"
+    assert out.split("\n")[:2] == ["interrupted", "after 3"], out
+
+
 def test_value_iteration_on_the_double_integrator_pushes_toward_the_origin():
     def cost(X, U):
         return (X ** 2).sum(axis=1)[:, None] + 0.1 * (U[:, 0] ** 2)[None, :]

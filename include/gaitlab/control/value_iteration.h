@@ -27,6 +27,7 @@
 #include "gaitlab/control/controlled_model.h"
 #include "gaitlab/control/grid.h"
 #include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/util/interrupt.h"
 
 namespace gaitlab::control {
 
@@ -138,7 +139,8 @@ class ValueIteration {
     return y;
   }
 
-  /// Runs sweeps from J0 (zeros when empty) until converged or max_sweeps.
+  /// Runs sweeps from J0 (zeros when empty) until converged or max_sweeps. Throws
+  /// util::Interrupted after the sweep during which util::request_interrupt() was called.
   ValueIterationResult solve(std::vector<double> J0 = {}) const {
     const std::int32_t n = grid_.size();
     if (J0.empty()) J0.assign(n, 0.0);
@@ -153,13 +155,15 @@ class ValueIteration {
     std::vector<double>* cur = &J0;
     std::vector<double>* nxt = &next;
     bool done = false;
+    bool interrupted = false;
     int sweeps = 0;
     double max_change = 0;
     auto on_sweep_end = [&]() noexcept {
       max_change = *std::max_element(thread_change.begin(), thread_change.end());
       ++sweeps;
       std::swap(cur, nxt);
-      done = max_change <= opt_.tolerance || sweeps >= opt_.max_sweeps;
+      interrupted = util::interrupt_requested();
+      done = max_change <= opt_.tolerance || sweeps >= opt_.max_sweeps || interrupted;
     };
     // Nodes are handed out in chunks from a shared counter, so a thread the OS deschedules does
     // not hold the others up at the barrier. A Jacobi sweep's values do not depend on which
@@ -194,6 +198,10 @@ class ValueIteration {
       for (int t = 1; t < T; ++t) pool.emplace_back(worker, t);
       worker(0);
       for (auto& th : pool) th.join();
+    }
+    if (interrupted) {
+      throw util::Interrupted("value iteration interrupted after " + std::to_string(sweeps) +
+                              " sweeps");
     }
     r.sweep_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "gaitlab/util/interrupt.h"
+
 namespace gaitlab::parallel {
 
 /// The number of worker threads to use for `requested` (<= 0 means all hardware threads).
@@ -22,12 +24,20 @@ inline int resolve_threads(int requested) {
 /// Calls body(i) for every i in [0, n) on `threads` threads (the caller's thread is one of
 /// them), handing out indices in chunks of `chunk` from a shared counter. The first exception
 /// thrown by a body stops the hand-out and is rethrown here after all threads have joined.
+/// A stop requested with util::request_interrupt() is such an exception: util::Interrupted,
+/// thrown before the next chunk starts (the bodies running finish first).
 template <class Body>
 void parallel_for(std::size_t n, int threads, Body&& body, std::size_t chunk = 1) {
   threads = std::max(1, threads);
   chunk = std::max<std::size_t>(1, chunk);
+  const auto check_interrupt = [] {
+    if (util::interrupt_requested()) throw util::Interrupted("interrupted");
+  };
   if (threads == 1 || n <= chunk) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i % chunk == 0) check_interrupt();
+      body(i);
+    }
     return;
   }
   std::atomic<std::size_t> next{0};
@@ -40,6 +50,7 @@ void parallel_for(std::size_t n, int threads, Body&& body, std::size_t chunk = 1
       if (begin >= n) return;
       const std::size_t end = std::min(n, begin + chunk);
       try {
+        check_interrupt();
         for (std::size_t i = begin; i < end; ++i) body(i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);

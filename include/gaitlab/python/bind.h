@@ -16,21 +16,28 @@
 ///
 /// Conventions (numpy side): float64, batch first, fresh C-contiguous arrays out, any
 /// array-like in, a wrong shape a ValueError naming the argument. std::invalid_argument becomes
-/// ValueError and std::runtime_error RuntimeError (pybind11's translation). Long loops run with
-/// the GIL released in chunks; between chunks the GIL is taken back and Ctrl-C
-/// (PyErr_CheckSignals) raises KeyboardInterrupt.
+/// ValueError and std::runtime_error RuntimeError (pybind11's translation). Long calls run on a
+/// worker thread with the GIL released (interruptible, parallel_batch) while the calling thread
+/// looks for Ctrl-C (PyErr_CheckSignals), which stops them and raises KeyboardInterrupt.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <complex>
+#include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -46,6 +53,7 @@
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/simulate.h"
+#include "gaitlab/util/interrupt.h"
 
 namespace gaitlab::python {
 
@@ -163,21 +171,63 @@ inline py::array_t<std::complex<double>> to_numpy(const Eigen::VectorXcd& v) {
   return a;
 }
 
-/// Calls body(i) for i in [0, n) on `threads` threads with the GIL released, in chunks; between
-/// chunks it takes the GIL back and raises KeyboardInterrupt on Ctrl-C. Each index writes its
-/// own slot, so results are the same at any thread count.
-template <class Body>
-void parallel_chunks(std::size_t n, int threads, Body&& body, std::size_t chunk = 512) {
-  if (threads < 1)
-    throw std::invalid_argument("threads: must be >= 1, got " + std::to_string(threads));
-  for (std::size_t begin = 0; begin < n; begin += chunk) {
-    const std::size_t count = std::min(chunk, n - begin);
+/// Runs fn() (one long C++ computation that touches no Python object and stops at its safe
+/// points when util::interrupt_requested()) on a worker thread while this thread, which holds
+/// the GIL only to look, checks for Ctrl-C every 20 ms. On Ctrl-C the computation is asked to
+/// stop, and KeyboardInterrupt is raised once it has; otherwise fn's result or exception.
+template <class F>
+auto interruptible(F&& fn) -> decltype(fn()) {
+  using R = decltype(fn());
+  std::optional<R> result;
+  std::exception_ptr error;
+  std::mutex mutex;
+  std::condition_variable finished_cv;
+  bool finished = false;
+  std::thread worker([&] {
+    try {
+      result.emplace(fn());
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const std::lock_guard lock(mutex);
+    finished = true;
+    finished_cv.notify_one();
+  });
+  bool signalled = false;
+  for (;;) {
     {
       py::gil_scoped_release release;
-      parallel::parallel_for(count, threads, [&](std::size_t i) { body(begin + i); });
+      std::unique_lock lock(mutex);
+      if (finished_cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return finished; })) {
+        break;
+      }
     }
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (!signalled && PyErr_CheckSignals() != 0) {
+      signalled = true;  // the Python error (KeyboardInterrupt) is set; raised below
+      util::request_interrupt();
+    }
   }
+  worker.join();
+  if (signalled) {
+    util::clear_interrupt();
+    throw py::error_already_set();
+  }
+  if (error) std::rethrow_exception(error);
+  return std::move(*result);
+}
+
+/// Calls body(i) for i in [0, n) on `threads` threads with the GIL released, as one
+/// parallel::parallel_for (interruptible: Ctrl-C stops it between indices and raises
+/// KeyboardInterrupt). Each index writes its own slot, so results are the same at any thread
+/// count.
+template <class Body>
+void parallel_batch(std::size_t n, int threads, Body&& body) {
+  if (threads < 1)
+    throw std::invalid_argument("threads: must be >= 1, got " + std::to_string(threads));
+  interruptible([&] {
+    parallel::parallel_for(n, threads, body);
+    return true;
+  });
 }
 
 /// Integrator settings from keyword arguments (the names of sim::SimulationOptions' fields).
@@ -320,7 +370,7 @@ py::class_<Map> bind_return_map(py::module_& m, const char* name, const char* do
       [](const Map& map, py::handle xs, int threads) {
         const auto points = to_batch<K>(xs, "x");
         std::vector<analysis::MapResult<K>> out(points.size());
-        parallel_chunks(points.size(), threads, [&](std::size_t i) { out[i] = map(points[i]); });
+        parallel_batch(points.size(), threads, [&](std::size_t i) { out[i] = map(points[i]); });
         py::array_t<bool> returned(static_cast<py::ssize_t>(out.size()));
         Array period(static_cast<py::ssize_t>(out.size()));
         std::vector<Coords> next(out.size());
@@ -402,7 +452,7 @@ py::class_<Map> bind_return_map(py::module_& m, const char* name, const char* do
         const auto fps = to_batch<K>(fixed_points, "fixed_points");
         py::array_t<int> labels(shape);
         int* out = labels.mutable_data();
-        parallel_chunks(grid.size(), threads, [&](std::size_t i) {
+        parallel_batch(grid.size(), threads, [&](std::size_t i) {
           out[i] = analysis::classify_by_iteration(
               map, Coords(grid.point(i)), std::span<const Coords>(fps), max_iterations, tolerance);
         });

@@ -121,7 +121,6 @@ void read_run(io::Config& r, LearningParams& p) {
   p.standing_time = r.number("standing_time", p.standing_time, io::Range::greater_than(0));
   p.checkpoint_interval =
       r.number("checkpoint_interval", p.checkpoint_interval, io::Range::greater_than(0));
-  p.resume = r.boolean("resume", p.resume);
   p.interrupt_after_trials =
       count(r, "interrupt_after_trials", p.interrupt_after_trials, 0, 100000000);
 }

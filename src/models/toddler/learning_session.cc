@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gaitlab/util/interrupt.h"
+
 namespace gaitlab::models::walker3d {
 
 using control::ToddlerLearner;
@@ -244,10 +246,15 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
         save(rate);
         since_checkpoint = 0;
       }
+      if (util::interrupt_requested()) {
+        save(rate);
+        throw util::Interrupted("learning interrupted after " + std::to_string(run.trials) +
+                                " trials, checkpoint kept; continue with --resume");
+      }
       if (p.interrupt_after_trials > 0 && run.trials >= p.interrupt_after_trials) {
         save(rate);
         throw std::runtime_error(std::string("interrupted after ") + std::to_string(run.trials) +
-                                 " trials (run.interrupt_after_trials); resume with run.resume");
+                                 " trials (run.interrupt_after_trials); continue with --resume");
       }
       start_trial(rate);
     }

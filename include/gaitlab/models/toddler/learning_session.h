@@ -65,7 +65,7 @@ struct LearningParams {
   double table_disturbance = 0.02;  // std of D(t) on the robot in those trials [N m]
   double standing_time = 15;        // [s] of Fig. 5-5
   double checkpoint_interval = 60;  // simulated seconds between checkpoints [s]
-  bool resume = false;              // continue from the checkpoints of an interrupted run
+  bool resume = false;  // continue from the checkpoints of an interrupted run (--resume)
   // The sagittal plane under 5.3.3's velocity controller (thesis 5.6 learns with it on).
   std::optional<control::VelocityController::Params> sagittal;
   int interrupt_after_trials = 0;  // > 0: stop (throw) after this many trials (tests resume)
@@ -162,8 +162,9 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r);
 /// Learns on Toddler from the learner's current state (blank, or with a kept value estimate)
 /// for up to `max_steps` updates; stops at convergence when `stop_at_convergence`. Checkpoints
 /// the learner and the record at trial boundaries to `checkpoint` (if not empty) and resumes
-/// from it when p.resume and it exists. Throws std::runtime_error after
-/// p.interrupt_after_trials trials (> 0), with the checkpoint written.
+/// from it when p.resume and it exists. At the first trial boundary after
+/// util::request_interrupt() it writes the checkpoint and throws util::Interrupted; it throws
+/// std::runtime_error after p.interrupt_after_trials trials (> 0), with the checkpoint written.
 SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, control::ToddlerLearner& learner,
                    int max_steps, bool stop_at_convergence, const std::string& checkpoint,
                    io::Progress* progress);

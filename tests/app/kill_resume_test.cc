@@ -1,0 +1,218 @@
+// Runs that are really killed (SIGKILL at seeded random moments) or stopped (SIGINT, SIGTERM)
+// and then continued with `gaitlab run --resume` end with the files of an uninterrupted run,
+// byte for byte; a stopped run exits 130/143 and leaves neither a half-written output folder nor
+// a staging folder, only its checkpoints (issue 16).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../support/test_support.h"
+
+extern char** environ;
+
+namespace {
+namespace fs = std::filesystem;
+using gaitlab::testing_support::read_file;
+using gaitlab::testing_support::TempDir;
+using Clock = std::chrono::steady_clock;
+
+/// A search of a few seconds: 3 initial conditions, 1.5 s rollouts, 1000 evaluations per method,
+/// a checkpoint every 10.
+constexpr const char* kSearch = R"(experiment = "hopper-search"
+seed = 5
+[rollout]
+horizon = 1.5
+[search]
+initial_conditions = 3
+simulations = 3000
+checkpoint_every = 10
+)";
+
+/// A running `gaitlab --quiet run CONFIG --out OUT ARGS...`, its output in `log`.
+class Child {
+ public:
+  Child(const fs::path& config, const fs::path& out, const fs::path& log,
+        std::vector<std::string> args) {
+    std::vector<std::string> argv = {GAITLAB_BINARY,  "--quiet", "run",
+                                     config.string(), "--out",   out.string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<char*> raw;
+    for (auto& a : argv) raw.push_back(a.data());
+    raw.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    const int rc = posix_spawn(&pid_, raw[0], &actions, nullptr, raw.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) throw std::runtime_error("posix_spawn failed");
+  }
+  ~Child() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  void signal(int sig) const { ::kill(pid_, sig); }
+  /// Whether it is still running.
+  bool running() {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      status_ = status;
+      return false;
+    }
+    return true;
+  }
+  /// Waits for the end; the raw wait status.
+  int wait() {
+    if (pid_ > 0) {
+      ::waitpid(pid_, &status_, 0);
+      pid_ = -1;
+    }
+    return status_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+};
+
+fs::path write_file(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// Every file of a finished run but metrics.json (whose timings differ), and the metrics that
+/// are results (not timings, rates or counts of replayed evaluations), for comparison.
+std::map<std::string, std::string> results_of(const fs::path& run) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(run)) {
+    const std::string name = e.path().filename().string();
+    if (name == "metrics.json" || name.ends_with(".png")) continue;
+    out[name] = read_file(e.path());
+  }
+  const auto m = nlohmann::json::parse(read_file(run / "metrics.json"));
+  for (const auto& [name, metric] : m["metrics"].items()) {
+    const bool incidental =
+        name.find("time") != std::string::npos || name.find("per_s") != std::string::npos ||
+        name.find("replayed") != std::string::npos || name.find("seconds") != std::string::npos;
+    if (!incidental) out["metric " + name] = metric["value"].dump();
+  }
+  return out;
+}
+
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  const auto ra = results_of(a);
+  const auto rb = results_of(b);
+  ASSERT_FALSE(ra.empty());
+  for (const auto& [name, text] : ra) {
+    ASSERT_TRUE(rb.contains(name)) << name;
+    EXPECT_EQ(text, rb.at(name)) << name << " differs";
+  }
+  EXPECT_EQ(ra.size(), rb.size());
+}
+
+/// No `.partial-PID` staging folder is left in `dir`.
+void expect_no_staging(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
+  }
+}
+
+class KillAndResume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    config_ = write_file(dir_.path() / "search.toml", kSearch);
+    Child whole(config_, dir_.path() / "whole", dir_.path() / "whole.log", {"--threads", "2"});
+    const auto t0 = Clock::now();
+    ASSERT_EQ(whole.wait(), 0) << read_file(dir_.path() / "whole.log");
+    whole_seconds_ = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  TempDir dir_;
+  fs::path config_;
+  double whole_seconds_ = 0;
+};
+
+// SIGKILL gives the program no chance to clean up: the checkpoints (written atomically) and the
+// next run's removal of the dead process's staging folder are all there is.
+TEST_F(KillAndResume, SearchKilledAtRandomMomentsResumesToTheUninterruptedFiles) {
+  std::mt19937_64 rng(20261220);
+  const fs::path out = dir_.path() / "killed";
+  int kills = 0;
+  for (int round = 0; round < 4; ++round) {
+    Child run(config_, out, dir_.path() / "killed.log",
+              round == 0 ? std::vector<std::string>{"--threads", "2"}
+                         : std::vector<std::string>{"--threads", "2", "--resume"});
+    if (round < 3) {
+      // A moment within the first 80% of a whole run's time, drawn from the fixed seed.
+      std::uniform_real_distribution<double> when(0.05, 0.8);
+      std::this_thread::sleep_for(std::chrono::duration<double>(when(rng) * whole_seconds_));
+      if (run.running()) {
+        run.signal(SIGKILL);
+        const int status = run.wait();
+        if (WIFSIGNALED(status)) ++kills;
+        EXPECT_FALSE(fs::exists(out / "metrics.json"));
+        continue;
+      }
+    }
+    ASSERT_EQ(run.wait(), 0) << read_file(dir_.path() / "killed.log");
+    break;
+  }
+  ASSERT_TRUE(fs::exists(out / "metrics.json")) << read_file(dir_.path() / "killed.log");
+  EXPECT_GE(kills, 1) << "no kill landed while the run was going: the run is too short";
+  expect_same_results(dir_.path() / "whole", out);
+  expect_no_staging(dir_.path());
+  EXPECT_FALSE(fs::exists(out.string() + ".checkpoint")) << "checkpoints outlive the run";
+}
+
+TEST_F(KillAndResume, SigintAndSigtermStopCleanlyWithTheirExitCodesAndResumeExactly) {
+  const fs::path out = dir_.path() / "stopped";
+  fs::create_directories(out);
+  write_file(out / "earlier.txt", "the previous results");  // must survive a stopped run
+  for (const int sig : {SIGINT, SIGTERM}) {
+    Child run(config_, out, dir_.path() / "stopped.log",
+              sig == SIGINT ? std::vector<std::string>{"--threads", "2"}
+                            : std::vector<std::string>{"--threads", "2", "--resume"});
+    // Stop it once it has written a checkpoint (or after a third of a whole run's time).
+    const auto t0 = Clock::now();
+    while (!fs::exists(out.string() + ".checkpoint") &&
+           Clock::now() - t0 < std::chrono::duration<double>(whole_seconds_ / 3)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(whole_seconds_ / 10));
+    ASSERT_TRUE(run.running()) << "finished before the signal: the run is too short";
+    run.signal(sig);
+    const auto sent = Clock::now();
+    const int status = run.wait();
+    const double took = std::chrono::duration<double>(Clock::now() - sent).count();
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << read_file(dir_.path() / "stopped.log");
+    EXPECT_LT(took, 10.0) << "no safe point reached soon after the signal";
+    EXPECT_NE(read_file(dir_.path() / "stopped.log").find("interrupted"), std::string::npos);
+    EXPECT_EQ(read_file(out / "earlier.txt"), "the previous results");
+    EXPECT_FALSE(fs::exists(out / "metrics.json"));
+    EXPECT_TRUE(fs::exists(out.string() + ".checkpoint"));
+    expect_no_staging(dir_.path());
+  }
+  Child last(config_, out, dir_.path() / "stopped.log", {"--threads", "1", "--resume"});
+  ASSERT_EQ(last.wait(), 0) << read_file(dir_.path() / "stopped.log");
+  expect_same_results(dir_.path() / "whole", out);
+}
+
+}  // namespace
