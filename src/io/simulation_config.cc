@@ -9,6 +9,10 @@ sim::SimulationOptions read_integrator(Config& c) {
   o.integrator.rtol = o.integrator.atol = tol;
   o.events.time_tolerance = tol;
   o.t_final = i.number("max_return_time", o.t_final, Range::open(0, 1e5));
+  // Adaptive methods only: [integrator] sets a tolerance, not a step.
+  if (i.string("method", "dopri5", {"dopri5", "dop853"}) == "dop853") {
+    o.integrator.method = sim::Method::kDormandPrince853;
+  }
   return o;
 }
 

@@ -21,6 +21,8 @@ class Dopri5 {
   using State = typename M::State;
   static constexpr int kOrder = 5;
   static constexpr bool kHasErrorEstimate = true;
+  /// Derivative evaluations per attempt(): 5 new stages and the end point's derivative.
+  static constexpr int kStepEvaluations = 6;
 
   /// Takes one step of size h; returns the mean square of the scaled error (<= 1 means
   /// acceptable; the square root is left to the caller, which needs only its logarithm).

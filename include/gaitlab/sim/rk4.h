@@ -13,6 +13,8 @@ class Rk4 {
   using State = typename M::State;
   static constexpr int kOrder = 4;
   static constexpr bool kHasErrorEstimate = false;
+  /// Derivative evaluations per attempt(): 3 new stages and the end point's derivative.
+  static constexpr int kStepEvaluations = 4;
 
   /// Takes one step of size h from (t, x) with f0 = f(t, x); always "acceptable" (returns a
   /// zero error, in the same mean-square units as Dopri5::attempt).

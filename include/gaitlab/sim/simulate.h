@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "gaitlab/sim/dop853.h"
 #include "gaitlab/sim/dopri5.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/rk4.h"
@@ -24,8 +25,9 @@ namespace gaitlab::sim {
 
 /// The integration method.
 enum class Method {
-  kDormandPrince45,  // adaptive (or fixed-step) 5th order with 4th-order dense output
-  kRungeKutta4,      // fixed-step 4th order with cubic Hermite dense output
+  kDormandPrince45,   // adaptive (or fixed-step) 5th order with 4th-order dense output
+  kRungeKutta4,       // fixed-step 4th order with cubic Hermite dense output
+  kDormandPrince853,  // adaptive (or fixed-step) 8th order (Hairer's DOP853), 7th-order dense
 };
 
 /// How a run ended.
@@ -52,7 +54,7 @@ constexpr bool is_normal_end(Status s) {
 /// Integrator settings. Tolerances apply per component: |err_i| <= atol + rtol·|x_i|.
 struct IntegratorOptions {
   Method method = Method::kDormandPrince45;
-  bool adaptive = true;     // only kDormandPrince45 can adapt
+  bool adaptive = true;     // kRungeKutta4 cannot adapt (it has no error estimate)
   double rtol = 1e-10;      // relative tolerance, > 0
   double atol = 1e-10;      // absolute tolerance, > 0
   double initial_step = 0;  // first step [time]; 0 picks one from the dynamics
@@ -158,6 +160,21 @@ int stop_count(const Stop& stop) {
   }
 }
 
+/// The step-size controller's constants for a stepper, Hairer's defaults for each method:
+/// DOPRI5 (dopri5.f) a PI controller with beta = 0.04, err^(1/5 − 0.75·beta), the step
+/// growing at most 10× and shrinking at most 5×; DOP853 (dop853.f) beta = 0, err^(1/8),
+/// growing at most 6× and shrinking at most 3×. Both exponents start from 1/kOrder: both
+/// error norms scale like h^kOrder (for DOP853's combined 5th/3rd-order estimate see
+/// Dop853::attempt).
+template <class Stepper>
+struct StepControl {
+  static constexpr bool kEighth = Stepper::kOrder == 8;
+  static constexpr double kBeta = kEighth ? 0.0 : 0.04;
+  static constexpr double kExpo = 1.0 / Stepper::kOrder - kBeta * 0.75;
+  static constexpr double kMinFactor = kEighth ? 1.0 / 6 : 0.1;      // h / h_new, accepted
+  static constexpr double kMaxFactor = kEighth ? 1.0 / 0.333 : 5.0;  // h / h_new
+};
+
 template <ContinuousModel M, class Stepper, class Stop>
 SimulationResult<typename M::State> run(const M& model, const typename M::State& x0, double t0,
                                         const SimulationOptions& opt, const Stop& stop) {
@@ -218,6 +235,9 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     }
   };
   auto finish = [&](Status status) {
+    if constexpr (requires { stepper.dense_evaluations(); }) {
+      r.derivative_evaluations += stepper.dense_evaluations();
+    }
     r.status = status;
     r.t = t;
     r.x = x;
@@ -266,7 +286,7 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     }
 
     const double err_sq = stepper.attempt(model, t, x, f, h_try, io.rtol, io.atol);
-    r.derivative_evaluations += Stepper::kHasErrorEstimate ? 6 : 4;
+    r.derivative_evaluations += Stepper::kStepEvaluations;
     const State& x1 = stepper.state();
     if (!std::isfinite(err_sq) || !x1.allFinite() || !stepper.derivative().allFinite()) {
       // A non-finite trial step may only mean the step was too large; shrink a few times
@@ -279,27 +299,29 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     }
     nonfinite_attempts = 0;
     if (adaptive) {
-      // PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, factors [0.2, 10])
-      // with a dead band: a step accepted with 0.3 <= err <= 1 keeps h, like Boost.Odeint's
-      // controller does, so the common case puts no arithmetic between one step's error and
-      // the next step's start. Elsewhere err^0.17 / err_old^0.04 is formed in base-2
-      // logarithms with the libm-free approximations of step_control.h.
-      constexpr double kBeta = 0.04, kSafe = 0.9, kExpo = 0.2 - kBeta * 0.75;
-      // The band's lower edge sits below the PI controller's equilibrium, err ≈ 0.9^(1/0.13)
-      // ≈ 0.44, so that steady stepping mostly stays inside the band.
+      // PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, factors [0.2, 10];
+      // DOP853: see StepControl) with a dead band: a step accepted with 0.3 <= err <= 1 keeps
+      // h, like Boost.Odeint's controller does, so the common case puts no arithmetic between
+      // one step's error and the next step's start. Elsewhere err^0.17 / err_old^0.04 (DP5)
+      // is formed in base-2 logarithms with the libm-free approximations of step_control.h.
+      using Control = StepControl<Stepper>;
+      constexpr double kBeta = Control::kBeta, kSafe = 0.9, kExpo = Control::kExpo;
+      // The band's lower edge sits below the controller's equilibrium, err ≈ 0.9^(1/0.13)
+      // ≈ 0.44 for DP5 and 0.9^8 ≈ 0.43 for DOP853, so that steady stepping mostly stays
+      // inside the band.
       constexpr double kDeadBandLowSq = 0.3 * 0.3;
       if (err_sq > 1) {
         const double log_err = 0.5 * approx_log2(err_sq);
         ++r.rejected_steps;
-        h = h_try / std::min(5.0, approx_exp2(kExpo * log_err) / kSafe);
+        h = h_try / std::min(Control::kMaxFactor, approx_exp2(kExpo * log_err) / kSafe);
         last_rejected = true;
         continue;
       }
       double h_new = h_try;
       if (err_sq < kDeadBandLowSq) {
         const double log_err = 0.5 * approx_log2(std::max(err_sq, 1e-300));
-        const double fac =
-            std::clamp(approx_exp2(kExpo * log_err - kBeta * log_err_old) / kSafe, 0.1, 5.0);
+        const double fac = std::clamp(approx_exp2(kExpo * log_err - kBeta * log_err_old) / kSafe,
+                                      Control::kMinFactor, Control::kMaxFactor);
         h_new = h_try / fac;
         log_err_old = std::max(log_err, kLogErrFloor);
       } else {
@@ -373,7 +395,7 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     if (t_event < t1) {
       Stepper exact;
       exact.attempt(model, t, x, f, t_event - t, io.rtol, io.atol);
-      r.derivative_evaluations += Stepper::kHasErrorEstimate ? 6 : 4;
+      r.derivative_evaluations += Stepper::kStepEvaluations;
       x_event = exact.state();
     }
     ++r.event_count;
@@ -435,6 +457,9 @@ SimulationResult<typename M::State> simulate(const M& model, const typename M::S
                                              const Stop& stop = {}) {
   if (options.integrator.method == Method::kRungeKutta4) {
     return detail::run<M, Rk4<M>, Stop>(model, x0, t0, options, stop);
+  }
+  if (options.integrator.method == Method::kDormandPrince853) {
+    return detail::run<M, Dop853<M>, Stop>(model, x0, t0, options, stop);
   }
   return detail::run<M, Dopri5<M>, Stop>(model, x0, t0, options, stop);
 }
