@@ -60,8 +60,15 @@ def test_the_python_slow_path_matches_the_compiled_model():
     np.testing.assert_allclose(slow.x_end, fast.x_end, atol=1e-9)
 
 
+def test_dop853_matches_dopri5_at_tight_tolerance():
+    dp5 = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, rtol=1e-12, atol=1e-12)
+    dop853 = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, rtol=1e-12, atol=1e-12,
+                          method="dop853")
+    np.testing.assert_allclose(dop853.x_end, dp5.x_end, atol=1e-9)
+
+
 def test_bad_options_are_named():
-    with pytest.raises(ValueError, match="method"):
+    with pytest.raises(ValueError, match="'dopri5', 'dop853' or 'rk4'"):
         sim.simulate(models.VanDerPol(), [1, 0], 1.0, method="euler")
     with pytest.raises(TypeError, match="bogus"):
         sim.simulate(models.VanDerPol(), [1, 0], 1.0, bogus=1)
