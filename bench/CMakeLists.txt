@@ -11,6 +11,12 @@ if(GAITLAB_BENCH_SOURCES)
   target_link_libraries(gaitlab_bench PRIVATE gaitlab_experiments benchmark::benchmark Boost::boost)
 endif()
 
+# The work–precision table of issue 15 (bench/README.md): a program printing a table, not a
+# Google Benchmark (so not in the glob above).
+add_executable(gaitlab_work_precision ${CMAKE_CURRENT_SOURCE_DIR}/work_precision/work_precision_bench.cc)
+target_include_directories(gaitlab_work_precision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaitlab_work_precision PRIVATE gaitlab_core Boost::boost)
+
 # The C++ peer of bench/python/python_overhead.py (core only, beside the Python module).
 if(GAITLAB_PYTHON)
   add_executable(gaitlab_python_bench_peer ${CMAKE_CURRENT_SOURCE_DIR}/python/cpp_peer.cc)
