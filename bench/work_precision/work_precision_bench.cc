@@ -317,6 +317,18 @@ std::string sci(double v) {
   return buf;
 }
 
+/// An error, or "no return" when a start did not come back to the section (for the compass
+/// gait at loose tolerances: CompassGait::reset ends the run as a stumble when the state at the
+/// located heel strike is more than 1e-6 below the slope).
+std::string error_text(double e) {
+  if (std::isfinite(e)) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2e", e);
+    return buf;
+  }
+  return "no return";
+}
+
 std::string ratio(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
@@ -390,8 +402,8 @@ void run_problem(const P& p, bool quick) {
   std::printf("| tolerance | method | max error | CPU µs / map | derivative evals / map |\n");
   std::printf("|---|---|---|---|---|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %s | %.2e | %.2f | %.0f |\n", r.setting.c_str(), r.method.c_str(), r.error,
-                1e6 * r.seconds, r.evaluations);
+    std::printf("| %s | %s | %s | %.2f | %.0f |\n", r.setting.c_str(), r.method.c_str(),
+                error_text(r.error).c_str(), 1e6 * r.seconds, r.evaluations);
   }
   // At equal achieved error: DP5's time (log-log interpolated between its tolerances) at each
   // DOP853 point's error, over DOP853's time.
@@ -401,8 +413,8 @@ void run_problem(const P& p, bool quick) {
   for (const Row& r : rows) {
     if (r.method != "gaitlab DOP853") continue;
     const double t5 = time_at_error(rows, "gaitlab DP5", r.error);
-    std::printf("| %s | %.2e | %.2f | %s | %s |\n", r.setting.c_str(), r.error, 1e6 * r.seconds,
-                std::isnan(t5) ? "out of range" : ratio(1e6 * t5).c_str(),
+    std::printf("| %s | %s | %.2f | %s | %s |\n", r.setting.c_str(), error_text(r.error).c_str(),
+                1e6 * r.seconds, std::isnan(t5) ? "out of range" : ratio(1e6 * t5).c_str(),
                 std::isnan(t5) ? "–" : ratio(t5 / r.seconds).c_str());
   }
 }
