@@ -32,14 +32,15 @@ std::vector<w3::SeedRun> learn_all_seeds(const w3::LearningParams& p, RunContext
   std::vector<w3::SeedRun> runs(p.seeds);
   io::Progress progress("fig5-4 learning steps",
                         static_cast<std::size_t>(p.seeds - 1) * p.max_steps + p.figure_steps);
+  const std::string settings = ctx.settings_text({"run.interrupt_after_trials"});
   parallel::parallel_for(static_cast<std::size_t>(p.seeds), ctx.threads, [&](std::size_t i) {
     ToddlerLearnerParams q = p.learner;
     q.learner.seed = ctx.seed * 1000 + i;
     ToddlerLearner learner(q);
     const bool figure = i == 0;
-    runs[i] =
-        w3::learn_seed(p, q.learner.seed, learner, figure ? p.figure_steps : p.max_steps, !figure,
-                       ctx.checkpoint_path("seed-" + std::to_string(i) + ".json"), &progress);
+    runs[i] = w3::learn_seed(
+        p, q.learner.seed, learner, figure ? p.figure_steps : p.max_steps, !figure,
+        {ctx.checkpoint_path("seed-" + std::to_string(i) + ".json"), settings}, &progress);
   });
   return runs;
 }

@@ -146,6 +146,7 @@ void compare_warm_start(RunContext& ctx, const w3::LearningParams& p, const Adap
                         const w3::SeedRun& learned, std::uint64_t base, io::Progress& progress) {
   io::Metrics& m = *ctx.metrics;
   std::vector<w3::SeedRun> warm(a.warm_seeds), blank(a.warm_seeds);
+  const std::string settings = ctx.settings_text({"run.interrupt_after_trials"});
   parallel::parallel_for(
       static_cast<std::size_t>(2 * a.warm_seeds), ctx.threads, [&](std::size_t i) {
         const bool is_warm = i < static_cast<std::size_t>(a.warm_seeds);
@@ -156,8 +157,9 @@ void compare_warm_start(RunContext& ctx, const w3::LearningParams& p, const Adap
         if (is_warm) l.core().set_v(learned.v);
         const std::string name =
             std::string(is_warm ? "warm-" : "blank-") + std::to_string(k) + ".json";
-        (is_warm ? warm : blank)[k] = w3::learn_seed(p, q.learner.seed, l, p.max_steps, true,
-                                                     ctx.checkpoint_path(name), &progress);
+        (is_warm ? warm : blank)[k] =
+            w3::learn_seed(p, q.learner.seed, l, p.max_steps, true,
+                           {ctx.checkpoint_path(name), settings}, &progress);
       });
   io::CsvTable starts{{"seed", "value_kept", "steps_to_converge"}, {}};
   std::vector<double> warm_steps, blank_steps;
@@ -255,9 +257,10 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
   ToddlerLearner first(q0);
   io::Progress progress("toddler-adaptation learning steps",
                         static_cast<std::size_t>(1 + 2 * a.warm_seeds) * p.max_steps);
-  const w3::SeedRun learned =
-      w3::learn_seed(p, base, first, p.max_steps, /*stop_at_convergence=*/true,
-                     ctx.checkpoint_path("learned.json"), &progress);
+  const w3::SeedRun learned = w3::learn_seed(
+      p, base, first, p.max_steps, /*stop_at_convergence=*/true,
+      {ctx.checkpoint_path("learned.json"), ctx.settings_text({"run.interrupt_after_trials"})},
+      &progress);
   m.add("policy_steps_to_converge",
         learned.converged_at < 0 ? std::numeric_limits<double>::quiet_NaN() : learned.converged_at,
         "steps")

@@ -18,6 +18,7 @@
 
 #include "gaitlab/io/results.h"
 #include "gaitlab/parallel/mpi.h"
+#include "gaitlab/util/fnv1a.h"
 #include "gaitlab/util/interrupt.h"
 #include "gaitlab/util/random.h"
 
@@ -30,18 +31,7 @@ constexpr const char* kFormat = "gaitlab-search-checkpoint-1";
 struct Interrupted {};
 
 /// FNV-1a over the bit patterns of w: identifies an evaluated point in the log.
-std::uint64_t hash_point(std::span<const double> w) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const double x : w) {
-    std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
-    for (int b = 0; b < 8; ++b) {
-      h ^= bits & 0xff;
-      h *= 0x100000001b3ULL;
-      bits >>= 8;
-    }
-  }
-  return h;
-}
+std::uint64_t hash_point(std::span<const double> w) { return util::fnv1a(w); }
 
 /// The settings a checkpoint must share with the search that resumes it.
 nlohmann::ordered_json settings_of(const SearchOptions& o, std::span<const double> w0) {

@@ -8,12 +8,14 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "../support/test_support.h"
 
@@ -124,6 +126,59 @@ TEST(Fig54, ResumedFromCheckpointsEqualsUninterrupted) {
     EXPECT_EQ(read_file(tmp.path() / "straight" / f), read_file(tmp.path() / "resumed" / f)) << f;
   }
   EXPECT_FALSE(fs::exists(tmp.path() / "resumed.checkpoints"));  // removed when complete
+}
+
+// A checkpoint that is truncated, of another format, or written under other settings is refused
+// with an error naming the file, never resumed into a wrong result.
+TEST(Fig54, AHostileCheckpointIsRefusedNamingItsFile) {
+  testing_support::TempDir tmp;
+  std::vector<std::pair<std::string, std::string>> small{{"run.seeds", "1"},
+                                                         {"run.figure_steps", "25"},
+                                                         {"run.check_every", "100"},
+                                                         {"run.map_trials", "1"},
+                                                         {"run.table_trials", "0"},
+                                                         {"run.standing_time", "1.0"},
+                                                         {"run.checkpoint_interval", "0.05"},
+                                                         {"learner.measure_desired", "false"},
+                                                         {"learner.desired_rate", "0.8"}};
+  auto interrupt = small;
+  interrupt.emplace_back("run.interrupt_after_trials", "2");
+  io::Config interrupted = quick_config("fig5-4.toml", interrupt);
+  const fs::path out = tmp.path() / "run";
+  EXPECT_THROW(run_into(out, interrupted), std::runtime_error);
+  const fs::path checkpoint = tmp.path() / "run.checkpoints" / "seed-0.json";
+  ASSERT_TRUE(fs::exists(checkpoint));
+  const std::string good = read_file(checkpoint);
+
+  struct Case {
+    std::string name, contents, expected;
+    std::vector<std::pair<std::string, std::string>> overrides;
+  };
+  auto other = small;
+  other.back().second = "0.81";  // learner.desired_rate: another configuration
+  nlohmann::json damaged = nlohmann::json::parse(good);
+  damaged["record"] = 3;  // format and settings right, the record not an object
+  const std::vector<Case> cases = {
+      {"truncated", good.substr(0, good.size() / 2), "truncated or corrupt", small},
+      {"empty", "", "truncated or corrupt", small},
+      {"another format", R"({"format": "gaitlab-toddler-learning-0"})", "not a learning checkpoint",
+       small},
+      {"damaged contents", damaged.dump(), "damaged", small},
+      {"other settings", good, "other settings", other},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(checkpoint, std::ios::trunc) << c.contents;
+    io::Config resumed = quick_config("fig5-4.toml", c.overrides);
+    try {
+      run_into(out, resumed, /*resume=*/true);
+      ADD_FAILURE() << c.name << ": resumed";
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(checkpoint.string()), std::string::npos) << c.name << ": " << msg;
+      EXPECT_NE(msg.find(c.expected), std::string::npos) << c.name << ": " << msg;
+    }
+    EXPECT_FALSE(fs::exists(out / "learning_curve.csv")) << c.name;
+  }
 }
 
 TEST(Fig54, BadValueNamesTheKey) {

@@ -3,6 +3,7 @@
 /// configured by a TOML file under experiments/ and run by `gaitlab run` / `gaitlab reproduce`.
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
@@ -32,6 +33,19 @@ struct RunContext {
 
   /// Where a checkpoint named `name` of this run lives: `<out>.checkpoints/<name>`, beside the
   /// run's output folder, so that a run that did not finish leaves its results folder untouched.
+  /// The run's effective configuration as text (every key read so far) but the keys `ignored`
+  /// ("table.key": e.g. a test's stop hook): the settings a checkpoint must share with the run
+  /// that resumes it.
+  std::string settings_text(std::initializer_list<std::string_view> ignored = {}) const {
+    if (!config) return {};
+    nlohmann::ordered_json j = config->to_json();
+    for (const std::string_view key : ignored) {
+      const auto dot = key.find('.');
+      const std::string table(key.substr(0, dot)), name(key.substr(dot + 1));
+      if (dot != std::string_view::npos && j.contains(table)) j[table].erase(name);
+    }
+    return j.dump();
+  }
   std::string checkpoint_path(const std::string& name) const {
     const auto base = writer->destination();
     return (base.parent_path() / (base.filename().string() + ".checkpoints") / name).string();

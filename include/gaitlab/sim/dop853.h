@@ -254,9 +254,10 @@ class Dop853 {
   /// where E5² and E3² are the sums of squares of the scaled 5th- and 3rd-order error
   /// estimates (without the factor h): E5 ~ h^5 and E3 ~ h^3, so for small h the 0.01·E3²
   /// term dominates the root and err ~ h·h^10/h^3 = h^8. Hence the step-size exponent 1/8 =
-  /// 1/kOrder of the step control in simulate.h.
-  double attempt(const M& m, double t, const State& x, const State& f0, double h, double rtol,
-                 double atol) {
+  /// 1/kOrder of the step control in simulate.h. Flattened as Dopri5::attempt is (the model's
+  /// derivative inlined into the step in any translation unit).
+  [[gnu::flatten]] double attempt(const M& m, double t, const State& x, const State& f0, double h,
+                                  double rtol, double atol) {
     using dop853::Cols;
     m_ = &m;
     t0_ = t;

@@ -7,12 +7,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gaitlab/util/fnv1a.h"
 #include "gaitlab/util/interrupt.h"
 
 namespace gaitlab::models::walker3d {
 
 using control::ToddlerLearner;
 using control::ToddlerLearnerParams;
+
+/// The format of learn_seed's checkpoints (a file of another is refused on resume).
+constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-1";
 
 EnvironmentOptions plain_options(const Params& robot) {
   EnvironmentOptions o;
@@ -164,7 +168,7 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
 }
 
 SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& learner,
-                   int max_steps, bool stop_at_convergence, const std::string& checkpoint,
+                   int max_steps, bool stop_at_convergence, const LearningCheckpoint& checkpoint,
                    io::Progress* progress) {
   Environment env(p.robot, plain_options(p.robot), seed, 0);
   Environment eval_env(p.robot, plain_options(p.robot), seed, 1);
@@ -175,15 +179,35 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   double since_checkpoint = 0;
   std::optional<double> first_rate;
   int next_check = p.check_every;  // the step count of the next evaluation
-  if (p.resume && !checkpoint.empty() && std::filesystem::exists(checkpoint)) {
-    std::ifstream in(checkpoint);
+  const std::string digest = std::to_string(util::fnv1a(checkpoint.settings));
+  if (p.resume && !checkpoint.path.empty() && std::filesystem::exists(checkpoint.path)) {
+    const auto refuse = [&](const std::string& why) {
+      return std::runtime_error("cannot resume from " + checkpoint.path + ": " + why +
+                                "; remove it to start afresh");
+    };
+    std::ifstream in(checkpoint.path);
     std::stringstream s;
     s << in.rdbuf();
-    const auto j = nlohmann::json::parse(s.str());
-    learner.from_json(j.at("learner"));
-    seed_run_from_json(j.at("record"), run);
-    first_rate = j.at("next_rate").get<double>();
-    next_check = j.at("next_check").get<int>();
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(s.str());
+    } catch (const nlohmann::json::exception&) {
+      throw refuse("not a complete JSON file (truncated or corrupt)");
+    }
+    if (!j.is_object() || !j.contains("format") || j["format"] != kLearningCheckpointFormat) {
+      throw refuse(std::string("not a learning checkpoint of format ") + kLearningCheckpointFormat);
+    }
+    if (j.value("settings_digest", "") != digest) {
+      throw refuse("it was written under other settings (the configuration changed since)");
+    }
+    try {
+      learner.from_json(j.at("learner"));
+      seed_run_from_json(j.at("record"), run);
+      first_rate = j.at("next_rate").get<double>();
+      next_check = j.at("next_check").get<int>();
+    } catch (const std::exception& e) {
+      throw refuse(std::string("its contents are damaged (") + e.what() + ")");
+    }
     if (progress) progress->advance(run.cost.size());
   }
   const auto start_trial = [&](double rate) {
@@ -195,13 +219,15 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   // Saved at a trial boundary, with the initial rate of the trial about to start: the robot's
   // state is then the reset itself, so learner + record + that rate are the whole state.
   const auto save = [&](double next_rate) {
-    if (checkpoint.empty()) return;
+    if (checkpoint.path.empty()) return;
     nlohmann::json j;
+    j["format"] = kLearningCheckpointFormat;
+    j["settings_digest"] = digest;
     j["next_rate"] = next_rate;
     j["next_check"] = next_check;
     j["learner"] = learner.to_json();
     j["record"] = seed_run_to_json(run);
-    io::write_file_atomically(checkpoint, j.dump());
+    io::write_file_atomically(checkpoint.path, j.dump());
   };
   // A trial begins from the learner's exploration choice; the first from the blank histogram.
   start_trial(first_rate ? *first_rate : learner.choose_reset());

@@ -159,14 +159,23 @@ struct SeedRun {
 nlohmann::json seed_run_to_json(const SeedRun& r);
 void seed_run_from_json(const nlohmann::json& j, SeedRun& r);
 
+/// Where learn_seed checkpoints, and the settings its checkpoints must share with the run that
+/// resumes them: any text (the experiments give their effective configuration); a checkpoint
+/// written under other settings, truncated, corrupt or of another format is refused with an
+/// error naming its file.
+struct LearningCheckpoint {
+  std::string path;      // empty: no checkpoints
+  std::string settings;  // compared by its FNV-1a digest
+};
+
 /// Learns on Toddler from the learner's current state (blank, or with a kept value estimate)
 /// for up to `max_steps` updates; stops at convergence when `stop_at_convergence`. Checkpoints
-/// the learner and the record at trial boundaries to `checkpoint` (if not empty) and resumes
+/// the learner and the record at trial boundaries to checkpoint.path (if not empty) and resumes
 /// from it when p.resume and it exists. At the first trial boundary after
 /// util::request_interrupt() it writes the checkpoint and throws util::Interrupted; it throws
 /// std::runtime_error after p.interrupt_after_trials trials (> 0), with the checkpoint written.
 SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, control::ToddlerLearner& learner,
-                   int max_steps, bool stop_at_convergence, const std::string& checkpoint,
+                   int max_steps, bool stop_at_convergence, const LearningCheckpoint& checkpoint,
                    io::Progress* progress);
 
 /// Pairs (x_n, x_{n+1}) of the roll rate on the return map from p.map_trials trials of the frozen
