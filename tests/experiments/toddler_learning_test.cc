@@ -99,17 +99,23 @@ TEST(Fig54, LearningLowersTheErrorAndWritesEveryFigure) {
   EXPECT_GT(norm, 0.0);
 }
 
+/// A one-seed learning run of a few trials with checkpoints every 0.05 s, for the resume tests
+/// (the last entry is learner.desired_rate).
+std::vector<std::pair<std::string, std::string>> small_learning_run() {
+  return {{"run.seeds", "1"},
+          {"run.figure_steps", "25"},
+          {"run.check_every", "100"},
+          {"run.map_trials", "1"},
+          {"run.table_trials", "0"},
+          {"run.standing_time", "1.0"},
+          {"run.checkpoint_interval", "0.05"},
+          {"learner.measure_desired", "false"},
+          {"learner.desired_rate", "0.8"}};
+}
+
 TEST(Fig54, ResumedFromCheckpointsEqualsUninterrupted) {
   testing_support::TempDir tmp;
-  std::vector<std::pair<std::string, std::string>> small{{"run.seeds", "1"},
-                                                         {"run.figure_steps", "25"},
-                                                         {"run.check_every", "100"},
-                                                         {"run.map_trials", "1"},
-                                                         {"run.table_trials", "0"},
-                                                         {"run.standing_time", "1.0"},
-                                                         {"run.checkpoint_interval", "0.05"},
-                                                         {"learner.measure_desired", "false"},
-                                                         {"learner.desired_rate", "0.8"}};
+  auto small = small_learning_run();
   io::Config straight = quick_config("fig5-4.toml", small);
   run_into(tmp.path() / "straight", straight);
 
@@ -132,15 +138,7 @@ TEST(Fig54, ResumedFromCheckpointsEqualsUninterrupted) {
 // with an error naming the file, never resumed into a wrong result.
 TEST(Fig54, AHostileCheckpointIsRefusedNamingItsFile) {
   testing_support::TempDir tmp;
-  std::vector<std::pair<std::string, std::string>> small{{"run.seeds", "1"},
-                                                         {"run.figure_steps", "25"},
-                                                         {"run.check_every", "100"},
-                                                         {"run.map_trials", "1"},
-                                                         {"run.table_trials", "0"},
-                                                         {"run.standing_time", "1.0"},
-                                                         {"run.checkpoint_interval", "0.05"},
-                                                         {"learner.measure_desired", "false"},
-                                                         {"learner.desired_rate", "0.8"}};
+  auto small = small_learning_run();
   auto interrupt = small;
   interrupt.emplace_back("run.interrupt_after_trials", "2");
   io::Config interrupted = quick_config("fig5-4.toml", interrupt);

@@ -1,7 +1,10 @@
 """pytest set-up of the Python suite: run by CTest with PYTHONPATH at <build>/python (one CTest
 test per file, tests/CMakeLists.txt)."""
 import os
+import signal
+import subprocess
 import sys
+import time
 
 import pytest
 
@@ -12,6 +15,18 @@ SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")
 @pytest.fixture
 def source_dir():
     return SOURCE_DIR
+
+
+def interrupt_after_start(code, wait):
+    """Runs `code` in a fresh interpreter; once it prints 'start', waits `wait` seconds and sends
+    SIGINT. Returns (its stdout after 'start', seconds from the signal to its exit)."""
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(wait)
+    t0 = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    return out, time.perf_counter() - t0
 
 
 def pytest_report_header(config):

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from gaitlab import analysis, models
+from conftest import interrupt_after_start
 
 
 def test_rimless_wheel_fixed_point_matches_its_closed_form():
@@ -110,10 +111,6 @@ def test_batches_release_the_gil():
 
 
 def test_ctrl_c_interrupts_a_long_sweep():
-    import signal
-    import subprocess
-    import sys
-    import time
     code = ("import gaitlab, numpy as np\n"
             "m = gaitlab.models.CompassGait().step_map()\n"
             "print('start', flush=True)\n"
@@ -121,10 +118,5 @@ def test_ctrl_c_interrupts_a_long_sweep():
             "    m.batch(np.tile([-0.2187, 1.0918, 0.3772], (2000000, 1)))\n"
             "except KeyboardInterrupt:\n"
             "    print('interrupted', flush=True)\n")
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "start"
-    time.sleep(0.5)
-    t0 = time.perf_counter()
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
-    assert "interrupted" in out and time.perf_counter() - t0 < 5  # within a chunk
+    out, took = interrupt_after_start(code, 0.5)
+    assert "interrupted" in out and took < 5  # stopped between indices

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from gaitlab import control, models
+from conftest import interrupt_after_start
 
 scipy_linalg = pytest.importorskip("scipy.linalg")
 
@@ -53,10 +54,6 @@ def test_linearize_the_pendulum_at_the_upright_and_a_python_function():
 def test_ctrl_c_stops_one_long_value_iteration_between_sweeps(threads):
     """One call, no chunks: the solve stops at its next sweep and KeyboardInterrupt is raised,
     and a solve after it runs to the end (the stop request was withdrawn)."""
-    import signal
-    import subprocess
-    import sys
-    import time
     code = ("import sys, numpy as np, gaitlab\n"
             "from gaitlab import control, models\n"
             "cost = lambda X, U: (X ** 2).sum(axis=1)[:, None] + 0.1 * (U[:, 0] ** 2)[None, :]\n"
@@ -72,13 +69,8 @@ def test_ctrl_c_stops_one_long_value_iteration_between_sweeps(threads):
             "except KeyboardInterrupt:\n"
             "    print('interrupted', flush=True)\n"
             "print('after', solve(3)['sweeps'], flush=True)\n")
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "start"
-    time.sleep(1.0)
-    t0 = time.perf_counter()
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
-    assert time.perf_counter() - t0 < 5, "not stopped within a few sweeps"
+    out, took = interrupt_after_start(code, 1.0)
+    assert took < 5, "not stopped within a few sweeps"
     assert out.split("\n")[:2] == ["interrupted", "after 3"], out
 
 
