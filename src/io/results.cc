@@ -1,11 +1,13 @@
 #include "gaitlab/io/results.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
@@ -30,15 +32,28 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-/// Writes `text` to `path` (truncating), flushes and closes it; throws naming the path.
+/// Writes `text` to `path` (truncating) and closes it; throws naming the path and the system's
+/// reason (a full disk, a read-only file system). POSIX calls rather than std::ofstream, whose
+/// failure does not say why.
 void write_whole_file(const fs::path& path, std::string_view text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out.close();
-  if (out.fail()) throw std::runtime_error("cannot close " + path.string());
+  const auto fail = [&](const char* what) {
+    return std::runtime_error(std::string(what) + " " + path.string() + ": " +
+                              std::strerror(errno));
+  };
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw fail("cannot open for writing");
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const auto error = fail("cannot write");
+      ::close(fd);
+      throw error;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) throw fail("cannot close");
 }
 
 std::string pid_suffix() { return std::to_string(static_cast<long>(::getpid())); }
