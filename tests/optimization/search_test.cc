@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/test_support.h"
+#include "gaitlab/util/interrupt.h"
 
 namespace gaitlab::optimization {
 namespace {
@@ -141,6 +143,52 @@ TEST(Search, ResumeRefusesACheckpointWrittenWithOtherSettings) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
   }
+}
+
+TEST(Search, ResumeRefusesATruncatedOrForeignCheckpointNamingIt) {
+  TempDir dir;
+  SearchOptions o = options(Method::kSimplex, 100, 0.3);
+  o.checkpoint = dir.path() / "search.json";
+  o.stop_after = 30;
+  minimize(quadratic, {0.0, 0.0}, o);
+  const std::string good = testing_support::read_file(o.checkpoint);
+  o.stop_after = 0;
+  o.resume = true;
+  for (const std::string& bad : {good.substr(0, good.size() / 2), std::string("[]"),
+                                 std::string(R"({"format": "another"})")}) {
+    std::ofstream(o.checkpoint, std::ios::trunc) << bad;
+    try {
+      minimize(quadratic, {0.0, 0.0}, o);
+      ADD_FAILURE() << "resumed from: " << bad.substr(0, 40);
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot resume from " + o.checkpoint.string()),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// A stop requested during an evaluation (SIGINT in the program) saves the evaluations done and
+// propagates; --resume then replays them to the uninterrupted result.
+TEST(Search, ARequestedStopSavesTheLogAndResumesExactly) {
+  TempDir dir;
+  const SearchOptions plain = options(Method::kCmaes, 120, 0.3);
+  const auto whole = minimize(quadratic, {0.0, 0.0}, plain);
+  SearchOptions o = plain;
+  o.checkpoint = dir.path() / "search.json";
+  int calls = 0;
+  const auto stopping = [&](std::span<const double> w) {
+    if (++calls == 50) util::request_interrupt();
+    if (util::interrupt_requested()) throw util::Interrupted("interrupted");
+    return quadratic(w);
+  };
+  EXPECT_THROW(minimize(stopping, {0.0, 0.0}, o), util::Interrupted);
+  util::clear_interrupt();
+  o.resume = true;
+  const auto resumed = minimize(quadratic, {0.0, 0.0}, o);
+  EXPECT_EQ(resumed.replayed, 49u);
+  EXPECT_EQ(resumed.costs, whole.costs);
+  EXPECT_EQ(resumed.best_w, whole.best_w);
 }
 
 TEST(Search, ResumeWithoutACheckpointStartsAfresh) {
