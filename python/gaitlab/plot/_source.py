@@ -8,7 +8,7 @@ from collections.abc import Mapping
 
 import matplotlib.pyplot as plt
 
-__all__ = ["Source", "plt", "split_at_events"]
+__all__ = ["Source", "plot_pieces", "plt", "split_at_events"]
 
 
 def _csv_name(name: str) -> str:
@@ -100,3 +100,10 @@ def split_at_events(t, x, y):
         cur[1].append(y[i])
     out.append(cur)
     return out
+
+
+def plot_pieces(ax, t, x, y, label=None, **style):
+    """Draws y against x as the pieces between events (split_at_events), with `label` on the
+    first piece only."""
+    for k, (xs, ys) in enumerate(split_at_events(t, x, y)):
+        ax.plot(xs, ys, label=label if k == 0 else None, **style)

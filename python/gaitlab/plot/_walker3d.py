@@ -28,3 +28,13 @@ def eigenvalue_bars(ax, eig, label, color, offset):
     high = [hi - m for m, hi in zip(eig["modulus"], eig["modulus_high"])]
     ax.errorbar(ranks, eig["modulus"], yerr=[[max(0, v) for v in low], [max(0, v) for v in high]],
                 fmt="o", color=color, ms=4, capsize=2, label=label)
+
+
+def trace_and_cycle(src, controller, name):
+    """The two panels of Figs. 5-2 and 5-3: raw traces on flat ground under `controller`, and the
+    filtered roll limit cycle; written as `name`."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.5))
+    roll_traces(a, src.csv("trajectory.csv"))
+    a.set_title("Toddler on flat ground, " + controller)
+    limit_cycle(b, src.csv("roll_filtered.csv"), "Roll limit cycle (" + controller + ")")
+    src.save(fig, name)

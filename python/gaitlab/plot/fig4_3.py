@@ -3,7 +3,7 @@ limit cycle (thick), with the impacts as vertical jumps joined by the transfer o
 
 import math
 
-from ._source import plt, split_at_events
+from ._source import plot_pieces, plt
 
 
 def draw(src):
@@ -12,10 +12,10 @@ def draw(src):
     cycle = src.csv("limit_cycle.csv")
 
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5))
-    for k, (xs, ys) in enumerate(split_at_events(traj["t"], traj["theta"], traj["theta_dot"])):
-        left.plot(xs, ys, color="0.45", lw=0.9, label="trajectory" if k == 0 else None)
-    for k, (xs, ys) in enumerate(split_at_events(cycle["t"], cycle["theta"], cycle["theta_dot"])):
-        left.plot(xs, ys, color="tab:blue", lw=2.2, label="limit cycle" if k == 0 else None)
+    plot_pieces(left, traj["t"], traj["theta"], traj["theta_dot"], "trajectory",
+                color="0.45", lw=0.9)
+    plot_pieces(left, cycle["t"], cycle["theta"], cycle["theta_dot"], "limit cycle",
+                color="tab:blue", lw=2.2)
     left.plot(traj["theta"][0], traj["theta_dot"][0], "o", color="tab:red", ms=6,
               label="initial condition")
     alpha = max(abs(v) for v in cycle["theta"])

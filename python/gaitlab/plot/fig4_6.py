@@ -4,7 +4,7 @@ thesis the bifurcation diagram of step period against slope (continuation and br
 
 import math
 
-from ._source import plt, split_at_events
+from ._source import plot_pieces, plt
 
 
 def draw(src):
@@ -18,10 +18,10 @@ def draw(src):
     brute = src.csv("brute_force.csv")
 
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.8))
-    for k, (xs, ys) in enumerate(split_at_events(traj["t"], traj["left_pitch"], traj["left_rate"])):
-        left.plot(xs, ys, color="0.6", lw=0.8, label="from the thesis's q(0)" if k == 0 else None)
-    for k, (xs, ys) in enumerate(split_at_events(cycle["t"], cycle["left_pitch"], cycle["left_rate"])):
-        left.plot(xs, ys, color="tab:blue", lw=2.0, label="limit cycle" if k == 0 else None)
+    plot_pieces(left, traj["t"], traj["left_pitch"], traj["left_rate"], "from the thesis's q(0)",
+                color="0.6", lw=0.8)
+    plot_pieces(left, cycle["t"], cycle["left_pitch"], cycle["left_rate"], "limit cycle",
+                color="tab:blue", lw=2.0)
     left.plot(traj["left_pitch"][0], traj["left_rate"][0], "o", color="tab:red", label="q(0)")
     left.set_xlabel(r"$\theta_{lPitch}$ [rad]")
     left.set_ylabel(r"$\dot\theta_{lPitch}$ [rad/s]")
