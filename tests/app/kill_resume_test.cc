@@ -149,35 +149,60 @@ class KillAndResume : public ::testing::Test {
   double whole_seconds_ = 0;
 };
 
-// SIGKILL gives the program no chance to clean up: the checkpoints (written atomically) and the
-// next run's removal of the dead process's staging folder are all there is.
-TEST_F(KillAndResume, SearchKilledAtRandomMomentsResumesToTheUninterruptedFiles) {
-  std::mt19937_64 rng(20261220);
-  const fs::path out = dir_.path() / "killed";
-  int kills = 0;
-  for (int round = 0; round < 4; ++round) {
-    Child run(config_, out, dir_.path() / "killed.log",
-              round == 0 ? std::vector<std::string>{"--threads", "2"}
-                         : std::vector<std::string>{"--threads", "2", "--resume"});
-    if (round < 3) {
-      // A moment within the first 80% of a whole run's time, drawn from the fixed seed.
+/// Runs `config` (with `args`) whole once, then killed at `kills` seeded random moments, each
+/// followed by --resume, and a last --resume to the end: the files must equal the whole run's.
+/// Returns the number of kills that landed while the run was going.
+int kill_and_resume(const TempDir& dir, const fs::path& config, std::vector<std::string> args,
+                    int kills, std::uint64_t seed) {
+  Child whole(config, dir.path() / "whole", dir.path() / "whole.log", args);
+  const auto t0 = Clock::now();
+  EXPECT_EQ(whole.wait(), 0) << read_file(dir.path() / "whole.log");
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::mt19937_64 rng(seed);
+  const fs::path out = dir.path() / "killed";
+  int landed = 0;
+  auto resume_args = args;
+  resume_args.push_back("--resume");
+  for (int round = 0; round <= kills; ++round) {
+    Child run(config, out, dir.path() / "killed.log", round == 0 ? args : resume_args);
+    if (round < kills) {
+      // A moment within the first 80% of a whole run's time.
       std::uniform_real_distribution<double> when(0.05, 0.8);
-      std::this_thread::sleep_for(std::chrono::duration<double>(when(rng) * whole_seconds_));
+      std::this_thread::sleep_for(std::chrono::duration<double>(when(rng) * seconds));
       if (run.running()) {
         run.signal(SIGKILL);
-        const int status = run.wait();
-        if (WIFSIGNALED(status)) ++kills;
+        if (WIFSIGNALED(run.wait())) ++landed;
         EXPECT_FALSE(fs::exists(out / "metrics.json"));
         continue;
       }
     }
-    ASSERT_EQ(run.wait(), 0) << read_file(dir_.path() / "killed.log");
+    EXPECT_EQ(run.wait(), 0) << read_file(dir.path() / "killed.log");
     break;
   }
-  ASSERT_TRUE(fs::exists(out / "metrics.json")) << read_file(dir_.path() / "killed.log");
-  EXPECT_GE(kills, 1) << "no kill landed while the run was going: the run is too short";
-  expect_same_results(dir_.path() / "whole", out);
-  expect_no_staging(dir_.path());
+  EXPECT_TRUE(fs::exists(out / "metrics.json")) << read_file(dir.path() / "killed.log");
+  if (fs::exists(out / "metrics.json")) expect_same_results(dir.path() / "whole", out);
+  expect_no_staging(dir.path());
+  return landed;
+}
+
+// fig5-4's learning on two seeds at once (two threads), checkpointed at trial boundaries.
+TEST(KillAndResumeLearning, LearningKilledAtRandomMomentsResumesToTheUninterruptedFiles) {
+  TempDir dir;
+  const fs::path config =
+      write_file(dir.path() / "learn.toml",
+                 gaitlab::testing_support::quick_toml_text(
+                     "fig5-4.toml", {{"run.checkpoint_interval", "0.2"}, {"run.map_trials", "2"}}));
+  const int landed = kill_and_resume(dir, config, {"--quick", "--threads", "2"}, 3, 20261221);
+  EXPECT_GE(landed, 1) << "no kill landed while the run was going: the run is too short";
+}
+
+// SIGKILL gives the program no chance to clean up: the checkpoints (written atomically) and the
+// next run's removal of the dead process's staging folder are all there is.
+TEST(KillAndResumeSearch, SearchKilledAtRandomMomentsResumesToTheUninterruptedFiles) {
+  TempDir dir;
+  const fs::path config = write_file(dir.path() / "search.toml", kSearch);
+  const int landed = kill_and_resume(dir, config, {"--threads", "2"}, 3, 20261220);
+  EXPECT_GE(landed, 1) << "no kill landed while the run was going: the run is too short";
 }
 
 TEST_F(KillAndResume, SigintAndSigtermStopCleanlyWithTheirExitCodesAndResumeExactly) {

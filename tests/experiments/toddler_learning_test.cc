@@ -27,22 +27,10 @@ using models::walker3d::ToddlerPolicyController;
 using models::walker3d::ToddlerPolicyFile;
 using testing_support::read_file;
 
-/// The experiment's TOML at quick settings with some [quick] keys set (dotted, e.g. "run.seeds"):
-/// a key's line in the [quick] table (the file's last) is replaced, or appended there.
+/// The experiment's TOML at quick settings with some [quick] keys set (quick_toml_text).
 io::Config quick_config(const char* file,
                         const std::vector<std::pair<std::string, std::string>>& keys = {}) {
-  std::string text = read_file(fs::path(GAITLAB_SOURCE_DIR "/experiments") / file);
-  const std::size_t quick = text.find("\n[quick]\n");
-  EXPECT_NE(quick, std::string::npos);
-  for (const auto& [key, value] : keys) {
-    const std::size_t at = text.find("\n" + key + " = ", quick);
-    if (at == std::string::npos) {
-      text += key + " = " + value + "\n";
-    } else {
-      const std::size_t end = text.find('\n', at + 1);
-      text.replace(at + 1, end - at - 1, key + " = " + value);
-    }
-  }
+  const std::string text = testing_support::quick_toml_text(file, keys);
   io::Config c = io::Config::from_string(text, file, /*quick=*/true);
   c.string("experiment", "");
   c.integer("seed", 1);

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -136,6 +137,26 @@ inline QuickRun run_experiment_on(void (*fn)(io::Config&, experiments::RunContex
   config.finish();
   writer.commit();
   return out;
+}
+
+/// The text of experiments/`file` with some of its [quick] keys set (dotted, e.g. "run.seeds"):
+/// a key's line in the [quick] table (the file's last) is replaced, or appended there. Run it
+/// with --quick (or Config::from_string(..., quick = true)).
+inline std::string quick_toml_text(std::string_view file,
+                                   const std::vector<std::pair<std::string, std::string>>& keys) {
+  std::string text = read_file(std::filesystem::path(GAITLAB_SOURCE_DIR "/experiments") / file);
+  const std::size_t quick = text.find("\n[quick]\n");
+  EXPECT_NE(quick, std::string::npos) << file << " has no [quick] table";
+  for (const auto& [key, value] : keys) {
+    const std::size_t at = text.find("\n" + key + " = ", quick);
+    if (at == std::string::npos) {
+      text += key + " = " + value + "\n";
+    } else {
+      const std::size_t end = text.find('\n', at + 1);
+      text.replace(at + 1, end - at - 1, key + " = " + value);
+    }
+  }
+  return text;
 }
 
 /// The committed configuration experiments/`name`.toml at quick settings, with the runner's own
