@@ -1,7 +1,8 @@
 /// The `gaitlab` program: runs the thesis experiments from TOML files.
 ///
 /// Exit codes: 0 success; 2 bad command line or configuration (`error: ...` on stderr);
-/// 1 a run failed (`error: experiment NAME failed: ...`); 130/143 stopped by SIGINT/SIGTERM
+/// 1 a run failed (`error: experiment NAME failed: ...`), 2 also for a bad input file such
+/// as a damaged checkpoint (io::InputError); 130/143 stopped by SIGINT/SIGTERM
 /// (app/signals.h).
 #include <algorithm>
 #include <csignal>
@@ -12,6 +13,7 @@
 #include "commands.h"
 #include "gaitlab/io/config.h"
 #include "gaitlab/io/progress.h"
+#include "gaitlab/io/results.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/interrupt.h"
 #include "gaitlab/version.h"
@@ -69,7 +71,8 @@ int main(int argc, char** argv) {
       "  gaitlab model toddler --out toddler.xml\n"
       "  gaitlab sim-robot & gaitlab bridge --steps 200 --out out/bridge\n"
       "\n"
-      "Exit codes: 0 success, 1 a run failed, 2 bad command line or configuration, 130/143\n"
+      "Exit codes: 0 success, 1 a run failed, 2 bad command line, configuration or input file\n"
+      "(a damaged checkpoint), 130/143 "
       "stopped by SIGINT/SIGTERM (at the next safe point: checkpoints written, nothing\n"
       "half-written left; `gaitlab run FILE --resume` continues a run that checkpoints).");
   try {
@@ -99,6 +102,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return app::kExitUsage;
   } catch (const io::ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return app::kExitUsage;
+  } catch (const io::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return app::kExitUsage;
   } catch (const std::exception& e) {

@@ -49,6 +49,8 @@ int execute_run(const RunArgs& args) {
     throw;
   } catch (const util::Interrupted&) {
     throw;
+  } catch (const io::InputError& e) {
+    throw io::InputError("experiment " + name + ": " + e.what());
   } catch (const std::exception& e) {
     throw std::runtime_error("experiment " + name + " failed: " + e.what());
   }

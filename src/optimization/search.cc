@@ -142,8 +142,8 @@ class Recorder {
       std::transform(bits.begin(), bits.end(), replay_costs_.begin(),
                      [](std::uint64_t b) { return std::bit_cast<double>(b); });
     } catch (const std::exception& e) {
-      throw std::runtime_error("search: cannot resume from " + o_.checkpoint.string() + ": " +
-                               e.what());
+      throw io::InputError("search: cannot resume from " + o_.checkpoint.string() + ": " +
+                           e.what());
     }
   }
 

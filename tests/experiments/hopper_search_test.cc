@@ -130,6 +130,25 @@ TEST(HopperSearch, AStoppedSearchResumesToTheUninterruptedResult) {
   EXPECT_EQ(metrics["metrics"]["replayed_simplex"]["value"], 13) << metrics.dump();
 }
 
+TEST(HopperSearch, ADamagedCheckpointExitsTwoNamingItAndWritesNothing) {
+  TempDir dir;
+  std::string stopping = kConfig;
+  stopping += "stop_after_evaluations = 13\n";
+  const auto stop_config = write_config(dir, "stop.toml", stopping);
+  const fs::path out = dir.path() / "resumed";
+  ASSERT_EQ(gaitlab_run(stop_config, out, "--threads 1").exit_code, 1);
+  const fs::path checkpoint = out.string() + ".checkpoint/simplex.json";
+  const std::string good = read_file(checkpoint);
+  ASSERT_FALSE(good.empty());
+  std::ofstream(checkpoint, std::ios::trunc) << good.substr(0, good.size() / 2);
+  const auto config = write_config(dir, "search.toml", kConfig);
+  const auto r = gaitlab_run(config, out, "--threads 1 --resume");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot resume from " + checkpoint.string()), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out / "metrics.json"));
+}
+
 TEST(HopperSearch, ADisabledMethodKeepsItsSettingsWithoutThemBeingUnknownKeys) {
   TempDir dir;
   const auto config =

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +60,14 @@ class Metrics {
 
  private:
   std::deque<std::pair<std::string, Metric>> items_;
+};
+
+/// A bad input file other than the configuration (a checkpoint to resume from, a weights or
+/// policy file): the message names the file and what is wrong with it. The program exits 2 on
+/// it, as on a configuration error; nothing has been written.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// The staging folder of one run. Not thread-safe: one writer per run.

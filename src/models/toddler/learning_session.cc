@@ -182,8 +182,8 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   const std::string digest = std::to_string(util::fnv1a(checkpoint.settings));
   if (p.resume && !checkpoint.path.empty() && std::filesystem::exists(checkpoint.path)) {
     const auto refuse = [&](const std::string& why) {
-      return std::runtime_error("cannot resume from " + checkpoint.path + ": " + why +
-                                "; remove it to start afresh");
+      return io::InputError("cannot resume from " + checkpoint.path + ": " + why +
+                            "; remove it to start afresh");
     };
     std::ifstream in(checkpoint.path);
     std::stringstream s;
