@@ -108,6 +108,13 @@ class SmallDisk {
   std::string why_not_;
 };
 
+/// `gaitlab run experiments/fig2-1.toml --quick --out OUT`.
+gaitlab::testing_support::CommandResult run_fig2_1_into(const fs::path& out) {
+  return run_command(single_quoted(GAITLAB_BINARY) + " --quiet run " +
+                     single_quoted(GAITLAB_SOURCE_DIR "/experiments/fig2-1.toml") +
+                     " --quick --out " + single_quoted(out.string()));
+}
+
 TEST(OutputSafety, AFullDiskIsANamedErrorAndThePreviousResultsStay) {
   TempDir dir;
   SmallDisk disk(dir.path() / "disk", 48);
@@ -115,9 +122,7 @@ TEST(OutputSafety, AFullDiskIsANamedErrorAndThePreviousResultsStay) {
   const fs::path out = dir.path() / "disk" / "fig2-1";
   fs::create_directories(out);
   std::ofstream(out / "earlier.txt") << "the previous results";
-  const auto r = run_command(single_quoted(GAITLAB_BINARY) + " --quiet run " +
-                             single_quoted(GAITLAB_SOURCE_DIR "/experiments/fig2-1.toml") +
-                             " --quick --out " + single_quoted(out.string()));
+  const auto r = run_fig2_1_into(out);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(out.string()), std::string::npos) << "the path is not named";
@@ -135,9 +140,7 @@ TEST(OutputSafety, AReadOnlyDestinationIsANamedErrorAndThePreviousResultsStay) {
   fs::create_directories(out);
   std::ofstream(out / "earlier.txt") << "the previous results";
   ASSERT_TRUE(disk.make_read_only()) << std::strerror(errno);
-  const auto r = run_command(single_quoted(GAITLAB_BINARY) + " --quiet run " +
-                             single_quoted(GAITLAB_SOURCE_DIR "/experiments/fig2-1.toml") +
-                             " --quick --out " + single_quoted(out.string()));
+  const auto r = run_fig2_1_into(out);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("Read-only file system"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(out.string()), std::string::npos) << "the path is not named";
