@@ -18,6 +18,7 @@ struct RunArgs {
   std::string out;
   RunFlags flags;
   bool resume = false;
+  bool check = false;
 };
 
 int execute_run(const RunArgs& args) {
@@ -40,6 +41,12 @@ int execute_run(const RunArgs& args) {
     scratch += std::to_string(rank) + "-" + std::to_string(::getpid());
     options.out_dir = std::filesystem::temp_directory_path() / scratch;
     options.plot = false;
+  }
+
+  if (args.check) {
+    experiments::check_configuration(experiment, config, options);
+    if (rank == 0) std::cout << args.file << ": a valid " << name << " configuration\n";
+    return kExitOk;
   }
 
   experiments::RunOutcome outcome;
@@ -85,6 +92,9 @@ Command add_run_command(CLI::App& parent) {
                 "Continue an interrupted or killed run from its checkpoints (the experiments "
                 "that write them: hopper-search, fig5-4, toddler-adaptation); the result equals "
                 "an uninterrupted run's");
+  cmd->add_flag("--check", args->check,
+                "Only validate FILE: read and range-check every key, reject unknown ones, and "
+                "exit (0 when valid, 2 naming the key otherwise) without running or writing");
   return {cmd, [args] { return execute_run(*args); }};
 }
 

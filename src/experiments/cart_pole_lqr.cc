@@ -42,10 +42,10 @@ struct BalancedCartPole {
 void run_cart_pole_lqr(io::Config& config, RunContext& ctx) {
   CartPole::Params p;
   io::Config& plant = config.table("cart_pole");
-  p.cart_mass = plant.number("cart_mass", p.cart_mass, Range::greater_than(0));
-  p.pole_mass = plant.number("pole_mass", p.pole_mass, Range::greater_than(0));
-  p.pole_length = plant.number("pole_length", p.pole_length, Range::greater_than(0));
-  p.gravity = plant.number("gravity", p.gravity, Range::at_least(0));
+  p.cart_mass = plant.number("cart_mass", p.cart_mass, Range::open(0, 1e4));
+  p.pole_mass = plant.number("pole_mass", p.pole_mass, Range::open(0, 1e4));
+  p.pole_length = plant.number("pole_length", p.pole_length, Range::open(0, 100));
+  p.gravity = plant.number("gravity", p.gravity, Range::closed(0, 100));
   io::Config& cost = config.table("cost");
   const auto q = cost.required_numbers("q_diagonal", Range::at_least(0), 4, 4);
   const double r = cost.number("r", Range::greater_than(0));

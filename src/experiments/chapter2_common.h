@@ -35,11 +35,12 @@ inline SolverParams read_solver_params(io::Config& c, SolverParams d, bool perio
   p.velocity.min = g.number("velocity_min", d.velocity.min, io::Range::any());
   p.velocity.max = g.number("velocity_max", d.velocity.max, io::Range::any());
   p.velocity.points = static_cast<int>(g.integer("velocity_points", d.velocity.points, 3, 4001));
-  if (!(p.position.min < p.position.max) || !(p.velocity.min < p.velocity.max)) {
-    throw io::ConfigError(c.source() +
-                          ": [grid] needs position_min < position_max and "
-                          "velocity_min < velocity_max");
+  if (!periodic_position) {
+    g.require(p.position.min < p.position.max, "position_min < position_max",
+              {"position_min", "position_max"});
   }
+  g.require(p.velocity.min < p.velocity.max, "velocity_min < velocity_max",
+            {"velocity_min", "velocity_max"});
   io::Config& a = c.table("actions");
   p.max_input = a.number("max_input", d.max_input, io::Range::greater_than(0));
   p.actions = static_cast<int>(a.integer("count", d.actions, 2, 1001));

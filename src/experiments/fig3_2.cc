@@ -35,7 +35,7 @@ struct Fig32Params {
 Fig32Params read_params(io::Config& c) {
   Fig32Params p;
   io::Config& model = c.table("model");
-  p.mu = model.number("mu", p.mu, io::Range::at_least(0));
+  p.mu = model.number("mu", p.mu, io::Range::closed(0, 1e3));
   io::Config& traj = c.table("trajectory");
   const auto inner = traj.required_numbers("inner_start", io::Range::closed(-10, 10), 2, 2);
   const auto outer = traj.required_numbers("outer_start", io::Range::closed(-10, 10), 2, 2);

@@ -59,7 +59,7 @@ void run_fig6_2(io::Config& config, RunContext& ctx) {
   const double duration = fall.duration, sample = fall.sample_interval;
   const double frame_interval = fall.frame_interval;
   io::Config& gait = config.table("gait");
-  const HopperInitialCondition upright{0.0, 0.0, gait.number("height", Range::greater_than(0))};
+  const HopperInitialCondition upright{0.0, 0.0, gait.number("height", Range::open(0, 100))};
   const double gait_duration = gait.number("duration", Range::greater_than(1));
   const int hops = static_cast<int>(gait.required_integer("hops", 1, 1000));
   const double retuned_kx = gait.number("retuned_k_x", Range::at_least(0));

@@ -23,11 +23,10 @@ void run_fig6_4(io::Config& config, RunContext& ctx) {
   const double th_lo = plane.number("leg_angle_min", Range::closed(-4, 4));
   const double th_hi = plane.number("leg_angle_max", Range::closed(-4, 4));
   const int points = static_cast<int>(plane.required_integer("points", 2, 2000));
-  const double height = plane.number("height", Range::greater_than(0));
-  if (phi_hi <= phi_lo || th_hi <= th_lo) {
-    throw io::ConfigError(config.source() +
-                          ": keys 'plane.*_max' must be greater than 'plane.*_min'");
-  }
+  const double height = plane.number("height", Range::open(0, 100));
+  plane.require(phi_lo < phi_hi, "body_angle_min < body_angle_max",
+                {"body_angle_min", "body_angle_max"});
+  plane.require(th_lo < th_hi, "leg_angle_min < leg_angle_max", {"leg_angle_min", "leg_angle_max"});
   // The weights file: from the working folder, else from the source tree (input_path).
   const std::filesystem::path wpath = input_path(weights_key);
   const bool augmented = std::filesystem::exists(wpath);

@@ -1,6 +1,7 @@
 #include "gaitlab/experiments/frontal_plane.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -36,12 +37,13 @@ FrontalParams read_params(io::Config& c) {
   p.rf_max = sweep.number("max", p.rf_max, io::Range::open(0, 100));
   p.rf_points = static_cast<int>(sweep.integer("points", p.rf_points, 2, 100000));
   p.amplitudes = sweep.numbers("amplitudes", p.amplitudes, io::Range::open(0, 1), 1, 16);
-  if (p.rf_max <= p.rf_min || p.rf_min <= p.walker.com_height()) {
-    throw io::ConfigError(c.source() +
-                          ": keys 'rf_sweep.min' < 'rf_sweep.max' must lie above "
-                          "the COM height " +
-                          std::to_string(p.walker.com_height()) + " m");
-  }
+  char height[32];
+  std::snprintf(height, sizeof height, "%.6g", p.walker.com_height());
+  sweep.require(p.walker.com_height() < p.rf_min && p.rf_min < p.rf_max,
+                "COM height < min < max, the COM height " + std::string(height) +
+                    " m from keys 'walker.leg_mass', 'walker.hip_mass', 'walker.leg_length' "
+                    "and 'walker.com_below_hip'",
+                {"min", "max"});
   io::Config& traj = c.table("trajectory");
   p.rf = traj.number("rf", p.rf, io::Range::open(0, 100));
   p.initial_roll = traj.number("initial_roll", p.initial_roll, io::Range::open(0, 1));

@@ -155,8 +155,12 @@ const Experiment& experiment_from_config(io::Config& config) {
   return *found;
 }
 
-RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
-                          const RunOptions& options) {
+namespace {
+
+/// The seed of the run (options.seed over the config's `seed` key), recorded in the config,
+/// after checking that the config names this experiment.
+std::uint64_t read_seed(const Experiment& experiment, io::Config& config,
+                        const RunOptions& options) {
   if (options.threads < 1) {
     throw std::invalid_argument("threads must be at least 1, got " +
                                 std::to_string(options.threads));
@@ -178,6 +182,32 @@ RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
   }
   // The record shows the seed actually used, so config.toml alone reproduces the run.
   config.set_integer("seed", static_cast<std::int64_t>(seed));
+  return seed;
+}
+
+}  // namespace
+
+void check_configuration(const Experiment& experiment, io::Config& config,
+                         const RunOptions& options) {
+  RunContext ctx;
+  ctx.seed = read_seed(experiment, config, options);
+  ctx.threads = options.threads;
+  ctx.quick = options.quick;
+  ctx.resume = options.resume;
+  ctx.config = &config;
+  ctx.check_only = true;
+  try {
+    experiment.run(config, ctx);
+  } catch (const ParametersChecked&) {
+    return;
+  }
+  throw std::logic_error("experiment '" + std::string(experiment.name) +
+                         "' returned without calling parameters_read()");
+}
+
+RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
+                          const RunOptions& options) {
+  const std::uint64_t seed = read_seed(experiment, config, options);
   std::ostream& log = options.log != nullptr ? *options.log : std::cerr;
 
   io::RunWriter writer(options.out_dir);

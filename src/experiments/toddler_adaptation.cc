@@ -133,9 +133,7 @@ AdaptationParams read_adaptation(io::Config& config) {
   a.frictions = t.numbers("frictions", a.frictions, io::Range::greater_than(0), 0, 10);
   a.change_time = t.number("change_time", a.change_time, io::Range::greater_than(0));
   a.end_time = t.number("end_time", a.end_time, io::Range::greater_than(0));
-  if (a.end_time <= a.change_time) {
-    throw io::ConfigError(config.source() + ": key 'adaptation.end_time' must be > change_time");
-  }
+  t.require(a.end_time > a.change_time, "end_time > change_time", {"change_time", "end_time"});
   a.warm_seeds = static_cast<int>(t.integer("warm_seeds", a.warm_seeds, 1, 100));
   return a;
 }

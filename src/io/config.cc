@@ -213,7 +213,7 @@ void write_toml_table(const toml::table& t, const std::string& path, std::string
 }  // namespace
 
 bool Range::contains(double v) const {
-  if (std::isnan(v)) return false;
+  if (!std::isfinite(v)) return false;  // a configured number is a real number
   const bool above_min = min_inclusive ? v >= min : v > min;
   const bool below_max = max_inclusive ? v <= max : v < max;
   return above_min && below_max;
@@ -395,6 +395,27 @@ std::pair<std::string_view, std::string_view> split_last(std::string_view key) {
 }
 
 }  // namespace
+
+void Config::require(bool ok, std::string_view need,
+                     std::initializer_list<std::string_view> keys) const {
+  if (ok) return;
+  std::string message = keys.size() == 1 ? "key " : "keys ";
+  std::size_t i = 0;
+  for (const std::string_view key : keys) {
+    if (i > 0) message += i + 1 == keys.size() ? " and " : ", ";
+    ++i;
+    const std::string full = impl_->full(key);
+    message += "'" + full + "'";
+    const toml::node* n = impl_->node == nullptr ? nullptr : impl_->node->get(key);
+    if (n != nullptr) {
+      message += " = " + describe_value(*n);
+    } else if (const auto d = impl_->shared->defaulted.find(full);
+               d != impl_->shared->defaulted.end()) {
+      message += " = " + d->second + " (default)";
+    }
+  }
+  impl_->fail(message + ": need " + std::string(need));
+}
 
 double Config::number(std::string_view key, double fallback, const Range& range) {
   if (const auto [parent, leaf] = split_last(key); !parent.empty()) {

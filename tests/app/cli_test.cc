@@ -154,6 +154,21 @@ TEST(Cli, UnknownKeyExitsTwoNamesTheKeyAndWritesNothing) {
   }
 }
 
+TEST(Cli, CheckValidatesWithoutRunningOrWriting) {
+  TempDir tmp;
+  const std::string shipped = GAITLAB_SOURCE_DIR "/experiments/hopper-search.toml";
+  const auto ok =
+      run_gaitlab("run " + single_quoted(shipped) + " --check --out " + tmp.quoted("out"));
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_TRUE(contains(ok.output, "a valid hopper-search configuration")) << ok.output;
+  const auto bad =
+      tmp.file("bad.toml", "experiment = \"hopper-search\"\n[rollout]\nhorizon = inf\n");
+  const auto r = run_gaitlab("run " + bad + " --check --out " + tmp.quoted("out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "key 'rollout.horizon' = inf is out of range")) << r.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "out"));
+}
+
 TEST(Cli, ReproduceRejectsAnUnknownOnlyName) {
   TempDir tmp;
   const auto r = run_gaitlab("reproduce --only no-such-experiment --out " + tmp.quoted("out"));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -41,6 +42,9 @@ TEST(Range, ContainsRespectsInclusiveness) {
   EXPECT_FALSE(Range::half_open(0, 1).contains(1));
   EXPECT_FALSE(Range::any().contains(std::nan("")));
   EXPECT_TRUE(Range::any().contains(-1e300));
+  EXPECT_FALSE(Range::any().contains(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(Range::at_least(0).contains(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(Range::any().contains(-std::numeric_limits<double>::infinity()));
 }
 
 TEST(Config, ReadsNumbersIncludingIntegersAndFallsBack) {

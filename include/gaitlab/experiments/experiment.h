@@ -24,12 +24,13 @@ struct RunContext {
   io::Metrics* metrics = nullptr;
   io::Config* config = nullptr;  // the run's configuration, for parameters_read()
   bool resume = false;  // continue an interrupted run from its checkpoints (where it has any)
+  /// Only validate the configuration (`gaitlab run --check`): parameters_read() ends the run by
+  /// throwing ParametersChecked, before any output is written or any heavy work starts.
+  bool check_only = false;
 
   /// Called by an experiment once it has read all its keys and before any heavy work: rejects
   /// unknown keys at once, so a typo does not cost a whole run.
-  void parameters_read() const {
-    if (config) config->finish();
-  }
+  void parameters_read() const;
 
   /// Where a checkpoint named `name` of this run lives: `<out>.checkpoints/<name>`, beside the
   /// run's output folder, so that a run that did not finish leaves its results folder untouched.
@@ -51,6 +52,15 @@ struct RunContext {
     return (base.parent_path() / (base.filename().string() + ".checkpoints") / name).string();
   }
 };
+
+/// Thrown by RunContext::parameters_read() in a check-only run: every key was read, range
+/// checked and none is unknown. Not a std::exception, so that no handler for errors takes it.
+struct ParametersChecked {};
+
+inline void RunContext::parameters_read() const {
+  if (config) config->finish();
+  if (check_only) throw ParametersChecked{};
+}
 
 /// One registered experiment. `run` reads and validates its keys from `config`, calls
 /// ctx.parameters_read(), then writes CSV series through ctx.writer and its numbers into

@@ -60,6 +60,14 @@ const Experiment& experiment_from_config(io::Config& config);
 RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
                           const RunOptions& options);
 
+/// Validates `config` for `experiment` without running it (`gaitlab run --check`): reads the
+/// seed as run_experiment does, then runs the experiment up to ctx.parameters_read(), which
+/// range-checks every key and rejects unknown ones. Writes nothing, starts no heavy work.
+/// Throws io::ConfigError naming the key on a bad value, and std::logic_error when the
+/// experiment returns without calling parameters_read().
+void check_configuration(const Experiment& experiment, io::Config& config,
+                         const RunOptions& options);
+
 /// One line per metric, "name = value unit [thesis X] [reference Y (source)] [agrees|DISAGREES]".
 std::string format_metric_line(const std::string& name, const io::Metric& metric);
 

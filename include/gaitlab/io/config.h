@@ -7,6 +7,7 @@
 /// key (dotted path) and what is allowed. The program turns a ConfigError into exit code 2.
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <memory>
@@ -53,7 +54,8 @@ struct Range {
   static Range open(double lo, double hi) { return {lo, hi, false, false}; }
   static Range half_open(double lo, double hi) { return {lo, hi, true, false}; }
 
-  /// Whether `v` lies in the interval (NaN never does).
+  /// Whether `v` lies in the interval. NaN and ±inf never do: an infinite end is unbounded,
+  /// not a value a key can take.
   bool contains(double v) const;
   /// Human-readable form, e.g. "[0, inf)" or "(0, 1.5708)".
   std::string describe() const;
@@ -113,6 +115,11 @@ class Config {
   std::vector<double> required_numbers(
       std::string_view key, const Range& range, std::size_t min_len = 0,
       std::size_t max_len = std::numeric_limits<std::size_t>::max());
+  /// A constraint between keys of this table that no single range states: throws a ConfigError
+  /// unless `ok`, naming the file, each of `keys` (full dotted path) with its value (or the
+  /// default it took) and `need`, e.g. require(lo < hi, "min < max", {"min", "max"}) gives
+  /// "F: keys 'sweep.min' = 2 and 'sweep.max' = 1: need min < max".
+  void require(bool ok, std::string_view need, std::initializer_list<std::string_view> keys) const;
   /// A sub-table (an empty one when absent). Its unknown keys are reported by this table's
   /// finish(), with their full dotted path.
   Config& table(std::string_view key);

@@ -2,6 +2,7 @@
 /// Validation of model parameters: one message format for every model,
 /// "Model: name = value is out of range; allowed RANGE".
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -13,9 +14,10 @@ namespace gaitlab::models {
 inline void require_parameter(bool ok, std::string_view model, std::string_view name, double value,
                               std::string_view range) {
   if (!ok) {
-    throw std::invalid_argument(std::string(model) + ": " + std::string(name) + " = " +
-                                std::to_string(value) + " is out of range; allowed " +
-                                std::string(range));
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%.6g", value);
+    throw std::invalid_argument(std::string(model) + ": " + std::string(name) + " = " + shown +
+                                " is out of range; allowed " + std::string(range));
   }
 }
 

@@ -8,6 +8,16 @@ namespace {
 
 using io::Range;
 
+// Bounds of the physical parameters: wide around Raibert's robot (masses of 1–10 kg, springs of
+// 10³–10⁵ N/m), finite so that an absurd value is refused here rather than turning a run's
+// results into NaN.
+const Range kMass = Range::open(0, 1e4);         // [kg]
+const Range kInertia = Range::open(0, 1e4);      // [kg m²]
+const Range kLength = Range::open(0, 100);       // [m]
+const Range kGravity = Range::closed(0, 100);    // [m/s²]
+const Range kStiffness = Range::closed(0, 1e9);  // [N/m]
+const Range kDamping = Range::closed(0, 1e7);    // [N s/m]
+
 models::RaibertForm read_form(io::Config& c, const std::string& fallback) {
   const std::string f = c.string("form", fallback, {"autonomous", "state-machine"});
   return f == "autonomous" ? models::RaibertForm::kAutonomous : models::RaibertForm::kStateMachine;
@@ -19,20 +29,23 @@ HopperTaskOptions read_hopper_task_options(io::Config& c) {
   HopperTaskOptions o;
   io::Config& h = c.table("hopper");
   auto& p = o.hopper;
-  p.body_mass = h.number("body_mass", p.body_mass, Range::greater_than(0));
-  p.body_inertia = h.number("body_inertia", p.body_inertia, Range::greater_than(0));
-  p.leg_mass = h.number("leg_mass", p.leg_mass, Range::greater_than(0));
-  p.leg_inertia = h.number("leg_inertia", p.leg_inertia, Range::greater_than(0));
-  p.gravity = h.number("gravity", p.gravity, Range::at_least(0));
-  p.foot_to_leg_com = h.number("l1", p.foot_to_leg_com, Range::greater_than(0));
-  p.hip_to_body_com = h.number("l2", p.hip_to_body_com, Range::at_least(0));
-  p.leg_stiffness = h.number("k_leg", p.leg_stiffness, Range::at_least(0));
-  p.leg_rest_length = h.number("r_s0", p.leg_rest_length, Range::greater_than(0));
-  p.stop_stiffness = h.number("k_stop", p.stop_stiffness, Range::at_least(0));
-  p.stop_damping = h.number("b_stop", p.stop_damping, Range::at_least(0));
-  p.ground_stiffness = h.number("k_ground", p.ground_stiffness, Range::at_least(0));
-  p.ground_damping = h.number("b_ground", p.ground_damping, Range::at_least(0));
-  p.body_radius = h.number("body_radius", p.body_radius, Range::at_least(0));
+  p.body_mass = h.number("body_mass", p.body_mass, kMass);
+  p.body_inertia = h.number("body_inertia", p.body_inertia, kInertia);
+  p.leg_mass = h.number("leg_mass", p.leg_mass, kMass);
+  p.leg_inertia = h.number("leg_inertia", p.leg_inertia, kInertia);
+  p.gravity = h.number("gravity", p.gravity, kGravity);
+  p.foot_to_leg_com = h.number("l1", p.foot_to_leg_com, kLength);
+  p.hip_to_body_com = h.number("l2", p.hip_to_body_com, Range::half_open(0, 100));
+  p.leg_stiffness = h.number("k_leg", p.leg_stiffness, kStiffness);
+  p.leg_rest_length = h.number("r_s0", p.leg_rest_length, kLength);
+  p.stop_stiffness = h.number("k_stop", p.stop_stiffness, kStiffness);
+  p.stop_damping = h.number("b_stop", p.stop_damping, kDamping);
+  p.ground_stiffness = h.number("k_ground", p.ground_stiffness, kStiffness);
+  p.ground_damping = h.number("b_ground", p.ground_damping, kDamping);
+  p.body_radius = h.number("body_radius", p.body_radius, Range::half_open(0, 100));
+  h.require(p.leg_rest_length > p.foot_to_leg_com,
+            "r_s0 > l1 (the leg's rest length beyond its centre of mass)", {"r_s0", "l1"});
+  h.require(p.body_radius < p.leg_rest_length, "body_radius < r_s0", {"body_radius", "r_s0"});
   io::Config& k = c.table("controller");
   auto& g = o.gains;
   o.form = read_form(k, "autonomous");
@@ -50,7 +63,7 @@ HopperTaskOptions read_hopper_task_options(io::Config& c) {
       k.number("attitude_leg_fraction", g.attitude_leg_fraction, Range::closed(0, 1));
   io::Config& cost = c.table("cost");
   o.cost.alpha = cost.number("alpha", o.cost.alpha, Range::greater_than(0));
-  o.cost.height = cost.number("height", o.cost.height, Range::any());
+  o.cost.height = cost.number("height", o.cost.height, kLength);  // y_d
   o.cost.body_angle = cost.number("body_angle", o.cost.body_angle, Range::any());
   o.cost.speed = cost.number("speed", g.desired_speed, Range::any());
   io::Config& net = c.table("network");
@@ -63,7 +76,7 @@ HopperTaskOptions read_hopper_task_options(io::Config& c) {
   o.tolerance = r.number("tolerance", o.tolerance, Range::closed(1e-13, 1e-2));
   o.event_tolerance = r.number("event_tolerance", o.event_tolerance, Range::closed(1e-13, 1e-3));
   o.max_steps = r.integer("max_steps", o.max_steps, 1, 1'000'000'000);
-  o.drop_height = r.number("drop_height", o.drop_height, Range::greater_than(0));
+  o.drop_height = r.number("drop_height", o.drop_height, kLength);
   try {
     const HopperTask check(o);  // cross-field ranges (e.g. r_s0 > l1)
   } catch (const std::invalid_argument& e) {
@@ -77,7 +90,7 @@ HopperFall read_hopper_fall(io::Config& config) {
   io::Config& t = config.table("fall");
   f.start.body_angle = t.number("body_angle", f.start.body_angle, Range::closed(-4, 4));
   f.start.leg_angle = t.number("leg_angle", f.start.leg_angle, Range::closed(-4, 4));
-  f.start.height = t.number("height", f.start.height, Range::greater_than(0));
+  f.start.height = t.number("height", f.start.height, kLength);
   f.duration = t.number("duration", f.duration, Range::greater_than(0));
   f.sample_interval = t.number("sample_interval", f.sample_interval, Range::open(0, 1));
   f.frame_interval = t.number("frame_interval", f.frame_interval, Range::open(0, 10));

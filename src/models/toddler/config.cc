@@ -132,7 +132,7 @@ LearningParams read_learning(io::Config& c) {
   io::Config& robot = c.table("robot");
   p.robot.ramp_slope = robot.number("slope", p.robot.ramp_slope, io::Range::open(-0.2, 0.2));
   p.robot.sole_friction =
-      robot.number("sole_friction", p.robot.sole_friction, io::Range::greater_than(0));
+      robot.number("sole_friction", p.robot.sole_friction, io::Range::open(0, 10));
   p.robot.timestep = robot.number("timestep", p.robot.timestep, io::Range::closed(1e-4, 5e-3));
 
   io::Config& l = c.table("learner");
