@@ -65,8 +65,19 @@ fs::path with_suffix(const fs::path& path, const std::string& suffix) {
   return out;
 }
 
-/// Removes `<dest>.partial-PID` folders left by processes that no longer exist (killed before
-/// their destructor ran). Folders of live processes, ours included, are left alone.
+/// Whether process `pid` is running: it exists and is not a zombie (a killed process whose
+/// parent has not reaped it yet, e.g. an MPI rank whose launcher was killed with it).
+bool process_running(pid_t pid) {
+  if (::kill(pid, 0) != 0 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;  // no /proc: kill() said it exists
+  const std::size_t close = line.rfind(')');   // the command name may hold spaces
+  return close == std::string::npos || close + 2 >= line.size() || line[close + 2] != 'Z';
+}
+
+/// Removes `<dest>.partial-PID` folders left by processes that no longer run (killed before
+/// their destructor ran). Folders of running processes, ours included, are left alone.
 void remove_stale_staging(const fs::path& destination) {
   const fs::path parent = destination.has_parent_path() ? destination.parent_path() : ".";
   const std::string prefix = destination.filename().string() + ".partial-";
@@ -82,7 +93,7 @@ void remove_stale_staging(const fs::path& destination) {
       continue;
     }
     const long pid = std::stol(digits);
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) stale.push_back(it->path());
+    if (!process_running(static_cast<pid_t>(pid))) stale.push_back(it->path());
   }
   for (const auto& p : stale) fs::remove_all(p, ec);
 }

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -42,13 +43,47 @@ simulations = 600
 checkpoint_every = 10
 )";
 
-/// A running `gaitlab --quiet run CONFIG --out OUT ARGS...`, its output in `log`.
+/// The 2-rank launcher of the MPI tests (tests/experiments/hopper_search_test.cc).
+const std::vector<std::string> kMpirun = {"/usr/bin/mpirun",
+                                          "--allow-run-as-root",
+                                          "--oversubscribe",
+                                          "--mca",
+                                          "btl",
+                                          "self,vader",
+                                          "-np",
+                                          "2"};
+
+/// The processes of session `sid` (field 6 of /proc/PID/stat).
+std::vector<pid_t> session_members(pid_t sid) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const std::size_t close = line.rfind(')');  // the command may hold spaces
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state = 0;
+    long ppid = 0, pgrp = 0, session = 0;
+    if ((rest >> state >> ppid >> pgrp >> session) && session == sid && state != 'Z') {
+      out.push_back(static_cast<pid_t>(std::stol(name)));
+    }
+  }
+  return out;
+}
+
+/// A running `[LAUNCHER...] gaitlab --quiet run CONFIG --out OUT ARGS...`, its output in `log`,
+/// in a session of its own: with a launcher, the ranks are in it too (OpenMPI gives each rank
+/// its own process group, but not its own session).
 class Child {
  public:
   Child(const fs::path& config, const fs::path& out, const fs::path& log,
-        std::vector<std::string> args) {
-    std::vector<std::string> argv = {GAITLAB_BINARY,  "--quiet", "run",
-                                     config.string(), "--out",   out.string()};
+        std::vector<std::string> args, const std::vector<std::string>& launcher = {}) {
+    std::vector<std::string> argv = launcher;
+    argv.insert(argv.end(),
+                {GAITLAB_BINARY, "--quiet", "run", config.string(), "--out", out.string()});
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> raw;
     for (auto& a : argv) raw.push_back(a.data());
@@ -57,17 +92,31 @@ class Child {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    const int rc = posix_spawn(&pid_, raw[0], &actions, nullptr, raw.data(), environ);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSID);
+    const int rc = posix_spawn(&pid_, raw[0], &actions, &attr, raw.data(), environ);
+    posix_spawnattr_destroy(&attr);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw std::runtime_error("posix_spawn failed");
   }
   ~Child() {
     if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
+      kill_session();
       ::waitpid(pid_, nullptr, 0);
     }
   }
   void signal(int sig) const { ::kill(pid_, sig); }
+  /// SIGKILL to the whole session: the program, or the launcher and every rank at once (a node
+  /// lost, or a scheduler ending the job), repeated until none of them is left running.
+  void kill_session() const {
+    for (int round = 0; round < 100; ++round) {
+      const std::vector<pid_t> members = session_members(pid_);
+      if (members.empty()) return;
+      for (const pid_t p : members) ::kill(p, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
   /// Whether it is still running.
   bool running() {
     if (pid_ <= 0) return false;
@@ -153,8 +202,8 @@ class KillAndResume : public ::testing::Test {
 /// followed by --resume, and a last --resume to the end: the files must equal the whole run's.
 /// Returns the number of kills that landed while the run was going.
 int kill_and_resume(const TempDir& dir, const fs::path& config, std::vector<std::string> args,
-                    int kills, std::uint64_t seed) {
-  Child whole(config, dir.path() / "whole", dir.path() / "whole.log", args);
+                    int kills, std::uint64_t seed, const std::vector<std::string>& launcher = {}) {
+  Child whole(config, dir.path() / "whole", dir.path() / "whole.log", args, launcher);
   const auto t0 = Clock::now();
   EXPECT_EQ(whole.wait(), 0) << read_file(dir.path() / "whole.log");
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -164,13 +213,13 @@ int kill_and_resume(const TempDir& dir, const fs::path& config, std::vector<std:
   auto resume_args = args;
   resume_args.push_back("--resume");
   for (int round = 0; round <= kills; ++round) {
-    Child run(config, out, dir.path() / "killed.log", round == 0 ? args : resume_args);
+    Child run(config, out, dir.path() / "killed.log", round == 0 ? args : resume_args, launcher);
     if (round < kills) {
       // A moment within the first 80% of a whole run's time.
       std::uniform_real_distribution<double> when(0.05, 0.8);
       std::this_thread::sleep_for(std::chrono::duration<double>(when(rng) * seconds));
       if (run.running()) {
-        run.signal(SIGKILL);
+        run.kill_session();
         if (WIFSIGNALED(run.wait())) ++landed;
         EXPECT_FALSE(fs::exists(out / "metrics.json"));
         continue;
@@ -192,8 +241,19 @@ TEST(KillAndResumeLearning, LearningKilledAtRandomMomentsResumesToTheUninterrupt
       write_file(dir.path() / "learn.toml",
                  gaitlab::testing_support::quick_toml_text(
                      "fig5-4.toml", {{"run.checkpoint_interval", "0.2"}, {"run.map_trials", "2"}}));
-  const int landed = kill_and_resume(dir, config, {"--quick", "--threads", "2"}, 3, 20261221);
-  EXPECT_GE(landed, 1) << "no kill landed while the run was going: the run is too short";
+  const int landed = kill_and_resume(dir, config, {"--quick", "--threads", "2"}, 6, 20261221);
+  EXPECT_GE(landed, 3) << "fewer than half the kills landed while the run was going";
+}
+
+// toddler-adaptation's learning, checkpointed at trial boundaries as fig5-4's.
+TEST(KillAndResumeLearning, AdaptationKilledAtRandomMomentsResumesToTheUninterruptedFiles) {
+  TempDir dir;
+  const fs::path config =
+      write_file(dir.path() / "adapt.toml",
+                 gaitlab::testing_support::quick_toml_text("toddler-adaptation.toml",
+                                                           {{"run.checkpoint_interval", "0.2"}}));
+  const int landed = kill_and_resume(dir, config, {"--quick", "--threads", "2"}, 4, 20261222);
+  EXPECT_GE(landed, 2) << "fewer than half the kills landed while the run was going";
 }
 
 // SIGKILL gives the program no chance to clean up: the checkpoints (written atomically) and the
@@ -201,8 +261,20 @@ TEST(KillAndResumeLearning, LearningKilledAtRandomMomentsResumesToTheUninterrupt
 TEST(KillAndResumeSearch, SearchKilledAtRandomMomentsResumesToTheUninterruptedFiles) {
   TempDir dir;
   const fs::path config = write_file(dir.path() / "search.toml", kSearch);
-  const int landed = kill_and_resume(dir, config, {"--threads", "2"}, 3, 20261220);
-  EXPECT_GE(landed, 1) << "no kill landed while the run was going: the run is too short";
+  const int landed = kill_and_resume(dir, config, {"--threads", "2"}, 6, 20261220);
+  EXPECT_GE(landed, 3) << "fewer than half the kills landed while the run was going";
+}
+
+// The same search under a 2-rank mpirun, the launcher and both ranks killed at once; resumed
+// under mpirun again (rank 0 reads the checkpoint, every rank replays the log in lockstep).
+TEST(KillAndResumeSearch, MpiSearchKilledAtRandomMomentsResumesToTheUninterruptedFiles) {
+  if (!fs::exists(kMpirun.front())) {
+    GTEST_SKIP() << "mpirun is not installed (Debian package openmpi-bin): MPI test skipped";
+  }
+  TempDir dir;
+  const fs::path config = write_file(dir.path() / "search.toml", kSearch);
+  const int landed = kill_and_resume(dir, config, {"--threads", "1"}, 4, 20261223, kMpirun);
+  EXPECT_GE(landed, 2) << "fewer than half the kills landed while the run was going";
 }
 
 TEST_F(KillAndResume, SigintAndSigtermStopCleanlyWithTheirExitCodesAndResumeExactly) {

@@ -1,12 +1,15 @@
 #include "gaitlab/io/results.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -126,6 +129,20 @@ TEST(RunWriter, RemovesStagingLeftByKilledProcessesOnly) {
   EXPECT_TRUE(fs::exists(alive));
   EXPECT_TRUE(fs::exists(other));
   EXPECT_TRUE(fs::exists(w.staging_dir()));
+}
+
+TEST(RunWriter, AZombieProcessCountsAsKilled) {
+  // A killed MPI rank stays a zombie until its (re)parent reaps it: its staging is stale.
+  TempDir tmp;
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // exited, not yet reaped
+  const fs::path zombie = tmp.path() / ("run.partial-" + std::to_string(child));
+  fs::create_directories(zombie);
+  { RunWriter w(tmp.path() / "run"); }
+  EXPECT_FALSE(fs::exists(zombie));
+  ::waitpid(child, nullptr, 0);
 }
 
 TEST(RunWriter, CommitReplacesTheOldDestinationWhole) {
