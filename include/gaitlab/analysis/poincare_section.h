@@ -55,6 +55,23 @@ struct HyperplaneSection {
     for (int i = 0, k = 0; i < kStateDim; ++i) x[i] = i == axis ? offset : c[k++];
     return x;
   }
+  /// ∂value/∂x: the unit row along the axis (for the variational Jacobians, variational.h).
+  Eigen::Matrix<double, 1, kStateDim> gradient(double /*t*/, const State& /*x*/) const {
+    return Eigen::Matrix<double, 1, kStateDim>::Unit(axis);
+  }
+  /// ∂project/∂x: the identity with the axis's column removed.
+  Eigen::Matrix<double, kStateDim - 1, kStateDim> project_jacobian(const State& /*x*/) const {
+    return lift_jacobian(Coords::Zero()).transpose();
+  }
+  /// ∂lift/∂c: the identity with the axis's row inserted, zero.
+  Eigen::Matrix<double, kStateDim, kStateDim - 1> lift_jacobian(const Coords& /*c*/) const {
+    Eigen::Matrix<double, kStateDim, kStateDim - 1> d =
+        Eigen::Matrix<double, kStateDim, kStateDim - 1>::Zero();
+    for (int i = 0, k = 0; i < kStateDim; ++i) {
+      if (i != axis) d(i, k++) = 1;
+    }
+    return d;
+  }
 };
 
 }  // namespace gaitlab::analysis
