@@ -10,8 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/without_partials.h"
 #include "gaitlab/analysis/basin.h"
 #include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/analysis/model_derivatives.h"
+#include "gaitlab/analysis/variational.h"
 #include "gaitlab/models/rimless_wheel/step_map.h"
 #include "gaitlab/sim/simulate.h"
 
@@ -155,6 +158,73 @@ TEST(RimlessWheel, ExactJacobianMatchesFiniteDifferencesAndContracts) {
     } else {
       EXPECT_LT(m.contraction(v), 0.0) << v;
     }
+  }
+}
+
+TEST(RimlessWheel, AnalyticPartialsMatchCentralDifferences) {
+  const RimlessWheel w;
+  const testing_support::WithoutPartials<RimlessWheel> plain{w};
+  for (const RimlessWheel::State& x : {w.at(0.3, 1.2, -1), w.at(-0.2, -2.0, 1)}) {
+    EXPECT_LT((w.jacobian(0, x) - analysis::state_jacobian(plain, 0, x)).cwiseAbs().maxCoeff(),
+              1e-9);
+    EXPECT_LT((w.guard_gradient(0, 0, x) - analysis::guard_gradient(plain, 0, 0, x))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-9);
+    EXPECT_LT((w.reset_jacobian(0, 0, x) - analysis::reset_jacobian(plain, 0, 0, x))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-9);
+  }
+}
+
+/// DOP853 at 1e-13, events located to 1e-13 s.
+sim::SimulationOptions tightest() {
+  sim::SimulationOptions o = tight();
+  o.integrator.method = sim::Method::kDormandPrince853;
+  o.integrator.rtol = o.integrator.atol = 1e-13;
+  o.events.time_tolerance = 1e-13;
+  return o;
+}
+
+// The derivative of the simulated step map from the variational equations (stance as an
+// inverted pendulum, the saltation matrix at each strike, every partial exact) against the
+// closed-form derivative of the analytic map, in each of the four regions, to 11 significant
+// digits (measured: 3e-13 relative at worst); at the rolling fixed point it is the
+// multiplier cos²2α.
+TEST(RimlessWheel, VariationalStepMapDerivativeMatchesClosedFormToElevenDigits) {
+  const RimlessWheel w;
+  const RimlessWheelMap analytic(w);
+  const RimlessWheelSimulatedMap simulated(w, RimlessWheelSection(w), tightest());
+  const double fixed = analytic.rolling_fixed_point();
+  for (double v : {fixed, 1.5, 5.0, 0.5, -1.0, -7.0}) {
+    const auto r = analysis::step_map_jacobian(simulated, Coords(v));
+    ASSERT_TRUE(r.returned) << v;
+    const double expected = analytic.jacobian(Coords(v))[0];
+    EXPECT_NEAR(r.jacobian(0, 0), expected, 1e-11 * std::abs(expected)) << v;
+  }
+  const double multiplier = analysis::step_map_jacobian(simulated, Coords(fixed)).jacobian(0, 0);
+  EXPECT_NEAR(multiplier, analytic.rolling_multiplier(), 1e-11 * analytic.rolling_multiplier());
+  // Newton with the variational Jacobian finds the fixed point and its multiplier.
+  const analysis::VariationalReturnMap exact(simulated);
+  const auto fp = analysis::find_fixed_point(exact, Coords(2.0), {.tolerance = 1e-12});
+  ASSERT_TRUE(fp.converged) << fp.message;
+  EXPECT_NEAR(fp.x[0], fixed, 1e-10);
+  EXPECT_NEAR(fp.eigenvalues[0].real(), analytic.rolling_multiplier(), 1e-10);
+}
+
+TEST(RimlessWheel, VariationalDerivativeFromDifferencedPartials) {
+  // The same without the analytic partials: central differences of the dynamics, guard and
+  // reset cost two digits (measured: 3e-11 relative at worst).
+  const RimlessWheel w;
+  const RimlessWheelMap analytic(w);
+  const analysis::ReturnMap plain(testing_support::WithoutPartials<RimlessWheel>{w},
+                                  RimlessWheelSection(w), tightest());
+  for (double v : {analytic.rolling_fixed_point(), 0.5, -1.0, -7.0}) {
+    const auto r = analysis::step_map_jacobian(plain, Coords(v));
+    ASSERT_TRUE(r.returned) << v;
+    const double expected = analytic.jacobian(Coords(v))[0];
+    EXPECT_NEAR(r.jacobian(0, 0), expected, 3e-10 * std::abs(expected)) << v;
   }
 }
 

@@ -111,6 +111,30 @@ struct RimlessWheel {
     return {State(0.0, rate, side), sim::ResetAction::kContinue};
   }
 
+  /// ∂f/∂x [1/s] of the stance dynamics (u̇, θ̇̇, side') = (θ̇, (g/l) sin(side·α + u + γ), 0):
+  /// exact, so that the variational step-map Jacobian (analysis/variational.h) is too.
+  Eigen::Matrix3d jacobian(double /*t*/, const State& x) const {
+    const double k = g_over_l_ * std::cos(angle(x) + p.slope);
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    a(0, 1) = 1;
+    a(1, 0) = k;
+    a(1, 2) = k * p.half_angle;
+    return a;
+  }
+  /// ∂g/∂x of the strike guard: of whichever branch of the min() guards() takes.
+  Eigen::RowVector3d guard_gradient(int /*guard*/, double /*t*/, const State& x) const {
+    const double a = p.half_angle, u = x.offset();
+    const bool first = !((1 - x.side()) * a - u < (x.side() + 1) * a + u);  // as std::min picks
+    return first ? Eigen::RowVector3d(1, 0, a) : Eigen::RowVector3d(-1, 0, -a);
+  }
+  /// ∂R/∂x of the transfer of support: only θ̇⁺ = θ̇⁻ cos 2α depends on the state (the new
+  /// offset is 0 and the new side is locally constant).
+  Eigen::Matrix3d reset_jacobian(int /*guard*/, double /*t*/, const State& /*x*/) const {
+    Eigen::Matrix3d d = Eigen::Matrix3d::Zero();
+    d(1, 1) = cos2a_;
+    return d;
+  }
+
   /// True when, moving from x (on a spoke at ±α) in the direction of θ̇, the wheel has the
   /// energy to reach the opposite spoke angle rather than fall back.
   bool clears_barrier(const State& x) const {

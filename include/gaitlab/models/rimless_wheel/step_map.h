@@ -36,6 +36,14 @@ struct RimlessWheelSection {
     if (c[0] >= 0) return models::RimlessWheel::State(0.0, c[0], -1.0);
     return models::RimlessWheel::State(0.0, c[0] * cos_two_alpha, 1.0);
   }
+  /// ∂project/∂x (1 × 3), exact: the rate's row, scaled by 1/cos 2α after a rear strike.
+  Eigen::RowVector3d project_jacobian(const models::RimlessWheel::State& x) const {
+    return {0.0, x.side() < 0 ? 1.0 : 1.0 / cos_two_alpha, 0.0};
+  }
+  /// ∂lift/∂c (3 × 1), exact.
+  Eigen::Vector3d lift_jacobian(const Coords& c) const {
+    return {0.0, c[0] >= 0 ? 1.0 : cos_two_alpha, 0.0};
+  }
 };
 
 /// The four regions of the analytic return map (thesis 4.1.3), plus its undefined points.
