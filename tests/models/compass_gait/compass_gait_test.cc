@@ -1,7 +1,8 @@
 // The compass gait (thesis 4.2; Goswami et al. 1996) against its physics: energy conserved in
 // swing, angular momenta conserved through heel strike (computed independently from the point
 // masses' positions and velocities), the fixed point of the step map, left/right symmetry,
-// falls, scuffing, and parameter validation.
+// falls, scuffing, and parameter validation; its analytic partial derivatives, and the
+// variational Jacobian of the step map against finite differences.
 #include "gaitlab/models/compass_gait/compass_gait.h"
 
 #include <cmath>
@@ -9,7 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/without_partials.h"
 #include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/analysis/model_derivatives.h"
+#include "gaitlab/analysis/variational.h"
 #include "gaitlab/models/compass_gait/step_map.h"
 #include "gaitlab/sim/simulate.h"
 
@@ -167,6 +171,86 @@ TEST(CompassGait, LeftAndRightStepsAreIdentical) {
   const State twice = g.impact(g.impact(run.events[0].before));
   EXPECT_EQ(twice.stance(), run.events[0].before.stance());
   EXPECT_EQ(twice.swing(), run.events[0].before.swing());
+}
+
+TEST(CompassGait, AnalyticPartialsMatchCentralDifferences) {
+  const CompassGait g;
+  const testing_support::WithoutPartials<CompassGait> plain{g};
+  for (const State& x : {State(-0.2, 0.3, 1.1, -0.4, 0.0), State(0.25, -0.3, -0.9, 2.0, 1.5)}) {
+    const auto a = g.jacobian(0, x);
+    EXPECT_LT((a - analysis::state_jacobian(plain, 0, x)).cwiseAbs().maxCoeff(),
+              1e-9 * a.cwiseAbs().maxCoeff());
+    for (int i : {CompassGait::kHeelStrike, CompassGait::kFall}) {
+      EXPECT_LT((g.guard_gradient(i, 0, x) - analysis::guard_gradient(plain, i, 0, x))
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-9);
+    }
+    // The impact map itself, differenced (reset() has a stumble test 1e-6 from the guard).
+    Eigen::Matrix<double, 5, 5> fd;
+    for (int j = 0; j < 5; ++j) {
+      State plus = x, minus = x;
+      plus[j] += 1e-6;
+      minus[j] -= 1e-6;
+      fd.col(j) = (g.impact(plus) - g.impact(minus)) / (plus[j] - minus[j]);
+    }
+    EXPECT_LT((g.reset_jacobian(CompassGait::kHeelStrike, 0, x) - fd).cwiseAbs().maxCoeff(), 1e-8);
+  }
+}
+
+double max_relative_difference(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+  return ((a - b).cwiseAbs().array() / b.cwiseAbs().array()).maxCoeff();
+}
+
+// The step map's Jacobian at the passive gait from the variational equations (all partials
+// analytic) against central differences of the simulated map with relative steps 1e-4 (the
+// default) and 1e-5. The differences shrink 100-fold per decade of step, as the h² truncation
+// error of central differences does: the variational Jacobian is their limit. Measured: 1.7e-5
+// and 1.7e-7 in the largest entry, 5.5e-6 and 5.5e-8 relative in the eigenvalues.
+TEST(CompassGait, VariationalStepJacobianIsTheLimitOfFiniteDifferences) {
+  const CompassGait g;
+  const auto map = make_map(g);
+  const analysis::VariationalReturnMap exact(map);
+  const auto fp = analysis::find_fixed_point(exact, kGuess, {.tolerance = 1e-11});
+  ASSERT_TRUE(fp.converged) << fp.message;
+  const auto fd_fp = analysis::find_fixed_point(map, kGuess, {.tolerance = 1e-11});
+  ASSERT_TRUE(fd_fp.converged) << fd_fp.message;
+  EXPECT_LT((fp.x - fd_fp.x).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT(fp.map_evaluations, fd_fp.map_evaluations / 3);
+
+  const auto v = analysis::step_map_jacobian(map, fp.x);
+  ASSERT_TRUE(v.returned);
+  EXPECT_EQ(v.jacobian, fp.jacobian);
+  const Eigen::VectorXcd eig = analysis::sorted_eigenvalues(v.jacobian);
+  double previous = 0;
+  for (double step : {1e-4, 1e-5}) {
+    const auto fd = analysis::jacobian(map, fp.x, step);
+    ASSERT_TRUE(fd.has_value());
+    const double difference = (*fd - v.jacobian).cwiseAbs().maxCoeff();
+    EXPECT_LT(difference, 3e-5 * (step / 1e-4) * (step / 1e-4)) << step;
+    EXPECT_LT(max_relative_difference(analysis::sorted_eigenvalues(*fd), eig),
+              1e-5 * (step / 1e-4) * (step / 1e-4))
+        << step;
+    if (previous > 0) {
+      EXPECT_GT(previous / difference, 80.0);
+      EXPECT_LT(previous / difference, 120.0);
+    }
+    previous = difference;
+  }
+  EXPECT_TRUE(fp.stable());
+
+  // ∂period/∂c against central differences of the return time.
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Vector3d plus = fp.x, minus = fp.x;
+    plus[j] += 1e-5;
+    minus[j] -= 1e-5;
+    EXPECT_NEAR(v.period_gradient[j], (map(plus).period - map(minus).period) / 2e-5, 1e-7) << j;
+  }
+  // Differenced swing dynamics and guards (the impact's Jacobian kept) cost about one digit.
+  const analysis::ReturnMap plain(testing_support::WithoutPartials<CompassGait, true>{g},
+                                  CompassGaitSection(g), tight());
+  const auto p = analysis::step_map_jacobian(plain, fp.x);
+  EXPECT_LT((p.jacobian - v.jacobian).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(CompassGait, ScuffingAtMidStanceIsNotAHeelStrike) {

@@ -134,6 +134,82 @@ struct CompassGait {
     return {impact(x), sim::ResetAction::kContinue};
   }
 
+  /// ∂f/∂x [1/s] of the swing dynamics, exact: with H q̈ = r(q, q̇) (H the mass matrix, r the
+  /// Coriolis and gravity terms moved to the right), ∂q̈/∂x_j = H⁻¹ (∂r/∂x_j − ∂H/∂x_j q̈),
+  /// where H depends on the angles only through c = cos(θst − θsw), ∂c/∂θst = −s = −∂c/∂θsw.
+  Eigen::Matrix<double, 5, 5> jacobian(double t, const State& x) const {
+    const double ss = std::sin(x.stance()), cs = std::cos(x.stance());
+    const double sw = std::sin(x.swing()), cw = std::cos(x.swing());
+    const double c = cs * cw + ss * sw, s = ss * cw - cs * sw;
+    const double ws = x.stance_rate(), ww = x.swing_rate();
+    const double h12 = -mlb_ * c;
+    const double inv_det = 1.0 / (h11_ * mb2_ - h12 * h12);
+    const State f = derivative(t, x);
+    const Eigen::Vector2d qdd(f[2], f[3]);
+    const Eigen::Vector2d swapped(qdd[1], qdd[0]);  // ∂H/∂θ q̈ = ∂h12/∂θ (q̈sw, q̈st)
+    const auto solve = [&](const Eigen::Vector2d& v) {
+      return Eigen::Vector2d((mb2_ * v[0] - h12 * v[1]) * inv_det,
+                             (h11_ * v[1] - h12 * v[0]) * inv_det);
+    };
+    Eigen::Matrix<double, 5, 5> a = Eigen::Matrix<double, 5, 5>::Zero();
+    a(0, 2) = 1;
+    a(1, 3) = 1;
+    // Columns θst, θsw (∂h12/∂θst = mlb s = −∂h12/∂θsw), θ̇st, θ̇sw.
+    a.block<2, 1>(2, 0) =
+        solve(Eigen::Vector2d(mlb_ * c * ww * ww + g_stance_ * cs, -mlb_ * c * ws * ws) -
+              mlb_ * s * swapped);
+    a.block<2, 1>(2, 1) =
+        solve(Eigen::Vector2d(-mlb_ * c * ww * ww, mlb_ * c * ws * ws - g_swing_ * cw) +
+              mlb_ * s * swapped);
+    a.block<2, 1>(2, 2) = solve(Eigen::Vector2d(0, -2 * mlb_ * s * ws));
+    a.block<2, 1>(2, 3) = solve(Eigen::Vector2d(2 * mlb_ * s * ww, 0));
+    return a;
+  }
+
+  /// ∂g_i/∂x, exact: of the branch of heel strike's min() that guards() takes, or of the fall
+  /// guard acos(fall_height) − |θst − γ|.
+  Eigen::Matrix<double, 1, 5> guard_gradient(int guard, double /*t*/, const State& x) const {
+    Eigen::Matrix<double, 1, 5> d = Eigen::Matrix<double, 1, 5>::Zero();
+    if (guard == kFall) {
+      d[0] = x.stance() - p.slope < 0 ? 1.0 : -1.0;
+      return d;
+    }
+    const double ahead = x.stance() - x.swing() - p.scuff_margin;
+    d[0] = 1;
+    d[1] = ahead < x.stance() + x.swing() - 2 * p.slope ? -1.0 : 1.0;  // as std::min picks
+    return d;
+  }
+
+  /// ∂R/∂x of heel strike (the identity for a fall, which ends the run), exact: with
+  /// P(c) q̇⁺ = Q(c) q̇⁻ (impact()'s matrices), ∂q̇⁺/∂q̇⁻ = P⁻¹Q and
+  /// ∂q̇⁺/∂c = P⁻¹ (∂Q/∂c q̇⁻ − ∂P/∂c q̇⁺); the angles swap and the foot moves by the step.
+  Eigen::Matrix<double, 5, 5> reset_jacobian(int guard, double /*t*/, const State& x) const {
+    if (guard == kFall) return Eigen::Matrix<double, 5, 5>::Identity();
+    const double m = p.leg_mass, l = p.leg_length, a = p.a, b = p.b;
+    const double c = std::cos(x.stance() - x.swing()), s = std::sin(x.stance() - x.swing());
+    const double mab = m * a * b;
+    Eigen::Matrix2d pm, qm, dp, dq;
+    pm << m * b * l * c - m * a * a - (p.hip_mass + m) * l * l, m * b * (l * c - b), m * b * l * c,
+        -mb2_;
+    qm << mab - (p.hip_mass * l * l + 2 * m * a * l) * c, mab, mab, 0;
+    dp << m * b * l, m * b * l, m * b * l, 0;
+    dq << -(p.hip_mass * l * l + 2 * m * a * l), 0, 0, 0;
+    const Eigen::Matrix2d p_inv = pm.inverse();
+    const Eigen::Vector2d rates(x.stance_rate(), x.swing_rate());
+    const Eigen::Vector2d after = p_inv * (qm * rates);
+    const Eigen::Vector2d d_dc = p_inv * (dq * rates - dp * after);
+    Eigen::Matrix<double, 5, 5> d = Eigen::Matrix<double, 5, 5>::Zero();
+    d(0, 1) = 1;
+    d(1, 0) = 1;
+    d.block<2, 1>(2, 0) = -s * d_dc;
+    d.block<2, 1>(2, 1) = s * d_dc;
+    d.block<2, 2>(2, 2) = p_inv * qm;
+    d(4, 0) = l * std::cos(x.stance() - p.slope);
+    d(4, 1) = -l * std::cos(x.swing() - p.slope);
+    d(4, 4) = 1;
+    return d;
+  }
+
   /// The heel-strike map: legs swapped, velocities from angular momentum conservation, the
   /// stance foot moved to the old swing foot.
   State impact(const State& x) const {

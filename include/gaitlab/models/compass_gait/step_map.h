@@ -25,6 +25,19 @@ struct CompassGaitSection {
   models::CompassGait::State lift(const Coords& c) const {
     return models::CompassGait::State(c[0], 2 * slope - c[0], c[1], c[2], 0.0);
   }
+  /// ∂project/∂x (3 × 5), exact.
+  Eigen::Matrix<double, 3, 5> project_jacobian(const models::CompassGait::State& /*x*/) const {
+    Eigen::Matrix<double, 3, 5> d = Eigen::Matrix<double, 3, 5>::Zero();
+    d(0, 0) = d(1, 2) = d(2, 3) = 1;
+    return d;
+  }
+  /// ∂lift/∂c (5 × 3), exact.
+  Eigen::Matrix<double, 5, 3> lift_jacobian(const Coords& /*c*/) const {
+    Eigen::Matrix<double, 5, 3> d = Eigen::Matrix<double, 5, 3>::Zero();
+    d(0, 0) = d(2, 1) = d(3, 2) = 1;
+    d(1, 0) = -1;
+    return d;
+  }
 };
 
 /// The simulated step-to-step map of the compass gait.
