@@ -1,7 +1,7 @@
 // Variational Jacobians against closed forms: the matrix exponential of a linear flow, the
-// bouncing ball's flow through an impact (at a fixed time, just after the impact, and its apex
-// map on a surface section), and the Hopf normal form's return map; each from analytic and
-// from central-difference partial derivatives.
+// bouncing ball's flow through an impact (at a fixed time, just after the impact, over a moving
+// floor, and its apex map on a surface section), and the Hopf normal form's return map; from
+// analytic and from central-difference partial derivatives.
 #include "gaitlab/analysis/variational.h"
 
 #include <cmath>
@@ -45,9 +45,9 @@ TEST(Variational, LinearFlowJacobianIsTheMatrixExponential) {
   ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
   EXPECT_DOUBLE_EQ(r.t, t);
   EXPECT_LT((r.x - expm * x0).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((r.jacobian - expm).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_EQ(r.time_gradient, Eigen::RowVector3d::Zero());  // a fixed end time
-  // Differenced partials of a linear f: only rounding, ε|f|/h.
+  EXPECT_LT((r.jacobian - expm).cwiseAbs().maxCoeff(), 1e-12);  // measured 6e-14
+  EXPECT_EQ(r.time_gradient, Eigen::RowVector3d::Zero());       // a fixed end time
+  // Differenced partials of a linear f: only rounding, ε|f|/h (measured 1e-11).
   const auto d = flow_jacobian(Linear<false>{}, x0, 0.0, tight(t));
   EXPECT_LT((d.jacobian - expm).cwiseAbs().maxCoeff(), 1e-10);
 }
@@ -85,8 +85,41 @@ void expect_ball_flow_through_impact(double tolerance) {
 }
 
 TEST(Variational, BouncingBallFlowThroughAnImpactMatchesClosedForm) {
-  expect_ball_flow_through_impact<true>(1e-11);
-  expect_ball_flow_through_impact<false>(1e-9);
+  // Measured: 2e-13 with analytic partials, 7e-12 with differenced ones.
+  expect_ball_flow_through_impact<true>(3e-12);
+  expect_ball_flow_through_impact<false>(1e-10);
+}
+
+/// A ball over a floor at height p(t) = u t + a t²/2, which moves the guard (h − p(t)) and the
+/// reset (v ← p' − e (v − p'), restitution relative to the floor) in time. In the floor's
+/// frame it is the plain ball under gravity g + a, and the world state differs from the
+/// floor-frame one by (p(t), p'(t)), which does not depend on x0: the two flows have the same
+/// Jacobian. Partials differenced, so ∂g/∂t = −p' and ∂R/∂t = (0, (1 + e) a) are exercised.
+struct MovingFloorBall {
+  using State = Eigen::Vector2d;
+  static constexpr std::array<sim::Crossing, 1> kGuardDirections{sim::Crossing::kFalling};
+  double gravity = 9.81, restitution = 0.8;
+  double speed = 0.4, acceleration = 1.5;  // u [m/s], a [m/s²]
+  double floor_rate(double t) const { return speed + acceleration * t; }
+  State derivative(double /*t*/, const State& x) const { return {x[1], -gravity}; }
+  std::array<double, 1> guards(double t, const State& x) const {
+    return {x[0] - (speed * t + 0.5 * acceleration * t * t)};
+  }
+  sim::Reset<State> reset(int /*guard*/, double t, const State& x) const {
+    return {State(x[0], floor_rate(t) - restitution * (x[1] - floor_rate(t)))};
+  }
+};
+
+TEST(Variational, TimeDependentGuardAndResetMatchTheFloorFrame) {
+  const MovingFloorBall ball;
+  const Eigen::Vector2d x0(1.0, 0.5);
+  const BallFlow floor_frame{ball.gravity + ball.acceleration, ball.restitution, x0[0],
+                             x0[1] - ball.speed};
+  const double t = floor_frame.impact_time() + 0.3;
+  const auto r = flow_jacobian(ball, x0, 0.0, tight(t));
+  ASSERT_EQ(r.status, sim::Status::kReachedFinalTime);
+  ASSERT_EQ(r.events, 1);
+  EXPECT_LT((r.jacobian - floor_frame.jacobian(t)).cwiseAbs().maxCoeff(), 1e-10) << r.jacobian;
 }
 
 TEST(Variational, BouncingBallJustAfterTheImpact) {
@@ -129,6 +162,8 @@ struct Hopf {
   }
 };
 
+// Measured: 3e-10 relative (the flow's partials are differenced, and dr'/dr ~ 1e-5 is what is
+// left of Φ's O(1) entries after the projection).
 TEST(Variational, HopfReturnMapDerivativeMatchesClosedForm) {
   const ReturnMap map(Hopf{}, HyperplaneSection<Hopf::State>{1, 0.0, sim::Crossing::kRising},
                       tight(100));
@@ -138,7 +173,7 @@ TEST(Variational, HopfReturnMapDerivativeMatchesClosedForm) {
     const double expected = big_e / (r0 * r0 * r0) * std::pow(q, -1.5);
     const auto r = step_map_jacobian(map, Eigen::Matrix<double, 1, 1>(r0));
     ASSERT_TRUE(r.returned);
-    EXPECT_NEAR(r.jacobian(0, 0), expected, 1e-9 * expected) << r0;
+    EXPECT_NEAR(r.jacobian(0, 0), expected, 1e-9 * expected) << r0;  // measured 3e-10
     EXPECT_NEAR(r.period, 2 * std::numbers::pi, 1e-10);
   }
 }
