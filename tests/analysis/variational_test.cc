@@ -136,6 +136,22 @@ TEST(Variational, BouncingBallJustAfterTheImpact) {
   EXPECT_LT((r.time_gradient - closed.dimpact()).cwiseAbs().maxCoeff(), 1e-11);
 }
 
+TEST(Variational, BouncingBallStoppedOnASurface) {
+  // Stopped at h = 1/2 on the way down (a SurfaceStop on a plain callable, its gradient
+  // differenced): h = 1/2 whatever x0, v = −w with w the closed form's from height h0 − 1/2,
+  // reached at its t_e.
+  const BouncingBall<true> ball;
+  const BallFlow closed{ball.gravity, ball.restitution, 1.5 - 0.5, 0.5};
+  const auto surface = [](double /*t*/, const Eigen::Vector2d& x) { return x[0] - 0.5; };
+  const auto r = flow_jacobian(ball, Eigen::Vector2d(1.5, closed.v0), 0.0, tight(5),
+                               sim::SurfaceStop{surface, sim::Crossing::kFalling, 1});
+  ASSERT_EQ(r.status, sim::Status::kStopConditionMet);
+  Eigen::Matrix2d expected = Eigen::Matrix2d::Zero();
+  expected.row(1) = -closed.dw();
+  EXPECT_LT((r.jacobian - expected).cwiseAbs().maxCoeff(), 1e-10) << r.jacobian;
+  EXPECT_LT((r.time_gradient - closed.dimpact()).cwiseAbs().maxCoeff(), 1e-10);
+}
+
 TEST(Variational, BouncingBallApexMapOnASurfaceSection) {
   // Apex to apex (the section v = 0, falling): h ↦ e² h, in time (1 + e) sqrt(2h/g).
   using Ball = BouncingBall<true>;

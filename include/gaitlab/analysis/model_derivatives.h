@@ -9,7 +9,7 @@
 ///   model.jacobian(t, x)              ∂f/∂x, N × N
 ///   model.guard_gradient(i, t, x)     ∂g_i/∂x, 1 × N
 ///   model.reset_jacobian(i, t, x)     ∂R_i/∂x, N × N
-///   section.gradient(t, x)            ∂s/∂x, 1 × N (a surface section)
+///   section.gradient(t, x)            ∂s/∂x, 1 × N (a surface section or stop surface)
 ///   section.project_jacobian(x)       ∂project/∂x, K × N
 ///   section.lift_jacobian(c)          ∂lift/∂c, N × K
 ///
@@ -172,14 +172,29 @@ typename M::State reset_time_derivative(const M& m, int i, double t, const typen
       t));
 }
 
-/// A surface section with an analytic gradient: section.gradient(t, x) -> 1 × N.
+/// A surface with an analytic gradient: surface.gradient(t, x) -> 1 × N.
 template <class S, class State>
 concept HasSurfaceGradient = requires(const S& s, double t, const State& x) {
   { s.gradient(t, x) } -> std::convertible_to<StateRow<State>>;
 };
 
-/// ∂s/∂x of a surface section's value s(t, x): its gradient() if it has one, else central
-/// differences of value().
+namespace detail {
+
+/// The value s(t, x) of a surface: a section's value(t, x), or a callable's s(t, x) (a
+/// sim::SurfaceStop's surface).
+template <class State, class S>
+double surface_value(const S& s, double t, const State& x) {
+  if constexpr (requires { s.value(t, x); }) {
+    return static_cast<double>(s.value(t, x));
+  } else {
+    return static_cast<double>(s(t, x));
+  }
+}
+
+}  // namespace detail
+
+/// ∂s/∂x of a surface s(t, x) = 0 (a surface section, or a callable): its gradient() if it
+/// has one, else central differences of its value.
 template <class State, class S>
 StateRow<State> surface_gradient(const S& s, double t, const State& x) {
   if constexpr (HasSurfaceGradient<S, State>) {
@@ -187,16 +202,16 @@ StateRow<State> surface_gradient(const S& s, double t, const State& x) {
   } else {
     using Vector = Eigen::Matrix<double, sim::kStateDim<State>, 1>;
     const auto v = [&](const Vector& y) {
-      return Eigen::Matrix<double, 1, 1>(s.value(t, State(y)));
+      return Eigen::Matrix<double, 1, 1>(detail::surface_value(s, t, State(y)));
     };
     return detail::central_differences<1>(v, Vector(x));
   }
 }
 
-/// ∂s/∂t of a surface section's value [1/time], by a central difference in t.
+/// ∂s/∂t of a surface's value [1/time], by a central difference in t.
 template <class State, class S>
 double surface_time_derivative(const S& s, double t, const State& x) {
-  return detail::time_difference([&](double u) { return s.value(u, x); }, t);
+  return detail::time_difference([&](double u) { return detail::surface_value(s, u, x); }, t);
 }
 
 /// A section with an analytic projection Jacobian: section.project_jacobian(x) -> K × N.

@@ -193,7 +193,9 @@ struct StepJacobian {
 
 /// The return map r(c) of `map` (return_map.h) with its Jacobian DP = ∂project/∂x · ∂x_end/∂x0
 /// · ∂lift/∂c from the variational equations, simulated with the map's own options. Where the
-/// map does not return, `returned` is false and the Jacobian is zero.
+/// map does not return, `returned` is false and the Jacobian is zero. `next` and `period`
+/// agree with map(c) to the integration tolerance, not bit for bit: the error control also
+/// sees Φ, so the steps differ.
 template <sim::ContinuousModel M, Section<typename M::State> S>
 StepJacobian<ReturnMap<M, S>::kDim> step_map_jacobian(const ReturnMap<M, S>& map,
                                                       const typename S::Coords& c) {
@@ -206,7 +208,6 @@ StepJacobian<ReturnMap<M, S>::kDim> step_map_jacobian(const ReturnMap<M, S>& map
     struct Surface {
       const S* s;
       double operator()(double t, const State& x) const { return s->value(t, x); }
-      double value(double t, const State& x) const { return s->value(t, x); }
       StateRow<State> gradient(double t, const State& x) const {
         return surface_gradient<State>(*s, t, x);
       }
