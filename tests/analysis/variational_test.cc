@@ -1,7 +1,8 @@
 // Variational Jacobians against closed forms: the matrix exponential of a linear flow, the
 // bouncing ball's flow through an impact (at a fixed time, just after the impact, over a moving
-// floor, and its apex map on a surface section), and the Hopf normal form's return map; from
-// analytic and from central-difference partial derivatives.
+// floor, and its apex map on a surface section), the Hopf normal form's return map and Van der
+// Pol's multiplier (the divergence integral); from analytic and from central-difference
+// partial derivatives.
 #include "gaitlab/analysis/variational.h"
 
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "../support/bouncing_ball.h"
 #include "gaitlab/analysis/fixed_point.h"
+#include "gaitlab/models/van_der_pol/van_der_pol.h"
 
 namespace gaitlab::analysis {
 namespace {
@@ -203,6 +205,34 @@ TEST(Variational, FixedPointNewtonUsesTheVariationalJacobian) {
   EXPECT_NEAR(fp.x[0], 1.0, 1e-10);
   const double multiplier = std::exp(-4 * std::numbers::pi);
   EXPECT_NEAR(fp.eigenvalues[0].real(), multiplier, 1e-9 * multiplier);
+}
+
+/// Van der Pol (models/van_der_pol, no analytic partials: used unchanged) with the running
+/// integral of the divergence, whose value after one period on the limit cycle is the log of
+/// the return map's slope (Liouville).
+struct VanDerPolWithDivergence {
+  using State = Eigen::Vector3d;
+  models::VanDerPol vdp;
+  State derivative(double t, const State& s) const {
+    const models::VanDerPol::State xy(s[0], s[1]);
+    const auto d = vdp.derivative(t, xy);
+    return {d[0], d[1], vdp.divergence(xy)};
+  }
+};
+
+TEST(Variational, VanDerPolMultiplierIsTheDivergenceIntegral) {
+  const models::VanDerPol vdp({0.2});
+  const VariationalReturnMap map(ReturnMap(
+      vdp, HyperplaneSection<models::VanDerPol::State>{0, 0.0, sim::Crossing::kRising}, tight(50)));
+  const auto fp = find_fixed_point(map, Eigen::Matrix<double, 1, 1>(1.0), {.tolerance = 1e-12});
+  ASSERT_TRUE(fp.converged) << fp.message;
+  const auto run = sim::simulate(
+      VanDerPolWithDivergence{vdp}, Eigen::Vector3d(0.0, fp.x[0], 0.0), 0.0, tight(50),
+      sim::SurfaceStop{[](double, const Eigen::Vector3d& s) { return s[0]; },
+                       sim::Crossing::kRising, 1});
+  ASSERT_EQ(run.status, sim::Status::kStopConditionMet);
+  const double multiplier = std::exp(run.x[2]);
+  EXPECT_NEAR(fp.jacobian(0, 0), multiplier, 1e-9 * multiplier);  // measured 3e-11
 }
 
 TEST(Variational, NoReturnGivesNoJacobian) {
