@@ -18,7 +18,9 @@
 /// integrated by the ordinary simulator with its error control, event location and resets:
 /// allocation-free. Accuracy: with analytic partials (model_derivatives.h) the Jacobian is
 /// as accurate as the integration, ~rtol relative; with central-difference partials each
-/// partial carries ~4e-11 relative error, and DP typically ~1e-9–1e-10.
+/// partial carries ~4e-11 relative error, and DP typically ~1e-9–1e-10. Cost per stage: one
+/// f and one ∂f/∂x (2N + 1 evaluations of f when differenced) and an N × N product; the
+/// error control also sees Φ, which may take more steps than the state alone.
 #include <array>
 #include <cstddef>
 #include <cstdint>
