@@ -75,10 +75,11 @@ int execute_animate(const AnimateArgs& args) {
   nlohmann::json animation;
   try {
     std::ifstream in(json_path);
-    animation = nlohmann::json::parse(in);
-    io::validate_animation_json(animation);
-  } catch (const std::exception& e) {
-    throw UsageError(json_path.string() + ": " + e.what());
+    std::stringstream text;
+    text << in.rdbuf();
+    animation = io::read_animation_json(text.str(), json_path.string());
+  } catch (const io::InputError& e) {
+    throw UsageError(e.what());
   }
   const double first = animation["times"].front(), last = animation["times"].back();
   const double start = args.start.value_or(first), end = args.end.value_or(last);

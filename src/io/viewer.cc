@@ -6,6 +6,8 @@
 #include <system_error>
 #include <vector>
 
+#include "gaitlab/io/results.h"
+
 namespace gaitlab::io {
 namespace fs = std::filesystem;
 
@@ -99,6 +101,21 @@ void validate_animation_json(const nlohmann::json& a) {
                   std::to_string(frames) + " values");
     }
   }
+}
+
+nlohmann::json read_animation_json(std::string_view text, const std::string& source) {
+  nlohmann::json a;
+  try {
+    a = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source + ": not JSON (" + e.what() + ")");
+  }
+  try {
+    validate_animation_json(a);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source + ": " + e.what());
+  }
+  return a;
 }
 
 std::string html_escape(std::string_view text) {

@@ -47,6 +47,31 @@ nlohmann::ordered_json settings_of(const SearchOptions& o, std::span<const doubl
   return s;
 }
 
+/// The checkpoint `text` read against the resuming search's `settings` (settings_of).
+SearchReplay read_checkpoint_text(std::string_view text, const nlohmann::ordered_json& settings,
+                                  const std::string& source) {
+  SearchReplay r;
+  try {
+    const nlohmann::json c = nlohmann::json::parse(text);
+    if (c.at("format") != kFormat) throw std::runtime_error("unknown format");
+    const nlohmann::json& s = c.at("settings");
+    for (auto it = settings.begin(); it != settings.end(); ++it) {
+      if (s.at(it.key()) != it.value()) {
+        throw std::runtime_error("it was written with another `" + it.key() + "`");
+      }
+    }
+    const auto bits = c.at("cost_bits").get<std::vector<std::uint64_t>>();
+    r.hashes = c.at("point_hashes").get<std::vector<std::uint64_t>>();
+    if (bits.size() != r.hashes.size()) throw std::runtime_error("inconsistent log");
+    r.costs.resize(bits.size());
+    std::transform(bits.begin(), bits.end(), r.costs.begin(),
+                   [](std::uint64_t b) { return std::bit_cast<double>(b); });
+  } catch (const std::exception& e) {
+    throw io::InputError("search: cannot resume from " + source + ": " + e.what());
+  }
+  return r;
+}
+
 /// Every evaluation goes through here: replay from the checkpoint, the budget, the log, the
 /// best point, periodic checkpoints and the stop for tests.
 class Recorder {
@@ -125,26 +150,9 @@ class Recorder {
     }
     text = parallel::broadcast(text);
     if (text.empty()) return;  // no checkpoint yet: a fresh search
-    nlohmann::json c;
-    try {
-      c = nlohmann::json::parse(text);
-      if (c.at("format") != kFormat) throw std::runtime_error("unknown format");
-      const nlohmann::json& s = c.at("settings");
-      for (auto it = settings_.begin(); it != settings_.end(); ++it) {
-        if (s.at(it.key()) != it.value()) {
-          throw std::runtime_error("it was written with another `" + it.key() + "`");
-        }
-      }
-      const auto bits = c.at("cost_bits").get<std::vector<std::uint64_t>>();
-      replay_hashes_ = c.at("point_hashes").get<std::vector<std::uint64_t>>();
-      if (bits.size() != replay_hashes_.size()) throw std::runtime_error("inconsistent log");
-      replay_costs_.resize(bits.size());
-      std::transform(bits.begin(), bits.end(), replay_costs_.begin(),
-                     [](std::uint64_t b) { return std::bit_cast<double>(b); });
-    } catch (const std::exception& e) {
-      throw io::InputError("search: cannot resume from " + o_.checkpoint.string() + ": " +
-                           e.what());
-    }
+    SearchReplay replay = read_checkpoint_text(text, settings_, o_.checkpoint.string());
+    replay_costs_ = std::move(replay.costs);
+    replay_hashes_ = std::move(replay.hashes);
   }
 
   const Objective& J_;
@@ -312,6 +320,11 @@ SearchResult minimize(const Objective& J, std::vector<double> w0, const SearchOp
   }
   rec.save(true);
   return rec.take();
+}
+
+SearchReplay read_search_checkpoint(std::string_view text, const SearchOptions& options,
+                                    std::span<const double> w0, const std::string& source) {
+  return read_checkpoint_text(text, settings_of(options, w0), source);
 }
 
 }  // namespace gaitlab::optimization

@@ -398,7 +398,7 @@ ReportResult write_report(const fs::path& out_dir, const ReportOptions& options)
     }
     if (!bundle) continue;
     try {
-      const nlohmann::json a = nlohmann::json::parse(read_text(anim));
+      const nlohmann::json a = io::read_animation_json(read_text(anim), anim.string());
       io::write_file_atomically(run.dir / "animation.html", io::animation_page(a, *bundle));
       run.row.animation = run.row.name + "/animation.html";
     } catch (const std::exception& e) {

@@ -30,6 +30,10 @@ std::string load_viewer_bundle();
 /// std::invalid_argument naming the first field that is wrong.
 void validate_animation_json(const nlohmann::json& animation);
 
+/// Reads the text of an animation.json: parsed and validated (validate_animation_json). Throws
+/// io::InputError naming `source` and what is wrong when it is not JSON or not an animation.
+nlohmann::json read_animation_json(std::string_view text, const std::string& source);
+
 /// The HTML page playing `animation` (validated first) with `bundle_js` inlined: a 3D view with
 /// the camera following the bodies, play/pause, speed, a time slider, and the traces under the
 /// view with a cursor at the current time. `</` in the inlined JSON and script is escaped.

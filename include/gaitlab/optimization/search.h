@@ -76,4 +76,18 @@ using Objective = std::function<double(std::span<const double>)>;
 /// retrace the log; exceptions from J propagate.
 SearchResult minimize(const Objective& J, std::vector<double> w0, const SearchOptions& options);
 
+/// The evaluation log of a search checkpoint: the cost and the point hash of every evaluation,
+/// in order (what a resumed search replays).
+struct SearchReplay {
+  std::vector<double> costs;
+  std::vector<std::uint64_t> hashes;  // one per cost
+};
+
+/// Reads the text of a search checkpoint (format "gaitlab-search-checkpoint-1") written by a
+/// search with `options` from `w0`; `source` names it in messages. Throws io::InputError naming
+/// `source` when the text is not such a checkpoint, was written with other settings, or its log
+/// is inconsistent. minimize() resumes through this reader.
+SearchReplay read_search_checkpoint(std::string_view text, const SearchOptions& options,
+                                    std::span<const double> w0, const std::string& source);
+
 }  // namespace gaitlab::optimization

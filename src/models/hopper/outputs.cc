@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -75,11 +76,17 @@ HopperWeights read_hopper_weights(const std::string& source, const std::filesyst
   const std::string where = source + ": key 'weights': " + path.string();
   std::ifstream in(path);
   if (!in) throw io::ConfigError(where + ": cannot open (a weights.json written by hopper-search)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_hopper_weights(text.str(), where, base);
+}
+
+HopperWeights parse_hopper_weights(std::string_view text, const std::string& where,
+                                   const models::HopperNetwork& base) {
   HopperWeights f;
   f.network = base;
   try {
-    nlohmann::json j;
-    in >> j;
+    const nlohmann::json j = nlohmann::json::parse(text);
     f.network.hidden = j.at("hidden").get<int>();
     if (j.contains("torque_scale")) f.network.torque_scale = j["torque_scale"].get<double>();
     if (j.value("plant", std::string()) != kHopperPlantVersion) {

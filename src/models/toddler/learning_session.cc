@@ -167,6 +167,37 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
   r.simulated = j.at("simulated").get<double>();
 }
 
+LearningResume read_learning_checkpoint(std::string_view text, const LearningCheckpoint& checkpoint,
+                                        ToddlerLearner& learner, SeedRun& run) {
+  const auto refuse = [&](const std::string& why) {
+    return io::InputError("cannot resume from " + checkpoint.path + ": " + why +
+                          "; remove it to start afresh");
+  };
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw refuse("not a complete JSON file (truncated or corrupt)");
+  }
+  if (!j.is_object() || !j.contains("format") || j["format"] != kLearningCheckpointFormat) {
+    throw refuse(std::string("not a learning checkpoint of format ") + kLearningCheckpointFormat);
+  }
+  const std::string digest = std::to_string(util::fnv1a(checkpoint.settings));
+  if (j.value("settings_digest", "") != digest) {
+    throw refuse("it was written under other settings (the configuration changed since)");
+  }
+  LearningResume r;
+  try {
+    learner.from_json(j.at("learner"));
+    seed_run_from_json(j.at("record"), run);
+    r.next_rate = j.at("next_rate").get<double>();
+    r.next_check = j.at("next_check").get<int>();
+  } catch (const std::exception& e) {
+    throw refuse(std::string("its contents are damaged (") + e.what() + ")");
+  }
+  return r;
+}
+
 SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& learner,
                    int max_steps, bool stop_at_convergence, const LearningCheckpoint& checkpoint,
                    io::Progress* progress) {
@@ -181,33 +212,12 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   int next_check = p.check_every;  // the step count of the next evaluation
   const std::string digest = std::to_string(util::fnv1a(checkpoint.settings));
   if (p.resume && !checkpoint.path.empty() && std::filesystem::exists(checkpoint.path)) {
-    const auto refuse = [&](const std::string& why) {
-      return io::InputError("cannot resume from " + checkpoint.path + ": " + why +
-                            "; remove it to start afresh");
-    };
     std::ifstream in(checkpoint.path);
     std::stringstream s;
     s << in.rdbuf();
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(s.str());
-    } catch (const nlohmann::json::exception&) {
-      throw refuse("not a complete JSON file (truncated or corrupt)");
-    }
-    if (!j.is_object() || !j.contains("format") || j["format"] != kLearningCheckpointFormat) {
-      throw refuse(std::string("not a learning checkpoint of format ") + kLearningCheckpointFormat);
-    }
-    if (j.value("settings_digest", "") != digest) {
-      throw refuse("it was written under other settings (the configuration changed since)");
-    }
-    try {
-      learner.from_json(j.at("learner"));
-      seed_run_from_json(j.at("record"), run);
-      first_rate = j.at("next_rate").get<double>();
-      next_check = j.at("next_check").get<int>();
-    } catch (const std::exception& e) {
-      throw refuse(std::string("its contents are damaged (") + e.what() + ")");
-    }
+    const LearningResume resume = read_learning_checkpoint(s.str(), checkpoint, learner, run);
+    first_rate = resume.next_rate;
+    next_check = resume.next_check;
     if (progress) progress->advance(run.cost.size());
   }
   const auto start_trial = [&](double rate) {

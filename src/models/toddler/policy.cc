@@ -28,9 +28,13 @@ ToddlerPolicyFile ToddlerPolicyFile::load(const std::string& path) {
   if (!in) throw std::runtime_error("cannot read policy file " + path);
   std::stringstream s;
   s << in.rdbuf();
+  return parse(s.str(), path);
+}
+
+ToddlerPolicyFile ToddlerPolicyFile::parse(std::string_view text, const std::string& path) {
   ToddlerPolicyFile f;
   try {
-    const auto j = nlohmann::json::parse(s.str());
+    const auto j = nlohmann::json::parse(text);
     if (j.value("format", std::string()) != "gaitlab-toddler-policy-1") {
       throw std::runtime_error("not a gaitlab-toddler-policy-1 file");
     }

@@ -5,6 +5,7 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gaitlab/io/animation.h"
@@ -41,5 +42,10 @@ inline constexpr const char* kHopperPlantVersion = "hopper-setpoint-stop-1";
 /// its network, or holds a non-finite weight.
 HopperWeights read_hopper_weights(const std::string& source, const std::filesystem::path& path,
                                   const models::HopperNetwork& base);
+
+/// The same from the file's text; `where` names the file in messages (read_hopper_weights gives
+/// "SOURCE: key 'weights': PATH"). Throws io::ConfigError as read_hopper_weights does.
+HopperWeights parse_hopper_weights(std::string_view text, const std::string& where,
+                                   const models::HopperNetwork& base);
 
 }  // namespace gaitlab::experiments

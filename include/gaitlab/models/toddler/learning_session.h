@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -167,6 +168,20 @@ struct LearningCheckpoint {
   std::string path;      // empty: no checkpoints
   std::string settings;  // compared by its FNV-1a digest
 };
+
+/// Where a resumed learn_seed picks up: the initial rate of the trial about to start and the
+/// step count of its next evaluation.
+struct LearningResume {
+  double next_rate = 0;
+  int next_check = 0;
+};
+
+/// Reads the text of a learn_seed checkpoint (format "gaitlab-toddler-learning-1") into
+/// `learner` and `run`. Throws io::InputError naming checkpoint.path when the text is not such a
+/// checkpoint, was written under other settings than checkpoint.settings, or its contents are
+/// damaged (then `learner` and `run` may be partly overwritten). learn_seed resumes through it.
+LearningResume read_learning_checkpoint(std::string_view text, const LearningCheckpoint& checkpoint,
+                                        control::ToddlerLearner& learner, SeedRun& run);
 
 /// Learns on Toddler from the learner's current state (blank, or with a kept value estimate)
 /// for up to `max_steps` updates; stops at convergence when `stop_at_convergence`. Checkpoints

@@ -2,6 +2,7 @@
 /// A learned Toddler policy (thesis 5.5–5.6) as a file and as a controller: what fig5-4 writes
 /// (`learned_policy.json`) and table5-7 and toddler-adaptation read.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,8 @@ struct ToddlerPolicyFile {
   nlohmann::json to_json() const;
   /// Throws std::runtime_error naming the file and the field on a malformed file.
   static ToddlerPolicyFile load(const std::string& path);
+  /// The same from the file's text; `path` names it in messages.
+  static ToddlerPolicyFile parse(std::string_view text, const std::string& path);
 };
 
 /// The learned policy as a controller of the environment (deterministic, no learning): the
