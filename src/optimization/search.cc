@@ -56,7 +56,7 @@ SearchReplay read_checkpoint_text(std::string_view text, const nlohmann::ordered
     if (c.at("format") != kFormat) throw std::runtime_error("unknown format");
     const nlohmann::json& s = c.at("settings");
     for (auto it = settings.begin(); it != settings.end(); ++it) {
-      if (s.at(it.key()) != it.value()) {
+      if (s.at(it.key()) != nlohmann::json(it.value())) {
         throw std::runtime_error("it was written with another `" + it.key() + "`");
       }
     }
