@@ -16,9 +16,22 @@ option(GAITLAB_WERROR "Treat warnings as errors" OFF)
 # found for Debian's /usr/bin/python3 (not whatever python3 is first on PATH).
 option(GAITLAB_PYTHON "Build the Python package gaitlab (pybind11)" ON)
 
+# The fuzz build (bench/fuzz/run, in its own build folder): clang, every object instrumented
+# for libFuzzer's coverage and checked by ASan and UBSan (undefined behaviour aborts).
+option(GAITLAB_FUZZ "Build the libFuzzer targets of bench/fuzz (clang; sanitizes the build)" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAITLAB_WERROR)
   add_compile_options(-Werror)
+endif()
+if(GAITLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GAITLAB_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++), not "
+                        "${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -198,4 +211,7 @@ if(GAITLAB_BUILD_TESTS)
 endif()
 if(GAITLAB_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(GAITLAB_FUZZ)
+  add_subdirectory(bench/fuzz)
 endif()

@@ -3,11 +3,14 @@ include(GoogleTest)
 
 # One test executable for the whole suite; tests/ mirrors src/.
 file(GLOB_RECURSE GAITLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES})
+# The fuzz targets' bodies (bench/fuzz/targets.cc), for the replay of their corpora.
+add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/bench/fuzz/targets.cc)
+target_include_directories(gaitlab_tests PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(gaitlab_tests PRIVATE gaitlab_report gaitlab_experiments gaitlab_bridge GTest::gtest
                                             GTest::gtest_main)
 target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>"
-                           GAITLAB_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/test-screenshots")
+                           GAITLAB_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/test-screenshots"
+                           GAITLAB_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/bench/fuzz/corpus")
 add_dependencies(gaitlab_tests gaitlab)
 if(TARGET gaitlab_viewer)
   add_dependencies(gaitlab_tests gaitlab_viewer)  # the report and animate tests inline it
