@@ -16,6 +16,7 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
+#include "gaitlab/io/json_numbers.h"
 #include "gaitlab/io/results.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/fnv1a.h"
@@ -60,8 +61,8 @@ SearchReplay read_checkpoint_text(std::string_view text, const nlohmann::ordered
         throw std::runtime_error("it was written with another `" + it.key() + "`");
       }
     }
-    const auto bits = c.at("cost_bits").get<std::vector<std::uint64_t>>();
-    r.hashes = c.at("point_hashes").get<std::vector<std::uint64_t>>();
+    const auto bits = io::json_integers<std::uint64_t>(c.at("cost_bits"), "cost_bits");
+    r.hashes = io::json_integers<std::uint64_t>(c.at("point_hashes"), "point_hashes");
     if (bits.size() != r.hashes.size()) throw std::runtime_error("inconsistent log");
     r.costs.resize(bits.size());
     std::transform(bits.begin(), bits.end(), r.costs.begin(),

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/io/config.h"
+#include "gaitlab/io/json_numbers.h"
 
 namespace gaitlab::experiments {
 
@@ -87,7 +88,7 @@ HopperWeights parse_hopper_weights(std::string_view text, const std::string& whe
   f.network = base;
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
-    f.network.hidden = j.at("hidden").get<int>();
+    f.network.hidden = io::json_integer<int>(j.at("hidden"), "hidden");
     if (j.contains("torque_scale")) f.network.torque_scale = j["torque_scale"].get<double>();
     if (j.value("plant", std::string()) != kHopperPlantVersion) {
       throw std::runtime_error(

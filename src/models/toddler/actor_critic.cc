@@ -5,9 +5,11 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/Dense>
 
+#include "gaitlab/io/json_numbers.h"
 #include "gaitlab/io/results.h"
 
 namespace gaitlab::control {
@@ -31,7 +33,12 @@ OverlappingTiles<1>::Params value_grid(const ToddlerActorCriticParams& p) {
 
 template <class T>
 std::vector<T> read_vector(const nlohmann::json& j, const char* key, std::size_t size) {
-  std::vector<T> out = j.at(key).get<std::vector<T>>();
+  std::vector<T> out;
+  if constexpr (std::is_integral_v<T>) {
+    out = io::json_integers<T>(j.at(key), key);
+  } else {
+    out = j.at(key).get<std::vector<T>>();
+  }
   if (out.size() != size) {
     throw std::runtime_error(std::string("checkpoint: '") + key + "' has " +
                              std::to_string(out.size()) + " entries, expected " +
@@ -214,8 +221,8 @@ void ToddlerActorCritic::from_json(const nlohmann::json& j) {
   b_ = read_vector<unsigned char>(j, "b", b_.size());
   start_.reset();
   if (!j.at("step_start").is_null()) start_ = j.at("step_start").get<double>();
-  updates_ = j.at("updates").get<std::int64_t>();
-  noise_draws_ = j.at("noise_draws").get<std::int64_t>();
+  updates_ = io::json_integer<std::int64_t>(j.at("updates"), "updates");
+  noise_draws_ = io::json_integer<std::int64_t>(j.at("noise_draws"), "noise_draws");
 }
 
 void ReturnMapDetectorParams::validate() const {
@@ -308,7 +315,7 @@ nlohmann::json ExplorationResets::to_json() const {
 
 void ExplorationResets::from_json(const nlohmann::json& j) {
   counts_ = read_vector<std::int64_t>(j, "counts", counts_.size());
-  draws_ = j.at("draws").get<std::int64_t>();
+  draws_ = io::json_integer<std::int64_t>(j.at("draws"), "draws");
 }
 
 void ToddlerLearnerParams::validate() const {
@@ -390,7 +397,7 @@ void ToddlerLearner::from_json(const nlohmann::json& j) {
   resets_.from_json(j.at("resets"));
   trial_start_ = j.at("trial_start").get<double>();
   waiting_ = j.at("waiting").get<bool>();
-  crossings_ = j.at("crossings").get<std::int64_t>();
+  crossings_ = io::json_integer<std::int64_t>(j.at("crossings"), "crossings");
 }
 
 void ToddlerLearner::save(const std::string& path) const {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gaitlab/io/json_numbers.h"
 #include "gaitlab/util/fnv1a.h"
 #include "gaitlab/util/interrupt.h"
 
@@ -154,16 +155,19 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
   r.sim_time = j.at("sim_time").get<std::vector<double>>();
   r.checks.clear();
   for (const auto& c : j.at("checks")) {
+    if (!c.is_array() || c.size() != 3) {
+      throw std::runtime_error("'checks' must hold [step, fixed point or null, converged] triples");
+    }
     r.checks.push_back(
         {c[0].get<double>(),
          c[1].is_null() ? std::numeric_limits<double>::quiet_NaN() : c[1].get<double>(),
          c[2].get<double>()});
   }
-  r.converged_at = j.at("converged_at").get<int>();
-  r.streak = j.at("streak").get<int>();
-  r.streak_start = j.at("streak_start").get<int>();
-  r.trials = j.at("trials").get<int>();
-  r.falls = j.at("falls").get<int>();
+  r.converged_at = io::json_integer<int>(j.at("converged_at"), "converged_at");
+  r.streak = io::json_integer<int>(j.at("streak"), "streak");
+  r.streak_start = io::json_integer<int>(j.at("streak_start"), "streak_start");
+  r.trials = io::json_integer<int>(j.at("trials"), "trials");
+  r.falls = io::json_integer<int>(j.at("falls"), "falls");
   r.simulated = j.at("simulated").get<double>();
 }
 
@@ -191,7 +195,7 @@ LearningResume read_learning_checkpoint(std::string_view text, const LearningChe
     learner.from_json(j.at("learner"));
     seed_run_from_json(j.at("record"), run);
     r.next_rate = j.at("next_rate").get<double>();
-    r.next_check = j.at("next_check").get<int>();
+    r.next_check = io::json_integer<int>(j.at("next_check"), "next_check");
   } catch (const std::exception& e) {
     throw refuse(std::string("its contents are damaged (") + e.what() + ")");
   }
