@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gaitlab/io/json_numbers.h"
+#include "gaitlab/io/results.h"
 #include "gaitlab/models/toddler/controllers.h"
 
 namespace gaitlab::models::walker3d {
@@ -40,8 +42,8 @@ ToddlerPolicyFile ToddlerPolicyFile::parse(std::string_view text, const std::str
     }
     f.params.roll_limit = j.at("roll_limit").get<double>();
     f.params.rate_limit = j.at("rate_limit").get<double>();
-    f.params.roll_tiles = j.at("roll_tiles").get<int>();
-    f.params.rate_tiles = j.at("rate_tiles").get<int>();
+    f.params.roll_tiles = io::json_integer<int>(j.at("roll_tiles"), "roll_tiles");
+    f.params.rate_tiles = io::json_integer<int>(j.at("rate_tiles"), "rate_tiles");
     f.params.tile_overlap = j.at("tile_overlap").get<double>();
     f.params.mirror_sign = j.at("mirror_sign").get<double>();
     f.params.max_command = j.at("max_command").get<double>();
@@ -52,7 +54,7 @@ ToddlerPolicyFile ToddlerPolicyFile::parse(std::string_view text, const std::str
       throw std::runtime_error("'w' must have roll_tiles × rate_tiles entries");
     }
   } catch (const std::exception& e) {
-    throw std::runtime_error("policy file " + path + ": " + e.what());
+    throw io::InputError("policy file " + path + ": " + e.what());
   }
   return f;
 }

@@ -21,7 +21,8 @@ struct ToddlerPolicyFile {
   nlohmann::json provenance;  // seed, steps learned, commit, desired rate
 
   nlohmann::json to_json() const;
-  /// Throws std::runtime_error naming the file and the field on a malformed file.
+  /// Throws std::runtime_error when the file cannot be read and io::InputError naming the file
+  /// and the field when it is malformed.
   static ToddlerPolicyFile load(const std::string& path);
   /// The same from the file's text; `path` names it in messages.
   static ToddlerPolicyFile parse(std::string_view text, const std::string& path);
