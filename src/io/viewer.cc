@@ -94,9 +94,14 @@ void validate_animation_json(const nlohmann::json& a) {
               "poses[" + std::to_string(k) + "]: a pose is [px, py, pz, qw, qx, qy, qz]");
     }
   }
+  require(!a.contains("title") || a["title"].is_string(), "field 'title' must be a string");
   if (a.contains("traces")) {
+    require(a["traces"].is_array(), "field 'traces' must be an array");
     for (const auto& trace : a["traces"]) {
-      require(trace.contains("values") && trace["values"].size() == frames,
+      require(trace.is_object() && (!trace.contains("name") || trace["name"].is_string()),
+              "a trace is {\"name\": string, \"values\": [...]}");
+      require(trace.contains("values") && trace["values"].is_array() &&
+                  trace["values"].size() == frames,
               "trace '" + trace.value("name", std::string("?")) + "' must have " +
                   std::to_string(frames) + " values");
     }
@@ -107,7 +112,7 @@ nlohmann::json read_animation_json(std::string_view text, const std::string& sou
   nlohmann::json a;
   try {
     a = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a parse_error, or out_of_range: 1e999
     throw InputError(source + ": not JSON (" + e.what() + ")");
   }
   try {
