@@ -102,7 +102,11 @@ HopperWeights parse_hopper_weights(std::string_view text, const std::string& whe
   } catch (const std::exception& e) {
     throw io::ConfigError(where + " is not a hopper-search weights file: " + e.what());
   }
-  f.network.validate();
+  try {
+    f.network.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::ConfigError(where + ": " + e.what());
+  }
   if (f.weights.size() != f.network.parameter_count()) {
     throw io::ConfigError(where + " has " + std::to_string(f.weights.size()) +
                           " weights; hidden = " + std::to_string(f.network.hidden) + " needs " +
