@@ -50,7 +50,9 @@ ToddlerPolicyFile ToddlerPolicyFile::parse(std::string_view text, const std::str
     f.w = j.at("w").get<std::vector<double>>();
     f.provenance = j.value("provenance", nlohmann::json::object());
     f.params.validate();
-    if (f.w.size() != static_cast<std::size_t>(f.params.roll_tiles * f.params.rate_tiles)) {
+    // In size_t: the tile counts are only known to be >= 2, and their int product may overflow.
+    if (f.w.size() != static_cast<std::size_t>(f.params.roll_tiles) *
+                          static_cast<std::size_t>(f.params.rate_tiles)) {
       throw std::runtime_error("'w' must have roll_tiles × rate_tiles entries");
     }
   } catch (const std::exception& e) {
