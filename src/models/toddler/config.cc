@@ -168,7 +168,11 @@ LearningParams read_learning(io::Config& c) {
   v.gain = sg.number("gain", v.gain, io::Range::at_least(0));
   v.feedback = sg.number("feedback", v.feedback, io::Range::at_least(0));
   if (enabled) p.sagittal = v;
-  p.learner.validate();
+  try {
+    p.learner.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::ConfigError(c.source() + ": [learner] / [exploration] " + e.what());
+  }
   return p;
 }
 
