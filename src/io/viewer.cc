@@ -69,7 +69,7 @@ std::string load_viewer_bundle() {
 
 void validate_animation_json(const nlohmann::json& a) {
   require(a.is_object(), "not a JSON object");
-  require(a.value("format", "") == "gaitlab-animation",
+  require(a.contains("format") && a["format"] == "gaitlab-animation",
           "field 'format' must be \"gaitlab-animation\"");
   require(a.contains("version") && a["version"] == 1, "field 'version' must be 1");
   require(a.contains("bodies") && a["bodies"].is_array(), "field 'bodies' must be an array");

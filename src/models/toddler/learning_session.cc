@@ -187,7 +187,7 @@ LearningResume read_learning_checkpoint(std::string_view text, const LearningChe
     throw refuse(std::string("not a learning checkpoint of format ") + kLearningCheckpointFormat);
   }
   const std::string digest = std::to_string(util::fnv1a(checkpoint.settings));
-  if (j.value("settings_digest", "") != digest) {
+  if (!j.contains("settings_digest") || j["settings_digest"] != digest) {
     throw refuse("it was written under other settings (the configuration changed since)");
   }
   LearningResume r;
