@@ -6,6 +6,8 @@
 #include <system_error>
 #include <vector>
 
+#include "gaitlab/io/results.h"
+
 namespace gaitlab::io {
 namespace fs = std::filesystem;
 
@@ -67,7 +69,7 @@ std::string load_viewer_bundle() {
 
 void validate_animation_json(const nlohmann::json& a) {
   require(a.is_object(), "not a JSON object");
-  require(a.value("format", "") == "gaitlab-animation",
+  require(a.contains("format") && a["format"] == "gaitlab-animation",
           "field 'format' must be \"gaitlab-animation\"");
   require(a.contains("version") && a["version"] == 1, "field 'version' must be 1");
   require(a.contains("bodies") && a["bodies"].is_array(), "field 'bodies' must be an array");
@@ -92,13 +94,33 @@ void validate_animation_json(const nlohmann::json& a) {
               "poses[" + std::to_string(k) + "]: a pose is [px, py, pz, qw, qx, qy, qz]");
     }
   }
+  require(!a.contains("title") || a["title"].is_string(), "field 'title' must be a string");
   if (a.contains("traces")) {
+    require(a["traces"].is_array(), "field 'traces' must be an array");
     for (const auto& trace : a["traces"]) {
-      require(trace.contains("values") && trace["values"].size() == frames,
+      require(trace.is_object() && (!trace.contains("name") || trace["name"].is_string()),
+              "a trace is {\"name\": string, \"values\": [...]}");
+      require(trace.contains("values") && trace["values"].is_array() &&
+                  trace["values"].size() == frames,
               "trace '" + trace.value("name", std::string("?")) + "' must have " +
                   std::to_string(frames) + " values");
     }
   }
+}
+
+nlohmann::json read_animation_json(std::string_view text, const std::string& source) {
+  nlohmann::json a;
+  try {
+    a = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // a parse_error, or out_of_range: 1e999
+    throw InputError(source + ": not JSON (" + e.what() + ")");
+  }
+  try {
+    validate_animation_json(a);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source + ": " + e.what());
+  }
+  return a;
 }
 
 std::string html_escape(std::string_view text) {

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/io/config.h"
+#include "gaitlab/io/json_numbers.h"
 
 namespace gaitlab::experiments {
 
@@ -75,12 +77,18 @@ HopperWeights read_hopper_weights(const std::string& source, const std::filesyst
   const std::string where = source + ": key 'weights': " + path.string();
   std::ifstream in(path);
   if (!in) throw io::ConfigError(where + ": cannot open (a weights.json written by hopper-search)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_hopper_weights(text.str(), where, base);
+}
+
+HopperWeights parse_hopper_weights(std::string_view text, const std::string& where,
+                                   const models::HopperNetwork& base) {
   HopperWeights f;
   f.network = base;
   try {
-    nlohmann::json j;
-    in >> j;
-    f.network.hidden = j.at("hidden").get<int>();
+    const nlohmann::json j = nlohmann::json::parse(text);
+    f.network.hidden = io::json_integer<int>(j.at("hidden"), "hidden");
     if (j.contains("torque_scale")) f.network.torque_scale = j["torque_scale"].get<double>();
     if (j.value("plant", std::string()) != kHopperPlantVersion) {
       throw std::runtime_error(
@@ -94,7 +102,11 @@ HopperWeights read_hopper_weights(const std::string& source, const std::filesyst
   } catch (const std::exception& e) {
     throw io::ConfigError(where + " is not a hopper-search weights file: " + e.what());
   }
-  f.network.validate();
+  try {
+    f.network.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::ConfigError(where + ": " + e.what());
+  }
   if (f.weights.size() != f.network.parameter_count()) {
     throw io::ConfigError(where + " has " + std::to_string(f.weights.size()) +
                           " weights; hidden = " + std::to_string(f.network.hidden) + " needs " +

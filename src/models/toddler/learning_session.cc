@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gaitlab/io/json_numbers.h"
 #include "gaitlab/util/fnv1a.h"
 #include "gaitlab/util/interrupt.h"
 
@@ -154,17 +155,51 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
   r.sim_time = j.at("sim_time").get<std::vector<double>>();
   r.checks.clear();
   for (const auto& c : j.at("checks")) {
+    if (!c.is_array() || c.size() != 3) {
+      throw std::runtime_error("'checks' must hold [step, fixed point or null, converged] triples");
+    }
     r.checks.push_back(
         {c[0].get<double>(),
          c[1].is_null() ? std::numeric_limits<double>::quiet_NaN() : c[1].get<double>(),
          c[2].get<double>()});
   }
-  r.converged_at = j.at("converged_at").get<int>();
-  r.streak = j.at("streak").get<int>();
-  r.streak_start = j.at("streak_start").get<int>();
-  r.trials = j.at("trials").get<int>();
-  r.falls = j.at("falls").get<int>();
+  r.converged_at = io::json_integer<int>(j.at("converged_at"), "converged_at");
+  r.streak = io::json_integer<int>(j.at("streak"), "streak");
+  r.streak_start = io::json_integer<int>(j.at("streak_start"), "streak_start");
+  r.trials = io::json_integer<int>(j.at("trials"), "trials");
+  r.falls = io::json_integer<int>(j.at("falls"), "falls");
   r.simulated = j.at("simulated").get<double>();
+}
+
+LearningResume read_learning_checkpoint(std::string_view text, const LearningCheckpoint& checkpoint,
+                                        ToddlerLearner& learner, SeedRun& run) {
+  const auto refuse = [&](const std::string& why) {
+    return io::InputError("cannot resume from " + checkpoint.path + ": " + why +
+                          "; remove it to start afresh");
+  };
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw refuse("not a complete JSON file (truncated or corrupt)");
+  }
+  if (!j.is_object() || !j.contains("format") || j["format"] != kLearningCheckpointFormat) {
+    throw refuse(std::string("not a learning checkpoint of format ") + kLearningCheckpointFormat);
+  }
+  const std::string digest = std::to_string(util::fnv1a(checkpoint.settings));
+  if (!j.contains("settings_digest") || j["settings_digest"] != digest) {
+    throw refuse("it was written under other settings (the configuration changed since)");
+  }
+  LearningResume r;
+  try {
+    learner.from_json(j.at("learner"));
+    seed_run_from_json(j.at("record"), run);
+    r.next_rate = j.at("next_rate").get<double>();
+    r.next_check = io::json_integer<int>(j.at("next_check"), "next_check");
+  } catch (const std::exception& e) {
+    throw refuse(std::string("its contents are damaged (") + e.what() + ")");
+  }
+  return r;
 }
 
 SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& learner,
@@ -181,33 +216,12 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   int next_check = p.check_every;  // the step count of the next evaluation
   const std::string digest = std::to_string(util::fnv1a(checkpoint.settings));
   if (p.resume && !checkpoint.path.empty() && std::filesystem::exists(checkpoint.path)) {
-    const auto refuse = [&](const std::string& why) {
-      return io::InputError("cannot resume from " + checkpoint.path + ": " + why +
-                            "; remove it to start afresh");
-    };
     std::ifstream in(checkpoint.path);
     std::stringstream s;
     s << in.rdbuf();
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(s.str());
-    } catch (const nlohmann::json::exception&) {
-      throw refuse("not a complete JSON file (truncated or corrupt)");
-    }
-    if (!j.is_object() || !j.contains("format") || j["format"] != kLearningCheckpointFormat) {
-      throw refuse(std::string("not a learning checkpoint of format ") + kLearningCheckpointFormat);
-    }
-    if (j.value("settings_digest", "") != digest) {
-      throw refuse("it was written under other settings (the configuration changed since)");
-    }
-    try {
-      learner.from_json(j.at("learner"));
-      seed_run_from_json(j.at("record"), run);
-      first_rate = j.at("next_rate").get<double>();
-      next_check = j.at("next_check").get<int>();
-    } catch (const std::exception& e) {
-      throw refuse(std::string("its contents are damaged (") + e.what() + ")");
-    }
+    const LearningResume resume = read_learning_checkpoint(s.str(), checkpoint, learner, run);
+    first_rate = resume.next_rate;
+    next_check = resume.next_check;
     if (progress) progress->advance(run.cost.size());
   }
   const auto start_trial = [&](double rate) {

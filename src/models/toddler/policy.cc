@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gaitlab/io/json_numbers.h"
+#include "gaitlab/io/results.h"
 #include "gaitlab/models/toddler/controllers.h"
 
 namespace gaitlab::models::walker3d {
@@ -28,27 +30,33 @@ ToddlerPolicyFile ToddlerPolicyFile::load(const std::string& path) {
   if (!in) throw std::runtime_error("cannot read policy file " + path);
   std::stringstream s;
   s << in.rdbuf();
+  return parse(s.str(), path);
+}
+
+ToddlerPolicyFile ToddlerPolicyFile::parse(std::string_view text, const std::string& path) {
   ToddlerPolicyFile f;
   try {
-    const auto j = nlohmann::json::parse(s.str());
+    const auto j = nlohmann::json::parse(text);
     if (j.value("format", std::string()) != "gaitlab-toddler-policy-1") {
       throw std::runtime_error("not a gaitlab-toddler-policy-1 file");
     }
     f.params.roll_limit = j.at("roll_limit").get<double>();
     f.params.rate_limit = j.at("rate_limit").get<double>();
-    f.params.roll_tiles = j.at("roll_tiles").get<int>();
-    f.params.rate_tiles = j.at("rate_tiles").get<int>();
+    f.params.roll_tiles = io::json_integer<int>(j.at("roll_tiles"), "roll_tiles");
+    f.params.rate_tiles = io::json_integer<int>(j.at("rate_tiles"), "rate_tiles");
     f.params.tile_overlap = j.at("tile_overlap").get<double>();
     f.params.mirror_sign = j.at("mirror_sign").get<double>();
     f.params.max_command = j.at("max_command").get<double>();
     f.w = j.at("w").get<std::vector<double>>();
     f.provenance = j.value("provenance", nlohmann::json::object());
     f.params.validate();
-    if (f.w.size() != static_cast<std::size_t>(f.params.roll_tiles * f.params.rate_tiles)) {
+    // In size_t: the tile counts are only known to be >= 2, and their int product may overflow.
+    if (f.w.size() != static_cast<std::size_t>(f.params.roll_tiles) *
+                          static_cast<std::size_t>(f.params.rate_tiles)) {
       throw std::runtime_error("'w' must have roll_tiles × rate_tiles entries");
     }
   } catch (const std::exception& e) {
-    throw std::runtime_error("policy file " + path + ": " + e.what());
+    throw io::InputError("policy file " + path + ": " + e.what());
   }
   return f;
 }
