@@ -33,6 +33,17 @@ if(GAITLAB_FUZZ)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Sanitizers for every target, e.g. -DGAITLAB_SANITIZE=address,undefined (scripts/sanitize):
+# any report aborts the process, so a test that triggers one fails.
+set(GAITLAB_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if(GAITLAB_SANITIZE)
+  # -O1 and no flatten (sim/flatten.h): instrumenting -O3's flattened steps takes GCC tens of
+  # minutes per file.
+  add_compile_options(-fsanitize=${GAITLAB_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g -O1)
+  add_compile_definitions(GAITLAB_NO_FLATTEN)
+  add_link_options(-fsanitize=${GAITLAB_SANITIZE})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

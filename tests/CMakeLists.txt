@@ -18,6 +18,30 @@ endif()
 gtest_discover_tests(gaitlab_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600)
 
+# Under sanitizers (scripts/sanitize), the tests of the layers below MuJoCo and the optimizers
+# (the simulator, analysis, control, the analytic models and the readers of gaitlab_core and
+# gaitlab_io) also form one small executable, quick to build and run sanitized; the whole
+# suite is gaitlab_tests as usual.
+if(GAITLAB_SANITIZE)
+  set(GAITLAB_SANITIZED_DIRS sim analysis control util parallel io models)
+  set(GAITLAB_SANITIZED_SOURCES "")
+  foreach(dir ${GAITLAB_SANITIZED_DIRS})
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cc)
+    list(APPEND GAITLAB_SANITIZED_SOURCES ${found})
+  endforeach()
+  list(FILTER GAITLAB_SANITIZED_SOURCES EXCLUDE REGEX "/tests/models/toddler/")
+  add_executable(gaitlab_sanitized_tests ${GAITLAB_SANITIZED_SOURCES})
+  target_link_libraries(gaitlab_sanitized_tests PRIVATE gaitlab_io gaitlab_core gaitlab_source_dir
+                                                        GTest::gtest GTest::gtest_main)
+  # test_support.h names the program; none of these tests runs it.
+  target_compile_definitions(gaitlab_sanitized_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>")
+  if(TARGET gaitlab_viewer)
+    add_dependencies(gaitlab_sanitized_tests gaitlab_viewer)  # the viewer tests read it
+  endif()
+  gtest_discover_tests(gaitlab_sanitized_tests TEST_PREFIX "sanitized." WORKING_DIRECTORY
+                       ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
 # The layering of CMakeLists.txt on #include lines: a lower layer including a higher one fails.
 add_test(NAME layering.includes
          COMMAND ${CMAKE_COMMAND} -DGAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR} -P
@@ -29,6 +53,14 @@ add_test(NAME docs.results
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/results-doc --check
                  $<TARGET_FILE:gaitlab>)
 set_tests_properties(docs.results PROPERTIES TIMEOUT 600)
+# The same reruns with glibc's libm choosing its baseline code paths, as on a CPU without FMA
+# and AVX2 (README, "What is reproducible"): every number within 1% (or 1e-9, for residuals)
+# of the stored run's, but fig5-2's contact-rich passive cycle, which moves by up to 7%.
+add_test(NAME docs.results.baseline_libm
+         COMMAND ${CMAKE_COMMAND} -E env GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX512F
+                 /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/results-doc --check
+                 $<TARGET_FILE:gaitlab> --rtol 1e-2 --atol 1e-9 --skip fig5-2)
+set_tests_properties(docs.results.baseline_libm PROPERTIES TIMEOUT 600)
 
 # The Python suite (tests/python/): one CTest test per file, run by the interpreter the module
 # was built for, with the package assembled in <build>/python. A file whose every test needs an

@@ -20,6 +20,7 @@
 #include <initializer_list>
 #include <utility>
 
+#include "gaitlab/sim/flatten.h"
 #include "gaitlab/sim/hybrid_model.h"
 
 namespace gaitlab::sim {
@@ -256,8 +257,8 @@ class Dop853 {
   /// term dominates the root and err ~ h·h^10/h^3 = h^8. Hence the step-size exponent 1/8 =
   /// 1/kOrder of the step control in simulate.h. Flattened as Dopri5::attempt is (the model's
   /// derivative inlined into the step in any translation unit).
-  [[gnu::flatten]] double attempt(const M& m, double t, const State& x, const State& f0, double h,
-                                  double rtol, double atol) {
+  GAITLAB_FLATTEN double attempt(const M& m, double t, const State& x, const State& f0, double h,
+                                 double rtol, double atol) {
     using dop853::Cols;
     m_ = &m;
     t0_ = t;

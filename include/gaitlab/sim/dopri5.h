@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaitlab/sim/flatten.h"
 #include "gaitlab/sim/hybrid_model.h"
 
 namespace gaitlab::sim {
@@ -33,11 +34,11 @@ class Dopri5 {
   /// 2-wide packets cost when a model writes its derivative one component at a time
   /// (bench/README.md measures the difference).
   ///
-  /// `flatten` inlines the model's derivative (and all it calls) into the step whatever else
-  /// the translation unit instantiates: in a large unit, such as the Python module's, GCC's
-  /// unit-growth limits otherwise leave it out of line and the step runs ~20% slower.
-  [[gnu::flatten]] double attempt(const M& m, double t, const State& x, const State& f0, double h,
-                                  double rtol, double atol) {
+  /// `flatten` (GAITLAB_FLATTEN) inlines the model's derivative (and all it calls) into the step
+  /// whatever else the translation unit instantiates: in a large unit, such as the Python module's,
+  /// GCC's unit-growth limits otherwise leave it out of line and the step runs ~20% slower.
+  GAITLAB_FLATTEN double attempt(const M& m, double t, const State& x, const State& f0, double h,
+                                 double rtol, double atol) {
     constexpr int N = State::RowsAtCompileTime;
     constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
     constexpr double a21 = 1.0 / 5;
