@@ -198,9 +198,12 @@ class KillAndResume : public ::testing::Test {
   double whole_seconds_ = 0;
 };
 
-/// Runs `config` (with `args`) whole once, then killed at `kills` seeded random moments, each
-/// followed by --resume, and a last --resume to the end: the files must equal the whole run's.
-/// Returns the number of kills that landed while the run was going.
+/// Runs `config` (with `args`) whole once; then, until `kills` kills have landed while the run
+/// was going, runs it into a fresh folder killed at seeded random moments, each followed by
+/// --resume, and resumed to the end: the files of every such sequence must equal the whole
+/// run's. (A resumed run is shorter than a whole one, so a sequence ends when a kill comes too
+/// late; at most 2·`kills` sequences, each of which lands its first kill all but always.)
+/// Returns the kills that landed.
 int kill_and_resume(const TempDir& dir, const fs::path& config, std::vector<std::string> args,
                     int kills, std::uint64_t seed, const std::vector<std::string>& launcher = {}) {
   Child whole(config, dir.path() / "whole", dir.path() / "whole.log", args, launcher);
@@ -209,28 +212,35 @@ int kill_and_resume(const TempDir& dir, const fs::path& config, std::vector<std:
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   std::mt19937_64 rng(seed);
   const fs::path out = dir.path() / "killed";
+  const fs::path log = dir.path() / "resumes.log";
   int landed = 0;
   auto resume_args = args;
   resume_args.push_back("--resume");
-  for (int round = 0; round <= kills; ++round) {
-    Child run(config, out, dir.path() / "killed.log", round == 0 ? args : resume_args, launcher);
-    if (round < kills) {
-      // A moment within the first 80% of a whole run's time.
-      std::uniform_real_distribution<double> when(0.05, 0.8);
-      std::this_thread::sleep_for(std::chrono::duration<double>(when(rng) * seconds));
-      if (run.running()) {
-        run.kill_session();
-        if (WIFSIGNALED(run.wait())) ++landed;
-        EXPECT_FALSE(fs::exists(out / "metrics.json"));
-        continue;
-      }
+  for (int sequence = 0; sequence < 2 * kills && landed < kills; ++sequence) {
+    for (const auto& e : fs::directory_iterator(dir.path())) {  // the folder and checkpoints
+      if (e.path().filename().string().starts_with("killed")) fs::remove_all(e.path());
     }
-    EXPECT_EQ(run.wait(), 0) << read_file(dir.path() / "killed.log");
-    break;
+    for (int round = 0;; ++round) {
+      Child run(config, out, log, round == 0 ? args : resume_args, launcher);
+      if (landed < kills) {
+        // A moment within the first 80% of a whole run's time.
+        std::uniform_real_distribution<double> when(0.05, 0.8);
+        std::this_thread::sleep_for(std::chrono::duration<double>(when(rng) * seconds));
+        if (run.running()) {
+          run.kill_session();
+          if (WIFSIGNALED(run.wait())) ++landed;
+          // Killed after its commit (an MPI job in its finalization): the folder is whole.
+          if (fs::exists(out / "metrics.json")) break;
+          continue;
+        }
+      }
+      EXPECT_EQ(run.wait(), 0) << read_file(log);
+      break;
+    }
+    EXPECT_TRUE(fs::exists(out / "metrics.json")) << read_file(log);
+    if (fs::exists(out / "metrics.json")) expect_same_results(dir.path() / "whole", out);
+    expect_no_staging(dir.path());
   }
-  EXPECT_TRUE(fs::exists(out / "metrics.json")) << read_file(dir.path() / "killed.log");
-  if (fs::exists(out / "metrics.json")) expect_same_results(dir.path() / "whole", out);
-  expect_no_staging(dir.path());
   return landed;
 }
 
@@ -242,7 +252,7 @@ TEST(KillAndResumeLearning, LearningKilledAtRandomMomentsResumesToTheUninterrupt
                  gaitlab::testing_support::quick_toml_text(
                      "fig5-4.toml", {{"run.checkpoint_interval", "0.2"}, {"run.map_trials", "2"}}));
   const int landed = kill_and_resume(dir, config, {"--quick", "--threads", "2"}, 6, 20261221);
-  EXPECT_GE(landed, 3) << "fewer than half the kills landed while the run was going";
+  EXPECT_EQ(landed, 6) << "not every kill landed while the run was going";
 }
 
 // toddler-adaptation's learning, checkpointed at trial boundaries as fig5-4's.
@@ -253,7 +263,7 @@ TEST(KillAndResumeLearning, AdaptationKilledAtRandomMomentsResumesToTheUninterru
                  gaitlab::testing_support::quick_toml_text("toddler-adaptation.toml",
                                                            {{"run.checkpoint_interval", "0.2"}}));
   const int landed = kill_and_resume(dir, config, {"--quick", "--threads", "2"}, 4, 20261222);
-  EXPECT_GE(landed, 2) << "fewer than half the kills landed while the run was going";
+  EXPECT_EQ(landed, 4) << "not every kill landed while the run was going";
 }
 
 // SIGKILL gives the program no chance to clean up: the checkpoints (written atomically) and the
@@ -262,7 +272,7 @@ TEST(KillAndResumeSearch, SearchKilledAtRandomMomentsResumesToTheUninterruptedFi
   TempDir dir;
   const fs::path config = write_file(dir.path() / "search.toml", kSearch);
   const int landed = kill_and_resume(dir, config, {"--threads", "2"}, 6, 20261220);
-  EXPECT_GE(landed, 3) << "fewer than half the kills landed while the run was going";
+  EXPECT_EQ(landed, 6) << "not every kill landed while the run was going";
 }
 
 // The same search under a 2-rank mpirun, the launcher and both ranks killed at once; resumed
@@ -274,7 +284,7 @@ TEST(KillAndResumeSearch, MpiSearchKilledAtRandomMomentsResumesToTheUninterrupte
   TempDir dir;
   const fs::path config = write_file(dir.path() / "search.toml", kSearch);
   const int landed = kill_and_resume(dir, config, {"--threads", "1"}, 4, 20261223, kMpirun);
-  EXPECT_GE(landed, 2) << "fewer than half the kills landed while the run was going";
+  EXPECT_EQ(landed, 4) << "not every kill landed while the run was going";
 }
 
 TEST_F(KillAndResume, SigintAndSigtermStopCleanlyWithTheirExitCodesAndResumeExactly) {
