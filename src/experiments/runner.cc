@@ -185,16 +185,23 @@ std::uint64_t read_seed(const Experiment& experiment, io::Config& config,
   return seed;
 }
 
-}  // namespace
-
-void check_configuration(const Experiment& experiment, io::Config& config,
-                         const RunOptions& options) {
+/// The context of a run with `seed` and the options' threads and modes; the caller sets the
+/// writer and metrics, or check_only.
+RunContext context_for(std::uint64_t seed, const RunOptions& options, io::Config& config) {
   RunContext ctx;
-  ctx.seed = read_seed(experiment, config, options);
+  ctx.seed = seed;
   ctx.threads = options.threads;
   ctx.quick = options.quick;
   ctx.resume = options.resume;
   ctx.config = &config;
+  return ctx;
+}
+
+}  // namespace
+
+void check_configuration(const Experiment& experiment, io::Config& config,
+                         const RunOptions& options) {
+  RunContext ctx = context_for(read_seed(experiment, config, options), options, config);
   ctx.check_only = true;
   try {
     experiment.run(config, ctx);
@@ -213,14 +220,9 @@ RunOutcome run_experiment(const Experiment& experiment, io::Config& config,
   io::RunWriter writer(options.out_dir);
   RunOutcome outcome;
   outcome.seed = seed;
-  RunContext ctx;
-  ctx.seed = seed;
-  ctx.threads = options.threads;
-  ctx.quick = options.quick;
-  ctx.resume = options.resume;
+  RunContext ctx = context_for(seed, options, config);
   ctx.writer = &writer;
   ctx.metrics = &outcome.metrics;
-  ctx.config = &config;
 
   const auto started_at = std::chrono::system_clock::now();
   const auto t0 = std::chrono::steady_clock::now();
