@@ -37,6 +37,7 @@ void transfer_state(w3::Environment& from, w3::Environment& to) {
   std::copy(a->act, a->act + m->na, b->act);
   std::copy(a->ctrl, a->ctrl + m->nu, b->ctrl);
   b->time = a->time;
+  to.walker().copy_servo_states(from.walker());
   to.walker().data().forward();
 }
 

@@ -12,6 +12,35 @@ Params read_walker(io::Config& t, Params p) {
   p.timestep = t.number("timestep", p.timestep, io::Range::closed(1e-4, 5e-3));
   p.servo_kp = t.number("servo_kp", p.servo_kp, io::Range::open(0, 1e5));
   p.servo_kd = t.number("servo_kd", p.servo_kd, io::Range::closed(0, 1e3));
+  p.servo_torque_limit =
+      t.number("servo_torque_limit", p.servo_torque_limit, io::Range::open(0, 100));
+  p.torsional_friction =
+      t.number("torsional_friction", p.torsional_friction, io::Range::closed(0, 1));
+  p.contact_condim = static_cast<int>(t.integer("contact_condim", p.contact_condim, 3, 6));
+  p.rolling_friction = t.number("rolling_friction", p.rolling_friction, io::Range::closed(0, 1));
+  p.sole_time_constant =
+      t.number("sole_time_constant", p.sole_time_constant, io::Range{0, 0.1, false, true});
+  p.sole_damping_ratio =
+      t.number("sole_damping_ratio", p.sole_damping_ratio, io::Range{0, 10, false, true});
+  p.hip_damping = t.number("hip_damping", p.hip_damping, io::Range::closed(0, 10));
+  p.hip_friction = t.number("hip_friction", p.hip_friction, io::Range::closed(0, 10));
+  p.computer_pivot_damping =
+      t.number("computer_pivot_damping", p.computer_pivot_damping, io::Range::closed(0, 10));
+  p.computer_pivot_friction =
+      t.number("computer_pivot_friction", p.computer_pivot_friction, io::Range::closed(0, 10));
+  p.arm_damping = t.number("arm_damping", p.arm_damping, io::Range::closed(0, 10));
+  const std::string servo =
+      t.string("servo_model", p.servo_model == ServoModel::hobby ? "hobby" : "pd", {"pd", "hobby"});
+  p.servo_model = servo == "hobby" ? ServoModel::hobby : ServoModel::ideal_pd;
+  HobbyServoParams& h = p.hobby_servo;
+  h.frame_period = t.number("servo_frame_period", h.frame_period, io::Range::closed(0, 0.05));
+  h.latency = t.number("servo_latency", h.latency, io::Range::closed(0, h.frame_period));
+  h.deadband = t.number("servo_deadband", h.deadband, io::Range::closed(0, 0.1));
+  h.backlash = t.number("servo_backlash", h.backlash, io::Range::closed(0, 0.2));
+  h.proportional_band =
+      t.number("servo_proportional_band", h.proportional_band, io::Range{0, 1, false, true});
+  h.no_load_speed = t.number("servo_no_load_speed", h.no_load_speed, io::Range::open(0, 1e3));
+  h.stall_torque = t.number("servo_stall_torque", h.stall_torque, io::Range::open(0, 100));
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {

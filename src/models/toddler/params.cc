@@ -53,9 +53,22 @@ void Params::validate() const {
                            "mesh_cells_fore_aft", mesh_cells_fore_aft, "[4, 400]");
   positive(sole_friction, "sole_friction", "");
   non_negative(torsional_friction, "torsional_friction", "m");
+  require_parameter(contact_condim == 3 || contact_condim == 4 || contact_condim == 6, kModel,
+                    "contact_condim", contact_condim, "{3, 4, 6}");
+  non_negative(rolling_friction, "rolling_friction", "m");
+  require_finite_parameter(sole_time_constant > 0 && sole_time_constant <= 0.1, kModel,
+                           "sole_time_constant", sole_time_constant, "(0, 0.1] s");
+  require_finite_parameter(sole_damping_ratio > 0 && sole_damping_ratio <= 10, kModel,
+                           "sole_damping_ratio", sole_damping_ratio, "(0, 10]");
+  non_negative(hip_damping, "hip_damping", "N m s/rad");
+  non_negative(hip_friction, "hip_friction", "N m");
+  non_negative(computer_pivot_damping, "computer_pivot_damping", "N m s/rad");
+  non_negative(computer_pivot_friction, "computer_pivot_friction", "N m");
+  non_negative(arm_damping, "arm_damping", "N m s/rad");
   positive(servo_kp, "servo_kp", "N m/rad");
   non_negative(servo_kd, "servo_kd", "N m s/rad");
   positive(servo_torque_limit, "servo_torque_limit", "N m");
+  hobby_servo.validate();
   positive(ankle_range, "ankle_range", "rad");
   require_finite_parameter(ramp_slope > -0.2 && ramp_slope < 0.2, kModel, "ramp_slope", ramp_slope,
                            "(-0.2, 0.2) rad");

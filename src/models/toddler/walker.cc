@@ -20,6 +20,8 @@ Walker::Walker(const Params& p)
       actuator_[k] = mujoco::actuator(m, names[k]);
     }
     has_computer_ = p.computer_mass > 0;
+    hobby_ = p.servo_model == ServoModel::hobby;
+    servo_.fill(HobbyServo(p.hobby_servo));
     if (has_computer_) body_pitch_ = mujoco::joint(m, "body_pitch");
   }
   reset(0);
@@ -29,6 +31,7 @@ void Walker::reset(double roll, double roll_rate, double yaw) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   mj_resetData(m, d);
+  for (HobbyServo& s : servo_) s.reset(0, 0);
   // The frontal arc's centre is on the midline, Rf above the ground; rolling without slipping
   // keeps it at height Rf. The root frame's origin is the hip midpoint, hip_height − Rf above
   // the centre in the body frame: p = c + R (0, 0, hip_height − Rf).
@@ -108,7 +111,23 @@ void Walker::command(const AnkleCommand& u) {
   mjData* d = data_.get();
   const double r = params_.ankle_range;
   const double values[4] = {u.left_roll, u.right_roll, u.left_pitch, u.right_pitch};
-  for (int k = 0; k < 4; ++k) d->ctrl[actuator_[k]] = std::clamp(values[k], -r, r);
+  for (int k = 0; k < 4; ++k) {
+    const double setpoint = std::clamp(values[k], -r, r);
+    if (hobby_) {
+      servo_[k].request(setpoint);
+    } else {
+      d->ctrl[actuator_[k]] = setpoint;
+    }
+  }
+}
+
+void Walker::drive_servos() {
+  mjData* d = data_.get();
+  const double dt = model_->opt.timestep;
+  for (int k = 0; k < 4; ++k) {
+    d->ctrl[actuator_[k]] =
+        servo_[k].torque(d->time, d->qpos[ankle_[k].qpos], d->qvel[ankle_[k].dof], dt);
+  }
 }
 
 }  // namespace gaitlab::models::walker3d

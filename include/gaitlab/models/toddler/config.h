@@ -12,8 +12,13 @@
 
 namespace gaitlab::models::walker3d {
 
-/// The [walker] keys (ramp_slope, frontal_radius, sagittal_radius, sole_friction, timestep,
-/// servo_kp, servo_kd) over `base`; the model's own validation becomes a ConfigError.
+/// The [walker] keys over `base`: ramp_slope, frontal_radius, sagittal_radius, sole_friction,
+/// timestep; the losses (torsional_friction, contact_condim, rolling_friction,
+/// sole_time_constant, sole_damping_ratio, hip_damping, hip_friction, computer_pivot_damping,
+/// computer_pivot_friction, arm_damping); the servos (servo_model = "pd" | "hobby"; the PD's
+/// servo_kp, servo_kd, servo_torque_limit; the hobby servo's servo_frame_period, servo_latency,
+/// servo_deadband, servo_backlash, servo_proportional_band, servo_no_load_speed,
+/// servo_stall_torque). The model's own validation becomes a ConfigError.
 Params read_walker(io::Config& table, Params base);
 
 /// The [environment] keys: sensor noise, D(t) and the irregular control loop (control_interval

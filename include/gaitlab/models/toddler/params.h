@@ -11,7 +11,15 @@
 /// ±φ.
 #include <string>
 
+#include "gaitlab/models/toddler/hobby_servo.h"
+
 namespace gaitlab::models::walker3d {
+
+/// How the ankle servos turn set-points into torque (eq. 5.4's h).
+enum class ServoModel {
+  ideal_pd,  // τ = clamp(kp·e − kd·ω, ±servo_torque_limit), continuous, in MuJoCo's actuator
+  hobby,     // hobby_servo.h: PWM frames, latency, deadband, backlash, torque–speed line
+};
 
 /// Every physical and numerical parameter of a 3D walker (SI units). validate() checks them.
 struct Params {
@@ -49,12 +57,30 @@ struct Params {
   int mesh_cells_lateral = 60;       // grid cells across the sole (>= 60: notes) in [4, 400]
   int mesh_cells_fore_aft = 80;      // grid cells along the sole (>= 80) in [4, 400]
   double sole_friction = 1.0;        // sliding friction coefficient, > 0
-  double torsional_friction = 0.01;  // condim-4 torsional friction [m], >= 0
+  double torsional_friction = 0.01;  // torsional friction (condim >= 4) [m], >= 0
 
-  // Ankle servos (Toddler): PD position servos with a torque limit, eq. 5.4's h.
-  double servo_kp = 40;           // [N m/rad], > 0
-  double servo_kd = 0.4;          // [N m s/rad], >= 0
-  double servo_torque_limit = 2;  // [N m], > 0
+  // Dissipation where the real robot has it (thesis 4.5, 5.1). The defaults add none beyond
+  // the contacts' and the servos'; the calibration (issue 13) fits them.
+  int contact_condim = 4;              // MuJoCo contact dimension: 3 sliding, 4 + torsional,
+                                       // 6 + rolling friction; in {3, 4, 6}
+  double rolling_friction = 0.0001;    // rolling friction (acts with condim 6 only) [m], >= 0
+  double sole_time_constant = 0.005;   // contact softness of the rubber soles: MuJoCo solref
+                                       // time constant [s], in (0, 0.1]; MuJoCo takes at
+                                       // least 2·timestep
+  double sole_damping_ratio = 1.0;     // the contact's damping ratio (solref), in (0, 10]
+  double hip_damping = 0;              // viscous friction at the hip [N m s/rad], >= 0
+  double hip_friction = 0;             // dry (Coulomb) friction at the hip [N m], >= 0
+  double computer_pivot_damping = 0;   // at the computer's pivot (Toddler) [N m s/rad], >= 0
+  double computer_pivot_friction = 0;  // [N m], >= 0
+  double arm_damping = 0;              // at each arm's pivot [N m s/rad], >= 0
+
+  // Ankle servos (Toddler), eq. 5.4's h. The ideal PD is the hobby servo's linear limit with
+  // kp = stall_torque/proportional_band, kd = stall_torque/no_load_speed (hobby_servo.h).
+  ServoModel servo_model = ServoModel::ideal_pd;
+  double servo_kp = 40;           // ideal PD [N m/rad], > 0
+  double servo_kd = 0.4;          // ideal PD [N m s/rad], >= 0
+  double servo_torque_limit = 2;  // ideal PD [N m], > 0
+  HobbyServoParams hobby_servo;   // the hobby servo's (servo_model = hobby)
   double ankle_range = 0.5;       // joint limit ± [rad], > 0
 
   // Environment and numerics.

@@ -3,6 +3,7 @@
 /// read from the simulation, and resets to a chosen initial roll and roll rate.
 #include <array>
 
+#include "gaitlab/models/toddler/hobby_servo.h"
 #include "gaitlab/models/toddler/params.h"
 #include "gaitlab/mujoco/data.h"
 #include "gaitlab/mujoco/model.h"
@@ -52,11 +53,20 @@ class Walker {
   Coordinates coordinates() const;
 
   /// Sets the servo set-points (Toddler; ignored for the passive walker), clamped to the
-  /// joint range.
+  /// joint range. The hobby servos sample them at their next PWM frame.
   void command(const AnkleCommand& u);
 
-  /// One physics step.
-  void step() { data_.step(); }
+  /// One physics step; with hobby servos, their torques over the step first.
+  void step() {
+    if (hobby_) drive_servos();
+    data_.step();
+  }
+
+  /// The hobby servos' states (left roll, right roll, left pitch, right pitch); meaningful
+  /// with servo_model = hobby only.
+  const std::array<HobbyServo, 4>& servos() const { return servo_; }
+  /// Takes over another walker's servo states (the same robot in a changed world).
+  void copy_servo_states(const Walker& other) { servo_ = other.servo_; }
 
   /// The simulated time [s].
   double time() const { return data_->time; }
@@ -68,7 +78,11 @@ class Walker {
   mujoco::JointRef root_, hip_, body_pitch_;
   std::array<mujoco::JointRef, 4> ankle_{};  // left roll, right roll, left pitch, right pitch
   std::array<int, 4> actuator_{-1, -1, -1, -1};
+  std::array<HobbyServo, 4> servo_;
   bool has_computer_ = false;
+  bool hobby_ = false;  // servo_model = hobby on an actuated walker
+
+  void drive_servos();
 };
 
 }  // namespace gaitlab::models::walker3d
