@@ -168,4 +168,53 @@ BootstrapEigenvalues bootstrap_eigenvalues(const std::vector<Trial>& trials,
   return out;
 }
 
+std::vector<ModeShare> mode_shares(const Eigen::MatrixXd& a, const Eigen::VectorXd& scale,
+                                   const std::vector<int>& components) {
+  if (a.rows() != a.cols() || scale.size() != a.rows() || !(scale.array() > 0).all()) {
+    throw std::invalid_argument("mode_shares: scale must be positive and of the map's size");
+  }
+  for (int c : components) {
+    if (c < 0 || c >= a.rows()) throw std::invalid_argument("mode_shares: component out of range");
+  }
+  // z = S⁻¹ x: the map in scaled coordinates is S⁻¹ A S, with the same eigenvalues.
+  const Eigen::MatrixXd scaled = scale.cwiseInverse().asDiagonal() * a * scale.asDiagonal();
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(scaled);
+  std::vector<ModeShare> modes;
+  for (Eigen::Index k = 0; k < a.rows(); ++k) {
+    const Eigen::VectorXcd v = es.eigenvectors().col(k);
+    double part = 0;
+    for (int c : components) part += std::norm(v[c]);
+    modes.push_back({es.eigenvalues()[k], part / v.squaredNorm()});
+  }
+  std::stable_sort(modes.begin(), modes.end(), [](const ModeShare& x, const ModeShare& y) {
+    return std::abs(x.eigenvalue) > std::abs(y.eigenvalue);
+  });
+  return modes;
+}
+
+Eigen::VectorXd component_spread(const std::vector<Trial>& trials) {
+  Eigen::Index n = -1;
+  Eigen::VectorXd sum, sum_sq;
+  double count = 0;
+  for (const Trial& t : trials) {
+    for (const auto& x : t) {
+      if (n < 0) {
+        n = x.size();
+        sum = Eigen::VectorXd::Zero(n);
+        sum_sq = Eigen::VectorXd::Zero(n);
+      }
+      sum += x;
+      sum_sq += x.cwiseProduct(x);
+      count += 1;
+    }
+  }
+  if (n < 0) throw std::invalid_argument("component_spread: no crossings");
+  const Eigen::VectorXd mean = sum / count;
+  Eigen::VectorXd spread = (sum_sq / count - mean.cwiseProduct(mean)).cwiseMax(0.0).cwiseSqrt();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!(spread[i] > 0)) spread[i] = 1;
+  }
+  return spread;
+}
+
 }  // namespace gaitlab::analysis

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 #include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/models/toddler/config.h"
@@ -16,46 +18,140 @@ using models::walker3d::Recording;
 using models::walker3d::TrialResult;
 using models::walker3d::TrialSpec;
 
-void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,
-                        const std::vector<TrialResult>& results, const TrialSpec& s,
-                        const std::vector<double>& thesis, std::uint64_t stream) {
+namespace {
+
+// The trials of `results` with at least skip + 3 crossings in `of` (true or sensed states).
+std::vector<analysis::Trial> usable(const std::vector<TrialResult>& results, int skip,
+                                    analysis::Trial TrialResult::*of) {
   std::vector<analysis::Trial> trials;
-  int fell = 0, crossings = 0;
   for (const auto& r : results) {
-    fell += r.fell ? 1 : 0;
-    crossings += static_cast<int>(r.crossings.size());
-    if (static_cast<int>(r.crossings.size()) >= s.skip + 3) trials.push_back(r.crossings);
+    if (static_cast<int>((r.*of).size()) >= skip + 3) trials.push_back(r.*of);
   }
+  return trials;
+}
+
+// The same trials without yaw and yaw rate (components 0 and 3 of the section state).
+std::vector<analysis::Trial> without_yaw(const std::vector<analysis::Trial>& trials) {
+  std::vector<analysis::Trial> out;
+  for (const auto& t : trials) {
+    analysis::Trial u;
+    for (const auto& x : t) {
+      Eigen::VectorXd y(x.size() - 2);
+      y << x.segment(1, 2), x.segment(4, x.size() - 4);
+      u.push_back(y);
+    }
+    out.push_back(std::move(u));
+  }
+  return out;
+}
+
+// One fit with bootstrap intervals: eigenvalues_<file>.csv and the metrics
+// <name>_largest_eigenvalue{,_low,_high}, <name>_trials_used, <name>_fit_residual_rms.
+// `thesis` (NaN: none) is compared within 0.05. Returns the fit on all trials, or nothing (a
+// NaN metric saying why) if it cannot be fitted.
+std::optional<analysis::ReturnMapFit> fit_and_report(RunContext& ctx, const std::string& name,
+                                                     const std::string& file,
+                                                     const std::vector<analysis::Trial>& trials,
+                                                     const analysis::ReturnMapFitOptions& options,
+                                                     const TrialSpec& s, std::uint64_t seed,
+                                                     const std::string& how, double thesis) {
   io::Metrics& m = *ctx.metrics;
-  m.add(key + "_trials", static_cast<double>(results.size())).note = what;
-  m.add(key + "_trials_fell", static_cast<double>(fell));
-  m.add(key + "_crossings", static_cast<double>(crossings)).note =
-      "return-map crossings θ_roll = 0, θ̇_roll > 0, over all trials";
-  analysis::ReturnMapFitOptions options;
-  options.skip = s.skip;
   io::CsvTable csv{{"rank", "real", "imag", "modulus", "modulus_low", "modulus_high"}, {}};
+  std::optional<analysis::ReturnMapFit> fit;
   try {
-    const auto boot = analysis::bootstrap_eigenvalues(trials, options, s.resamples, 0.95,
-                                                      splitmix64(ctx.seed ^ stream), ctx.threads);
+    const auto boot =
+        analysis::bootstrap_eigenvalues(trials, options, s.resamples, 0.95, seed, ctx.threads);
     for (std::size_t k = 0; k < boot.intervals.size(); ++k) {
       const auto& iv = boot.intervals[k];
       csv.add_row({double(k), iv.estimate.real(), iv.estimate.imag(), std::abs(iv.estimate),
                    iv.modulus_low, iv.modulus_high});
     }
     const auto& top = boot.intervals.front();
-    auto& largest = m.add(key + "_largest_eigenvalue", std::abs(top.estimate));
-    if (!thesis.empty()) largest.thesis = thesis.front();
-    largest.note = "modulus; 95% bootstrap interval [" + std::to_string(top.modulus_low) + ", " +
-                   std::to_string(top.modulus_high) + "] from " + std::to_string(boot.resamples) +
-                   " resamples of whole trials";
-    m.add(key + "_largest_eigenvalue_low", top.modulus_low);
-    m.add(key + "_largest_eigenvalue_high", top.modulus_high);
-    m.add(key + "_trials_used", static_cast<double>(boot.fit.trials_used));
-    m.add(key + "_fit_residual_rms", boot.fit.residual_rms);
+    auto& largest = m.add(name + "_largest_eigenvalue", std::abs(top.estimate));
+    if (std::isfinite(thesis)) {
+      largest.thesis = thesis;
+      largest.tolerance = 0.05;  // issue 13's agreement for the largest eigenvalue
+    }
+    largest.note = "modulus; " + how + "; 95% bootstrap interval [" +
+                   std::to_string(top.modulus_low) + ", " + std::to_string(top.modulus_high) +
+                   "] from " + std::to_string(boot.resamples) + " resamples of whole trials";
+    m.add(name + "_largest_eigenvalue_low", top.modulus_low);
+    m.add(name + "_largest_eigenvalue_high", top.modulus_high);
+    m.add(name + "_trials_used", static_cast<double>(boot.fit.trials_used));
+    m.add(name + "_fit_residual_rms", boot.fit.residual_rms);
+    fit = boot.fit;
   } catch (const std::invalid_argument& e) {
-    m.add(key + "_largest_eigenvalue", std::nan("")).note = std::string("not fitted: ") + e.what();
+    m.add(name + "_largest_eigenvalue", std::nan("")).note = std::string("not fitted: ") + e.what();
   }
-  ctx.writer->write_csv("eigenvalues_" + key + ".csv", csv);
+  ctx.writer->write_csv("eigenvalues_" + file + ".csv", csv);
+  return fit;
+}
+
+}  // namespace
+
+void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,
+                        const std::vector<TrialResult>& results, const TrialSpec& s,
+                        const std::vector<double>& thesis, std::uint64_t stream) {
+  int fell = 0, crossings = 0, sensed = 0;
+  for (const auto& r : results) {
+    fell += r.fell ? 1 : 0;
+    crossings += static_cast<int>(r.crossings.size());
+    sensed += static_cast<int>(r.sensed.size());
+  }
+  io::Metrics& m = *ctx.metrics;
+  m.add(key + "_trials", static_cast<double>(results.size())).note = what;
+  m.add(key + "_trials_fell", static_cast<double>(fell));
+  m.add(key + "_crossings", static_cast<double>(crossings)).note =
+      "return-map crossings θ_roll = 0, θ̇_roll > 0 of the true state, over all trials";
+  m.add(key + "_sensed_crossings", static_cast<double>(sensed)).note =
+      "the crossings found in the filtered sensor log (those within 2/cutoff of a log's ends "
+      "left out)";
+  const double thesis_largest = thesis.empty() ? std::nan("") : thesis.front();
+  const std::uint64_t seed = splitmix64(ctx.seed ^ stream);
+
+  // The thesis's pipeline (4.5), the reported one: sensed states, one equilibrium per trial.
+  analysis::ReturnMapFitOptions thesis_way;
+  thesis_way.skip = s.skip;
+  thesis_way.equilibrium = analysis::EquilibriumEstimate::kTrialMean;
+  const auto sensed_trials = usable(results, s.skip, &TrialResult::sensed);
+  const auto shown = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return std::string(b);
+  };
+  const std::string filter = "sensor log at " + shown(s.sensor.sample_rate) + " Hz with " +
+                             shown(s.sensor.vibration_frequency) + " Hz vibration of " +
+                             shown(s.sensor.vibration_rms) + " rad RMS, 4th-order Butterworth at " +
+                             shown(s.sensor.cutoff) + " Hz, equilibrium per trial";
+  const auto fit = fit_and_report(ctx, key, key, sensed_trials, thesis_way, s, seed,
+                                  "the thesis's pipeline: " + filter, thesis_largest);
+
+  // Beside it: the true simulated state, fixed effects (unbiased for converging trials).
+  analysis::ReturnMapFitOptions fixed_effects;
+  fixed_effects.skip = s.skip;
+  fit_and_report(ctx, key + "_true_state", key + "_true_state",
+                 usable(results, s.skip, &TrialResult::crossings), fixed_effects, s, seed,
+                 "true simulated state, fixed-effects fit", thesis_largest);
+
+  // The spectrum without yaw, and the yaw mode: the mode whose eigenvector (in units of each
+  // component's spread) has the largest share in yaw and yaw rate.
+  fit_and_report(ctx, key + "_no_yaw", key + "_no_yaw", without_yaw(sensed_trials), thesis_way, s,
+                 seed, "the thesis's pipeline without yaw and yaw rate", std::nan(""));
+  if (fit) {
+    const auto modes =
+        analysis::mode_shares(fit->a, analysis::component_spread(sensed_trials), {0, 3});
+    std::size_t yaw = 0;
+    for (std::size_t k = 1; k < modes.size(); ++k) {
+      if (modes[k].share > modes[yaw].share) yaw = k;
+    }
+    auto& ym = m.add(key + "_yaw_mode_eigenvalue", std::abs(modes[yaw].eigenvalue));
+    ym.note = "the yaw mode: rank " + std::to_string(yaw + 1) + " of " +
+              std::to_string(modes.size()) + " by modulus; yaw and yaw rate hold " +
+              std::to_string(static_cast<int>(std::lround(100 * modes[yaw].share))) +
+              "% of its eigenvector (each component in units of its spread)";
+    m.add(key + "_yaw_mode_share", modes[yaw].share);
+    m.add(key + "_yaw_mode_rank", static_cast<double>(yaw + 1));
+  }
 }
 
 void write_recording(RunContext& ctx, const Params& p, const Recording& rec,

@@ -103,5 +103,39 @@ TEST(FitReturnMap, RejectsTooLittleData) {
   EXPECT_THROW(fit_linear_return_map({}), std::invalid_argument);
 }
 
+TEST(FitReturnMap, ModeSharesNameTheModeOfAComponentWhateverItsUnits) {
+  // Block-diagonal: component 0 alone carries the 0.9 mode; components 1 and 2 share the
+  // 0.5 and 0.2 modes. Shares are 1 and 0 on component 0, in any scaling.
+  Eigen::Matrix3d a;
+  a << 0.9, 0, 0, 0, 0.4, 0.1, 0, 0.1, 0.3;
+  for (const Eigen::Vector3d& scale :
+       {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1e-3, 10, 1), Eigen::Vector3d(5, 0.01, 2)}) {
+    const auto modes = mode_shares(a, scale, {0});
+    ASSERT_EQ(modes.size(), 3u);
+    EXPECT_NEAR(modes[0].eigenvalue.real(), 0.9, 1e-12);
+    EXPECT_NEAR(modes[0].share, 1.0, 1e-12);
+    EXPECT_NEAR(modes[1].share, 0.0, 1e-12);
+    EXPECT_NEAR(modes[2].share, 0.0, 1e-12);
+    // The eigenvalues are those of the fit's ordering (decreasing modulus).
+    EXPECT_GT(std::abs(modes[1].eigenvalue), std::abs(modes[2].eigenvalue));
+  }
+  // A 2-D rotation-like mode shared evenly between two components: 1/2 each.
+  Eigen::Matrix2d r;
+  r << 0.5, -0.5, 0.5, 0.5;
+  const auto pair = mode_shares(r, Eigen::Vector2d(1, 1), {0});
+  EXPECT_NEAR(pair[0].share, 0.5, 1e-12);
+  EXPECT_NEAR(pair[1].share, 0.5, 1e-12);
+  EXPECT_THROW(mode_shares(r, Eigen::Vector2d(1, 0), {0}), std::invalid_argument);
+  EXPECT_THROW(mode_shares(r, Eigen::Vector2d(1, 1), {2}), std::invalid_argument);
+}
+
+TEST(FitReturnMap, ComponentSpreadIsTheStandardDeviationOverAllCrossings) {
+  const std::vector<Trial> trials{{Eigen::Vector2d(0, 5), Eigen::Vector2d(2, 5)},
+                                  {Eigen::Vector2d(4, 5), Eigen::Vector2d(6, 5)}};
+  const Eigen::VectorXd s = component_spread(trials);
+  EXPECT_NEAR(s[0], std::sqrt(5.0), 1e-12);  // values 0, 2, 4, 6 about their mean 3
+  EXPECT_EQ(s[1], 1.0);                      // constant: 1, so that it can scale
+}
+
 }  // namespace
 }  // namespace gaitlab::analysis

@@ -69,4 +69,23 @@ BootstrapEigenvalues bootstrap_eigenvalues(const std::vector<Trial>& trials,
                                            const ReturnMapFitOptions& options, int resamples,
                                            double level, std::uint64_t seed, int threads = 1);
 
+/// One eigenmode of a fitted map: its eigenvalue and the share of a chosen set of state
+/// components in its eigenvector.
+struct ModeShare {
+  std::complex<double> eigenvalue;
+  double share = 0;  // in [0, 1]: sum of |v_i|² over the chosen components / |v|²
+};
+
+/// The modes of `a` by decreasing eigenvalue modulus (as ReturnMapFit::eigenvalues), each with
+/// the share of `components` in its eigenvector, taken in scaled coordinates z = x / scale
+/// (e.g. each component's standard deviation over the data, so that units do not decide; the
+/// thesis found raw eigenvectors "sensitive to the units and scale of our data"). `scale` must
+/// be positive and of a's size; `components` index into it.
+std::vector<ModeShare> mode_shares(const Eigen::MatrixXd& a, const Eigen::VectorXd& scale,
+                                   const std::vector<int>& components);
+
+/// The standard deviation of each component over all crossings of `trials` (about the overall
+/// mean); components that never vary get 1, so the result can scale.
+Eigen::VectorXd component_spread(const std::vector<Trial>& trials);
+
 }  // namespace gaitlab::analysis

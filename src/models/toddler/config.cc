@@ -79,6 +79,12 @@ TrialSpec read_trials(io::Config& t, TrialSpec s) {
   s.duration = t.number("duration", s.duration, io::Range::open(0, 1e4));
   s.skip = static_cast<int>(t.integer("skip", s.skip, 0, 1000));
   s.resamples = static_cast<int>(t.integer("resamples", s.resamples, 10, 100000));
+  SensorSpec& q = s.sensor;
+  q.sample_rate = t.number("sample_rate", q.sample_rate, io::Range::open(0, 1e4));
+  q.cutoff = t.number("filter_cutoff", q.cutoff, io::Range::open(0, q.sample_rate / 2));
+  q.vibration_frequency = t.number("vibration_frequency", q.vibration_frequency,
+                                   io::Range::open(0.5, q.sample_rate / 2));
+  q.vibration_rms = t.number("vibration_rms", q.vibration_rms, io::Range::closed(0, 0.1));
   return s;
 }
 

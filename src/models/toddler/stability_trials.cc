@@ -19,9 +19,13 @@ std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o
     Environment env(p, o, seed, stream + 2 * i + 1);
     env.reset(roll, rate);
     auto controller = make();
+    SensorLog log(s.sensor, o.angle_noise, o.rate_noise, splitmix64(seed ^ kSensorLogSeed),
+                  stream + 2 * i);
     TrialResult t;
-    t.fell = !env.run(s.duration, controller.get());
+    t.fell = !env.run(s.duration, controller.get(),
+                      [&](const Coordinates& c) { log.observe(c, p.timestep); });
     for (const auto& c : env.crossings()) t.crossings.push_back(c.state);
+    t.sensed = log.section_states(p.actuated);
     t.footfalls = env.footfalls();
     t.distance = env.coordinates().forward;
     progress.advance();

@@ -28,7 +28,9 @@ EnvironmentOptions read_environment(io::Config& table, double timestep);
 /// The [trajectory] keys (initial_roll, initial_roll_rate, duration) over `base`.
 RecordingSpec read_recording(io::Config& table, RecordingSpec base);
 
-/// The trial keys of the experimental stability analysis over `base`.
+/// The trial keys of the experimental stability analysis over `base`: trials, roll_min,
+/// roll_max, roll_rate_max, duration, skip, resamples, and the sensor log's sample_rate,
+/// filter_cutoff, vibration_frequency and vibration_rms.
 TrialSpec read_trials(io::Config& table, TrialSpec base);
 
 /// The [basin] keys (roll_max, points, duration) over DomainOfAttractionSpec's defaults.

@@ -104,13 +104,15 @@ class Environment {
   /// Set the controller to be reset at the start of the next run() call.
   void reset_controller_next_run() { controller_needs_reset_ = true; }
 
+  /// The return map's state at a crossing (SectionCrossing::state's order and size).
+  static Eigen::VectorXd section_state(const Coordinates& c, bool actuated);
+
  private:
   double draw_interval();
   void redraw_disturbance();
   /// One physics step of the loop: D(t), the step, footfalls, crossings, the fall check.
   /// Returns false on a fall.
   bool physics_step(const std::function<void(const Coordinates&)>& observer);
-  static Eigen::VectorXd section_state(const Coordinates& c, bool actuated);
 
   Walker walker_;
   EnvironmentOptions options_;

@@ -10,6 +10,7 @@
 
 #include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/models/toddler/environment.h"
+#include "gaitlab/models/toddler/sensor_pipeline.h"
 
 namespace gaitlab::models::walker3d {
 
@@ -22,22 +23,29 @@ struct TrialSpec {
   double duration = 25;                    // [s]
   int skip = 3;                            // first crossings left out of the fit
   int resamples = 200;                     // bootstrap resamples
+  SensorSpec sensor;                       // the logged sensors and their filter (4.5)
 };
 
-/// One trial: its section states in order, whether it fell, its footfalls and distance.
+/// One trial: its section states in order (true, and as the thesis measured them), whether it
+/// fell, its footfalls and distance.
 struct TrialResult {
-  analysis::Trial crossings;  // section states, in order
+  analysis::Trial crossings;  // true section states, in order
+  analysis::Trial sensed;     // from the filtered sensor log (sensor_pipeline.h), in order
   bool fell = false;
   int footfalls = 0;
   double distance = 0;  // forward, along +x [m]
 };
 
+/// Mixed into the seed of the trials' sensor logs (a set of streams apart from the others).
+inline constexpr std::uint64_t kSensorLogSeed = 0x5e4503a1f11e7ULL;
+
 /// Makes a fresh controller for each trial (nullptr: the servos at zero).
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
 /// Runs s.trials trials in parallel on `threads` threads; trial i draws its start from
-/// Rng(seed, stream + 2i) and its environment from stream + 2i + 1, so the results are the same
-/// at any thread count. `label` names the progress line.
+/// Rng(seed, stream + 2i), its environment from stream + 2i + 1 and its sensor log from
+/// Rng(splitmix64(seed ^ kSensorLogSeed), stream + 2i), so the results are the same at any
+/// thread count. `label` names the progress line.
 std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o,
                                     const TrialSpec& s, const ControllerFactory& make,
                                     std::uint64_t seed, std::uint64_t stream, int threads,
