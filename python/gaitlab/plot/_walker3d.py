@@ -30,6 +30,18 @@ def eigenvalue_bars(ax, eig, label, color, offset):
                 fmt="o", color=color, ms=4, capsize=2, label=label)
 
 
+def true_state_markers(ax, src, key, color, offset):
+    """The fixed-effects fit on the true state (eigenvalues_<key>_true_state.csv), beside the
+    thesis's pipeline: hollow markers at the same ranks, when the run wrote them."""
+    name = "eigenvalues_%s_true_state.csv" % key
+    if not src.has(name):
+        return
+    eig = src.csv(name)
+    if eig["rank"]:
+        ax.scatter([r + offset for r in eig["rank"]], eig["modulus"], facecolors="none",
+                   edgecolors=color, s=30, marker="s")
+
+
 def trace_and_cycle(src, controller, name):
     """The two panels of Figs. 5-2 and 5-3: raw traces on flat ground under `controller`, and the
     filtered roll limit cycle; written as `name`."""

@@ -3,7 +3,7 @@ low-pass filtered at 8 Hz, the return-map eigenvalues on two slopes with bootstr
 and the outcome against the initial roll (domain of attraction)."""
 
 from ._source import plt
-from ._walker3d import eigenvalue_bars, limit_cycle, roll_traces
+from ._walker3d import eigenvalue_bars, limit_cycle, roll_traces, true_state_markers
 
 
 def draw(src):
@@ -17,16 +17,17 @@ def draw(src):
     axes[0][0].set_title("Raw traces, passive walker down the ramp")
     limit_cycle(axes[0][1], filt, "Roll limit cycle (8 Hz low-pass)")
     ax = axes[1][0]
-    for name, label, color, off in (("eigenvalues_slope_0_027.csv", "0.027 rad", "tab:blue", -0.1),
-                                    ("eigenvalues_slope_0_035.csv", "0.035 rad", "tab:orange", 0.1)):
-        eig = src.csv(name)
+    for key, label, color, off in (("slope_0_027", "0.027 rad", "tab:blue", -0.1),
+                                   ("slope_0_035", "0.035 rad", "tab:orange", 0.1)):
+        eig = src.csv("eigenvalues_%s.csv" % key)
         if eig["rank"]:
-            eigenvalue_bars(ax, eig, label, color, off)
+            eigenvalue_bars(ax, eig, label + " (filtered sensors, as 4.5)", color, off)
+        true_state_markers(ax, src, key, color, off)
     ax.axhline(0.88, color="tab:red", ls=":", lw=0.8, label="thesis largest 0.88")
     ax.axhline(1.0, color="k", lw=0.5)
     ax.set_xlabel("rank")
     ax.set_ylabel("|eigenvalue| (95% bootstrap)")
-    ax.set_title("Least-squares return map")
+    ax.set_title("Least-squares return map (squares: true state, fixed effects)")
     ax.legend(fontsize=8)
     ax = axes[1][1]
     colors = {0: "tab:green", 1: "tab:blue", 2: "tab:red"}

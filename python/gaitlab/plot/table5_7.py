@@ -1,7 +1,7 @@
 """Table 5.7: return-map eigenvalue moduli with 95% bootstrap intervals, per controller."""
 
 from ._source import plt
-from ._walker3d import eigenvalue_bars
+from ._walker3d import eigenvalue_bars, true_state_markers
 
 
 def draw(src):
@@ -18,9 +18,11 @@ def draw(src):
         eig = src.csv(name)
         if eig["rank"]:
             eigenvalue_bars(ax, eig, label, color, -0.15 + 0.1 * k)
+        true_state_markers(ax, src, key, color, -0.15 + 0.1 * k)
     ax.axhline(1.0, color="k", lw=0.5)
     ax.set_xlabel("rank")
     ax.set_ylabel("|eigenvalue|")
-    ax.set_title("Table 5.7: least-squares return-map eigenvalues")
+    ax.set_title("Table 5.7: return-map eigenvalues, filtered sensors as 4.5\n"
+                 "(squares: true state, fixed effects)")
     ax.legend(fontsize=8)
     src.save(fig, "table5-7.png")
