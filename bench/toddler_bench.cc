@@ -17,10 +17,12 @@ using models::walker3d::EnvironmentOptions;
 constexpr double kSeconds = 10;  // simulated per iteration [s]
 
 // Toddler walking down 0.03 rad; range(0) = noslip iterations (the model's default is 10),
-// range(1) = 1 with a small feed-forward oscillator in the loop, 0 with the servos at zero.
+// range(1) = 1 with a small feed-forward oscillator in the loop, 0 with the servos at zero;
+// range(2) = 1 with the hobby-servo model (hobby_servo.h) in place of MuJoCo's PD actuator.
 void BM_ToddlerEnvironment(benchmark::State& state) {
   auto p = models::walker3d::toddler();
   p.noslip_iterations = static_cast<int>(state.range(0));
+  if (state.range(2)) p.servo_model = models::walker3d::ServoModel::hobby;
   EnvironmentOptions o;
   o.disturbance_torque = 0.01;
   Environment env(p, o, 1);
@@ -33,9 +35,10 @@ void BM_ToddlerEnvironment(benchmark::State& state) {
       benchmark::Counter(kSeconds * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ToddlerEnvironment)
-    ->Args({10, 0})
-    ->Args({10, 1})
-    ->Args({0, 0})
+    ->Args({10, 0, 0})
+    ->Args({10, 1, 0})
+    ->Args({0, 0, 0})
+    ->Args({10, 1, 1})
     ->Unit(benchmark::kMillisecond);
 
 // The same model, servos holding zero, raw mj_step only.
