@@ -83,6 +83,24 @@ double Params::total_mass() const { return 2 * (leg_mass + foot_mass + arm_mass)
 
 double Params::inner_edge_lateral() const { return frontal_radius * std::sin(inner_edge_angle); }
 
+double Params::outer_edge_roll() const { return std::asin(foot_outer_lateral / frontal_radius); }
+
+double Params::com_height() const {
+  // As mjcf.cc places them: each leg's COM leg_com_below_hip below the hip, each foot's
+  // ankle_height/2 above the ground, the arms and the computer below the hip.
+  const double moment = 2 * leg_mass * (hip_height - leg_com_below_hip) +
+                        2 * foot_mass * ankle_height / 2 +
+                        2 * arm_mass * (hip_height - arm_com_below_hip) +
+                        computer_mass * (hip_height - computer_com_below_hip);
+  return moment / total_mass();
+}
+
+double Params::tipping_roll() const {
+  const double edge_height = frontal_radius - std::sqrt(frontal_radius * frontal_radius -
+                                                        foot_outer_lateral * foot_outer_lateral);
+  return std::atan2(foot_outer_lateral, com_height() - edge_height);
+}
+
 Params toddler() { return Params{}; }
 
 Params toddler_on_flat_ground() {

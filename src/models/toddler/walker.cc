@@ -33,28 +33,47 @@ void Walker::reset(double roll, double roll_rate, double yaw) {
   mj_resetData(m, d);
   for (HobbyServo& s : servo_) s.reset(0, 0);
   // The frontal arc's centre is on the midline, Rf above the ground; rolling without slipping
-  // keeps it at height Rf. The root frame's origin is the hip midpoint, hip_height − Rf above
-  // the centre in the body frame: p = c + R (0, 0, hip_height − Rf).
+  // keeps it at height Rf and moves it by −Rf·roll. The root frame's origin is the hip midpoint,
+  // hip_height − Rf above the centre in the body frame: p = c + R (0, 0, hip_height − Rf).
+  // Beyond the outer edge's roll θe the robot has pivoted on the edge: the pose at θe turned by
+  // roll − θe about the edge's line (there the contact is the edge).
   const double rf = params_.frontal_radius, hh = params_.hip_height;
   const double cr = std::cos(roll), sr = std::sin(roll), cy = std::cos(yaw), sy = std::sin(yaw);
   const double lever = hh - rf;
-  // R = Rz(yaw) Rx(roll): the offset (0, 0, lever) maps to (sy sr lever, −cy sr lever, cr lever).
-  const double lateral_roll = -rf * roll;  // the contact rolls along the ground: centre moves
   double* q = d->qpos + root_.qpos;
-  q[0] = -sy * lateral_roll + sy * sr * lever;
-  q[1] = cy * lateral_roll - cy * sr * lever;
-  q[2] = rf + cr * lever + 2e-4;  // a small gap, closed in the first milliseconds
+  double rx, ry, rz;  // p − k, the contact point k to the hip, in the world
+  const double edge = params_.outer_edge_roll();
+  if (std::abs(roll) <= edge) {
+    const double lateral_roll = -rf * roll;  // the contact rolls along the ground
+    q[0] = -sy * lateral_roll + sy * sr * lever;
+    q[1] = cy * lateral_roll - cy * sr * lever;
+    q[2] = rf + cr * lever + 2e-4;  // a small gap, closed in the first milliseconds
+    rx = sy * sr * lever;
+    ry = -cy * sr * lever;
+    rz = cr * lever + rf;
+  } else {
+    const double at = std::copysign(edge, roll), turn = roll - at;
+    const double contact = -rf * at;
+    const double y = -std::sin(at) * lever, z = rf + std::cos(at) * lever;  // hip − edge at θe
+    const double dy = std::cos(turn) * y - std::sin(turn) * z,
+                 dz = std::sin(turn) * y + std::cos(turn) * z;
+    q[0] = -sy * (contact + dy);
+    q[1] = cy * (contact + dy);
+    q[2] = dz + 2e-4;
+    rx = -sy * dy;
+    ry = cy * dy;
+    rz = dz;
+  }
   // Quaternion of Rz(yaw) Rx(roll).
   const double hr = roll / 2, hy = yaw / 2;
   q[3] = std::cos(hy) * std::cos(hr);
   q[4] = std::cos(hy) * std::sin(hr);
   q[5] = std::sin(hy) * std::sin(hr);
   q[6] = std::sin(hy) * std::cos(hr);
-  // Rolling without slipping about the contact point k = c − (0, 0, Rf): v = ω × (p − k),
-  // p − k = R (0, 0, lever) + (0, 0, Rf), ω = roll_rate Rz(yaw) x̂.
+  // Turning about the contact point k without slipping: v = ω × (p − k),
+  // ω = roll_rate Rz(yaw) x̂.
   double* v = d->qvel + root_.dof;
   const double wx = roll_rate * cy, wy = roll_rate * sy;
-  const double rx = sy * sr * lever, ry = -cy * sr * lever, rz = cr * lever + rf;
   v[0] = wy * rz;
   v[1] = -wx * rz;
   v[2] = wx * ry - wy * rx;

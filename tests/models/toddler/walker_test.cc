@@ -129,6 +129,72 @@ TEST(Walker3dWalker, ResetPutsTheRequestedRollAndRate) {
   EXPECT_NEAR(c.left_pitch, 0, 1e-12);
 }
 
+TEST(Walker3dModel, ComHeightIsTheCompiledModels) {
+  for (const Params& p : {toddler(), passive_walker()}) {
+    Walker w(p);  // reset(0): upright, 2e-4 m above the ground
+    const int root = mujoco::require_id(w.model().get(), mjOBJ_BODY, "left_leg");
+    EXPECT_NEAR(w.data()->subtree_com[3 * root + 2] - 2e-4, p.com_height(), 1e-9) << p.name;
+  }
+}
+
+// The lowest point of the named sole in the world [m].
+double lowest_sole_point(const Walker& w, const char* sole) {
+  const mjModel* m = w.model().get();
+  const mjData* d = w.data().get();
+  const int g = mujoco::require_id(m, mjOBJ_GEOM, sole);
+  const int mesh = m->geom_dataid[g];
+  double lowest = 1e9;
+  for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
+    const float* v = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + i);
+    const double* r = d->geom_xmat + 9 * g;
+    lowest = std::min(lowest, d->geom_xpos[3 * g + 2] + r[6] * v[0] + r[7] * v[1] + r[8] * v[2]);
+  }
+  return lowest;
+}
+
+TEST(Walker3dWalker, ResetBeyondTheOuterEdgePivotsOnTheEdge) {
+  const Params p = passive_walker();
+  Walker w(p);
+  const double edge = p.outer_edge_roll();
+  // Continuous through the edge's roll.
+  w.reset(edge - 1e-9, 0.3);
+  const double y0 = w.data()->qpos[1], z0 = w.data()->qpos[2], v0 = w.data()->qvel[1];
+  w.reset(edge + 1e-9, 0.3);
+  EXPECT_NEAR(w.data()->qpos[1], y0, 1e-8);
+  EXPECT_NEAR(w.data()->qpos[2], z0, 1e-8);
+  EXPECT_NEAR(w.data()->qvel[1], v0, 1e-8);
+  // Beyond it the stance foot (the right, for a positive roll) stands on its outer edge, at the
+  // reset's gap above the ground (the mesh's vertices sample the edge), not lifted off it.
+  for (double roll : {edge + 0.05, edge + 0.2, -(edge + 0.1)}) {
+    w.reset(roll, 0, 0.3);
+    EXPECT_NEAR(w.coordinates().roll, roll, 1e-12);
+    EXPECT_NEAR(lowest_sole_point(w, roll > 0 ? "right_sole" : "left_sole"), 2e-4, 2e-4) << roll;
+  }
+}
+
+TEST(Walker3dWalker, ReleasedBeyondPsiItFallsOver) {
+  // ψ (4.5): the centre of mass straight above the outer edge. The passive walker, released at
+  // rest 0.04 rad inside ψ, rocks back; 0.04 rad beyond, it falls over sideways.
+  const Params p = passive_walker();
+  const double psi = p.tipping_roll();
+  EXPECT_GT(psi, p.outer_edge_roll());  // it pivots on the edge before it tips
+  for (double offset : {-0.04, 0.04}) {
+    Walker w(p);
+    w.reset(psi + offset, 0);
+    double extreme = psi + offset;
+    for (int k = 0; k < 600; ++k) {  // 0.6 s
+      w.step();
+      const double r = w.coordinates().roll;
+      extreme = offset < 0 ? std::min(extreme, r) : std::max(extreme, r);
+    }
+    if (offset < 0) {
+      EXPECT_LT(extreme, psi - 0.2) << "inside ψ it rolls back";
+    } else {
+      EXPECT_GT(extreme, psi + 0.3) << "beyond ψ it tips over";
+    }
+  }
+}
+
 // Walks Toddler (servos at zero) down 0.03 rad for `seconds`, recording the worst arm coupling
 // error and ankle deviation from zero.
 struct PassiveRun {

@@ -97,6 +97,18 @@ struct Params {
 
   /// The lateral position of a foot's inner edge from the midline, Rf sin φ [m].
   double inner_edge_lateral() const;
+
+  /// The roll at which the foot's contact reaches its outer edge, rolling on the Rf arc:
+  /// asin(foot_outer_lateral / Rf) [rad]. Beyond it the robot pivots on the edge.
+  double outer_edge_roll() const;
+
+  /// The whole robot's centre of mass above the ground, upright with every joint at zero [m].
+  double com_height() const;
+
+  /// ψ of 4.5: the roll at which the centre of mass is straight above the foot's outer edge,
+  /// atan(foot_outer_lateral / (com_height − edge height)) [rad]; released at rest beyond it
+  /// the robot falls over sideways (test Walker3dWalker.ReleasedBeyondPsiItFallsOver).
+  double tipping_roll() const;
 };
 
 /// Toddler (5.1): about 44 cm tall and 2.9 kg, walking passively at about 0.8 Hz down

@@ -45,8 +45,9 @@ class Walker {
   const mujoco::Data& data() const { return data_; }
 
   /// Puts the robot upright-in-pitch, at rest except for the roll: rolled by `roll` [rad] about
-  /// its foot's contact (the contact on the Rf arc, as in the frontal-plane model), rolling at
-  /// `roll_rate` [rad/s] without slipping, with `yaw` [rad]; servos at zero, time 0.
+  /// its foot's contact (the contact on the Rf arc, as in the frontal-plane model; beyond
+  /// Params::outer_edge_roll(), pivoted on the foot's outer edge), turning at `roll_rate`
+  /// [rad/s] about that contact without slipping, with `yaw` [rad]; servos at zero, time 0.
   void reset(double roll, double roll_rate = 0, double yaw = 0);
 
   /// The coordinates of eq. 5.1 at the current simulation state.
