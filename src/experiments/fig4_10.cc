@@ -14,7 +14,8 @@ namespace {
 
 // basin.csv and the basin_* metrics: where the robot started at rest stands, walks and falls.
 void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingStart>& starts,
-                                 double phi) {
+                                 const w3::Params& p) {
+  const double phi = p.inner_edge_angle;
   using Outcome = w3::RestingStart::Outcome;
   io::CsvTable csv{{"initial_roll", "outcome", "footfalls", "distance"}, {}};
   double stand_max = -1, walk_min = -1, walk_max = -1, fall_min = -1;
@@ -43,6 +44,12 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   m.add("basin_falls_from", fall_min, "rad").note =
       "smallest sampled initial roll that fell (-1: none fell)";
   m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
+  auto& psi = m.add("psi", p.tipping_roll(), "rad");
+  psi.thesis = 0.49;
+  psi.tolerance = 0.02;  // issue 13's agreement for ψ
+  psi.note = "ψ: the roll with the centre of mass above the feet's outer edge (geometry)";
+  m.add("outer_edge_roll", p.outer_edge_roll(), "rad").note =
+      "the roll at which the contact reaches the outer edge, rolling on the Rf arc";
 }
 
 }  // namespace
@@ -80,8 +87,7 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
   report_domain_of_attraction(
-      ctx, w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads),
-      walker.inner_edge_angle);
+      ctx, w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads), walker);
 }
 
 }  // namespace gaitlab::experiments
