@@ -24,6 +24,7 @@
 #include "gaitlab/experiments/hopper_search.h"
 #include "gaitlab/experiments/table5_7.h"
 #include "gaitlab/experiments/toddler_adaptation.h"
+#include "gaitlab/experiments/toddler_calibrate.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -66,6 +67,10 @@ constexpr std::array kRegistry{
                "The 3D passive walker in MuJoCo: traces, roll limit cycle, return-map "
                "eigenvalues, domain of attraction",
                "fig4_10", &run_fig4_10, true},
+    Experiment{"toddler-calibrate", "Secs. 4.5, 5.1",
+               "Toddler calibrated to the thesis's measurements, stage 1: geometry and masses "
+               "against the passive gait (0.8 Hz, 6.5 cm, x_d) and ψ (beyond the thesis)",
+               "toddler_calibrate", &run_toddler_calibrate},
     Experiment{"fig5-2", "Fig. 5-2", "Toddler's limit cycle under the feed-forward controller",
                "fig5_2", &run_fig5_2, true},
     Experiment{"fig5-3", "Fig. 5-3", "Toddler's limit cycle under the feedback controller",

@@ -9,6 +9,17 @@ Params read_walker(io::Config& t, Params p) {
   p.frontal_radius = t.number("frontal_radius", p.frontal_radius, io::Range::open(0, 10));
   p.sagittal_radius = t.number("sagittal_radius", p.sagittal_radius, io::Range::open(0, 10));
   p.sole_friction = t.number("sole_friction", p.sole_friction, io::Range::open(0, 10));
+  p.foot_outer_lateral =
+      t.number("foot_outer_lateral", p.foot_outer_lateral, io::Range::open(0, 1));
+  p.leg_mass = t.number("leg_mass", p.leg_mass, io::Range::open(0, 100));
+  p.computer_mass = t.number("computer_mass", p.computer_mass, io::Range::closed(0, 100));
+  p.leg_com_below_hip = t.number("leg_com_below_hip", p.leg_com_below_hip, io::Range::open(0, 1));
+  p.computer_com_below_hip =
+      t.number("computer_com_below_hip", p.computer_com_below_hip, io::Range::open(0, 1));
+  p.leg_inertia_roll = t.number("leg_inertia_roll", p.leg_inertia_roll, io::Range::open(0, 10));
+  p.leg_inertia_pitch =
+      t.number("leg_inertia_pitch", p.leg_inertia_pitch, io::Range::open(0, 10));
+  p.leg_inertia_yaw = t.number("leg_inertia_yaw", p.leg_inertia_yaw, io::Range::open(0, 10));
   p.timestep = t.number("timestep", p.timestep, io::Range::closed(1e-4, 5e-3));
   p.servo_kp = t.number("servo_kp", p.servo_kp, io::Range::open(0, 1e5));
   p.servo_kd = t.number("servo_kd", p.servo_kd, io::Range::closed(0, 1e3));

@@ -1,0 +1,18 @@
+#pragma once
+/// toddler-calibrate (issue 13): system identification of Toddler against the thesis's
+/// measurements. Stage 1, deterministic: the geometry and the masses (Rf, Rs, the outer foot
+/// edge, the mass split between the legs and the computer at 2.9 kg, the centres of mass'
+/// heights, the legs' inertia) against the passive gait down 0.03 rad (step frequency 0.8 Hz,
+/// step length 6.5 cm, x_d 1.0 rad/s; 5.1, 5.7) and ψ 0.49 rad (4.5), by the downhill simplex
+/// through optimization/ (threads and MPI ranks over the starts, checkpoints, --resume).
+/// Stage 2 (losses, servo and contact against the eigenvalues and the controllers' behaviour)
+/// is not built yet.
+#include "gaitlab/experiments/experiment.h"
+
+namespace gaitlab::experiments {
+
+/// toddler-calibrate: reads [walker] (over toddler()), [gait] (duration, window,
+/// initial_rolls), [targets] and [stage1] (evaluations, step).
+void run_toddler_calibrate(io::Config& config, RunContext& ctx);
+
+}  // namespace gaitlab::experiments

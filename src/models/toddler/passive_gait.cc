@@ -1,0 +1,69 @@
+#include "gaitlab/models/toddler/passive_gait.h"
+
+#include <stdexcept>
+
+#include "gaitlab/models/toddler/environment.h"
+#include "gaitlab/parallel/parallel_for.h"
+
+namespace gaitlab::models::walker3d {
+
+PassiveGait measure_passive_start(const Params& p, const PassiveGaitSpec& s, double roll) {
+  if (!(s.window > 0 && s.window < s.duration)) {
+    throw std::invalid_argument("measure_passive_gait: need 0 < window < duration");
+  }
+  EnvironmentOptions quiet;
+  quiet.angle_noise = 0;
+  quiet.rate_noise = 0;
+  quiet.disturbance_torque = 0;
+  Environment env(p, quiet, 1);
+  env.reset(roll);
+  PassiveGait r;
+  r.starts = 1;
+  if (!env.run(s.duration - s.window, nullptr)) {
+    r.fell = 1;
+    return r;
+  }
+  const int footfalls = env.footfalls();
+  const double forward = env.coordinates().forward;
+  const std::size_t first = env.crossings().size();
+  if (!env.run(s.window, nullptr)) {
+    r.fell = 1;
+    return r;
+  }
+  const int steps = env.footfalls() - footfalls;
+  const auto& x = env.crossings();
+  if (steps < 4 || x.size() < first + 2) return r;
+  r.walked = 1;
+  r.step_length = (env.coordinates().forward - forward) / steps;
+  const double span = x.back().at.time - x[first].at.time;
+  r.frequency = static_cast<double>(x.size() - first - 1) / span;
+  double sum = 0;
+  for (std::size_t k = first; k < x.size(); ++k) sum += x[k].at.roll_rate;
+  r.section_roll_rate = sum / static_cast<double>(x.size() - first);
+  return r;
+}
+
+PassiveGait measure_passive_gait(const Params& p, const PassiveGaitSpec& s, int threads) {
+  if (s.initial_rolls.empty()) throw std::invalid_argument("measure_passive_gait: no start");
+  const auto runs = parallel::parallel_map(s.initial_rolls.size(), threads, [&](std::size_t i) {
+    return measure_passive_start(p, s, s.initial_rolls[i]);
+  });
+  PassiveGait g;
+  g.starts = static_cast<int>(runs.size());
+  for (const PassiveGait& r : runs) {
+    g.fell += r.fell;
+    if (!r.walked) continue;
+    ++g.walked;
+    g.frequency += r.frequency;
+    g.step_length += r.step_length;
+    g.section_roll_rate += r.section_roll_rate;
+  }
+  if (g.walked > 0) {
+    g.frequency /= g.walked;
+    g.step_length /= g.walked;
+    g.section_roll_rate /= g.walked;
+  }
+  return g;
+}
+
+}  // namespace gaitlab::models::walker3d
