@@ -62,7 +62,9 @@ const std::array<FreeParameter, 7> kStage1{{
        p.leg_inertia_pitch = v * b.leg_inertia_pitch;
        p.leg_inertia_yaw = v * b.leg_inertia_yaw;
      },
-     [](const w3::Params& p, const w3::Params& b) { return p.leg_inertia_roll / b.leg_inertia_roll; }},
+     [](const w3::Params& p, const w3::Params& b) {
+       return p.leg_inertia_roll / b.leg_inertia_roll;
+     }},
 }};
 
 double to_range(const FreeParameter& f, double z) {
@@ -76,7 +78,8 @@ double from_range(const FreeParameter& f, double v) {
 
 w3::Params robot_at(const w3::Params& base, std::span<const double> z) {
   w3::Params p = base;
-  for (std::size_t i = 0; i < kStage1.size(); ++i) kStage1[i].set(p, to_range(kStage1[i], z[i]), base);
+  for (std::size_t i = 0; i < kStage1.size(); ++i)
+    kStage1[i].set(p, to_range(kStage1[i], z[i]), base);
   return p;
 }
 
@@ -86,10 +89,10 @@ struct Target {
 };
 
 struct Targets {
-  Target frequency{0.8, 0.04};          // [Hz], 5%
-  Target step_length{0.065, 0.0065};    // [m], 10%
-  Target section_roll_rate{1.0, 0.1};   // x_d [rad/s], 10%
-  Target psi{0.49, 0.02};               // [rad]
+  Target frequency{0.8, 0.04};         // [Hz], 5%
+  Target step_length{0.065, 0.0065};   // [m], 10%
+  Target section_roll_rate{1.0, 0.1};  // x_d [rad/s], 10%
+  Target psi{0.49, 0.02};              // [rad]
 };
 
 double squared(double residual, const Target& t) {
@@ -161,15 +164,16 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   };
   optimization::SampledObjective J(gait.initial_rolls.size(), cost, ctx.threads);
   options.seed = ctx.seed;
-  options.checkpoint = ctx.writer->destination().string() + ".checkpoint/stage1";
+  options.checkpoint = ctx.writer->destination().string() + ".checkpoint/stage1.json";
   options.resume = ctx.resume;
   io::Progress progress("toddler-calibrate stage 1", options.max_evaluations);
   options.on_evaluation = [&](std::uint64_t) { progress.advance(); };
   const double initial_cost = J(z0);
   const optimization::SearchResult r = optimization::minimize(J, z0, options);
   if (r.interrupted) {
-    throw std::runtime_error("toddler-calibrate: stopped after " + std::to_string(r.evaluations) +
-                             " evaluations (stage1.stop_after_evaluations); continue with --resume");
+    throw std::runtime_error(
+        "toddler-calibrate: stopped after " + std::to_string(r.evaluations) +
+        " evaluations (stage1.stop_after_evaluations); continue with --resume");
   }
 
   // The fitted robot, its gait measured on every start, and each target's residual.
@@ -215,9 +219,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
     const FreeParameter& f = kStage1[i];
     const double v = f.get(fitted, base);
     params.add_row({double(i), f.get(base, base), v, f.lo, f.hi});
-    m.add(std::string("fitted_") + f.name, v, f.unit).note =
-        std::string("range [") + shown(f.lo) + ", " + shown(f.hi) + "], default " +
-        shown(f.get(base, base));
+    m.add(std::string("fitted_") + f.name, v, f.unit).note = std::string("range [") + shown(f.lo) +
+                                                             ", " + shown(f.hi) + "], default " +
+                                                             shown(f.get(base, base));
   }
   for (const char* key : {"frontal_radius", "sagittal_radius", "foot_outer_lateral", "leg_mass",
                           "computer_mass", "leg_com_below_hip", "computer_com_below_hip",

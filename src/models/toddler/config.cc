@@ -17,8 +17,7 @@ Params read_walker(io::Config& t, Params p) {
   p.computer_com_below_hip =
       t.number("computer_com_below_hip", p.computer_com_below_hip, io::Range::open(0, 1));
   p.leg_inertia_roll = t.number("leg_inertia_roll", p.leg_inertia_roll, io::Range::open(0, 10));
-  p.leg_inertia_pitch =
-      t.number("leg_inertia_pitch", p.leg_inertia_pitch, io::Range::open(0, 10));
+  p.leg_inertia_pitch = t.number("leg_inertia_pitch", p.leg_inertia_pitch, io::Range::open(0, 10));
   p.leg_inertia_yaw = t.number("leg_inertia_yaw", p.leg_inertia_yaw, io::Range::open(0, 10));
   p.timestep = t.number("timestep", p.timestep, io::Range::closed(1e-4, 5e-3));
   p.servo_kp = t.number("servo_kp", p.servo_kp, io::Range::open(0, 1e5));
@@ -43,15 +42,20 @@ Params read_walker(io::Config& t, Params p) {
   const std::string servo =
       t.string("servo_model", p.servo_model == ServoModel::hobby ? "hobby" : "pd", {"pd", "hobby"});
   p.servo_model = servo == "hobby" ? ServoModel::hobby : ServoModel::ideal_pd;
+  // The hobby servo's keys are read when it is the model (or when given, so that a table can
+  // keep them while it runs the PD): a PD robot's file need not list them.
   HobbyServoParams& h = p.hobby_servo;
-  h.frame_period = t.number("servo_frame_period", h.frame_period, io::Range::closed(0, 0.05));
-  h.latency = t.number("servo_latency", h.latency, io::Range::closed(0, h.frame_period));
-  h.deadband = t.number("servo_deadband", h.deadband, io::Range::closed(0, 0.1));
-  h.backlash = t.number("servo_backlash", h.backlash, io::Range::closed(0, 0.2));
-  h.proportional_band =
-      t.number("servo_proportional_band", h.proportional_band, io::Range{0, 1, false, true});
-  h.no_load_speed = t.number("servo_no_load_speed", h.no_load_speed, io::Range::open(0, 1e3));
-  h.stall_torque = t.number("servo_stall_torque", h.stall_torque, io::Range::open(0, 100));
+  const bool hobby = p.servo_model == ServoModel::hobby;
+  const auto hobby_key = [&](const char* key, double& field, const io::Range& range) {
+    if (hobby || t.has(key)) field = t.number(key, field, range);
+  };
+  hobby_key("servo_frame_period", h.frame_period, io::Range::closed(0, 0.05));
+  hobby_key("servo_latency", h.latency, io::Range::closed(0, h.frame_period));
+  hobby_key("servo_deadband", h.deadband, io::Range::closed(0, 0.1));
+  hobby_key("servo_backlash", h.backlash, io::Range::closed(0, 0.2));
+  hobby_key("servo_proportional_band", h.proportional_band, io::Range{0, 1, false, true});
+  hobby_key("servo_no_load_speed", h.no_load_speed, io::Range::open(0, 1e3));
+  hobby_key("servo_stall_torque", h.stall_torque, io::Range::open(0, 100));
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {

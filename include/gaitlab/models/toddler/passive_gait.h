@@ -20,11 +20,11 @@ struct PassiveGaitSpec {
 
 /// The gait's measures, averaged over the starts that kept walking to the end.
 struct PassiveGait {
-  int starts = 0;          // starts run
-  int walked = 0;          // of them, still walking (>= 4 footfalls in the window, no fall)
-  int fell = 0;            // of them, fell
-  double frequency = 0;    // roll cycles per second (return-map crossings) [Hz]
-  double step_length = 0;  // forward distance per footfall [m]
+  int starts = 0;                // starts run
+  int walked = 0;                // of them, still walking (>= 4 footfalls in the window, no fall)
+  int fell = 0;                  // of them, fell
+  double frequency = 0;          // roll cycles per second (return-map crossings) [Hz]
+  double step_length = 0;        // forward distance per footfall [m]
   double section_roll_rate = 0;  // mean θ̇_roll at the crossings θ_roll = 0 rising: x_d [rad/s]
 };
 

@@ -1,0 +1,88 @@
+// toddler-calibrate end to end through the `gaitlab` program: a small stage 1 lowers the cost,
+// writes a [walker] table that the walker reader accepts, and resumes from a stopped run to the
+// uninterrupted result at another thread count.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../support/test_support.h"
+#include "gaitlab/io/config.h"
+#include "gaitlab/models/toddler/config.h"
+
+namespace {
+namespace fs = std::filesystem;
+using gaitlab::testing_support::read_file;
+using gaitlab::testing_support::run_command;
+using gaitlab::testing_support::single_quoted;
+using gaitlab::testing_support::TempDir;
+
+constexpr const char* kConfig = R"(experiment = "toddler-calibrate"
+seed = 2
+[gait]
+duration = 6.0
+window = 3.0
+initial_rolls = [0.1, 0.14]
+[stage1]
+evaluations = 14
+checkpoint_every = 4
+)";
+
+gaitlab::testing_support::CommandResult run(const fs::path& config, const fs::path& out,
+                                            const std::string& args) {
+  return run_command(single_quoted(GAITLAB_BINARY) + " --quiet run " +
+                     single_quoted(config.string()) + " --out " + single_quoted(out.string()) +
+                     " " + args);
+}
+
+fs::path write(const TempDir& dir, const std::string& name, const std::string& text) {
+  const fs::path p = dir.path() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+double metric(const fs::path& run, const std::string& key) {
+  return nlohmann::json::parse(read_file(run / "metrics.json"))["metrics"][key]["value"];
+}
+
+TEST(ToddlerCalibrate, StageOneLowersTheCostAndWritesAWalkerTable) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const auto r = run(write(dir, "c.toml", kConfig), out, "--threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_LE(metric(out, "stage1_final_cost"), metric(out, "stage1_initial_cost"));
+  EXPECT_EQ(metric(out, "stage1_evaluations"), 14);
+  // The written table is a [walker] table of the fitted robot, accepted by the reader, and the
+  // fitted robot keeps Toddler's 2.9 kg.
+  auto table = gaitlab::io::Config::from_string(read_file(out / "calibrated_walker.toml"), "t");
+  const auto p = gaitlab::models::walker3d::read_walker(table.table("walker"),
+                                                        gaitlab::models::walker3d::toddler());
+  EXPECT_NEAR(p.total_mass(), gaitlab::models::walker3d::toddler().total_mass(), 1e-5);
+  EXPECT_NEAR(p.leg_mass, metric(out, "fitted_leg_mass"), 1e-5);
+  EXPECT_NEAR(p.tipping_roll(), metric(out, "psi"), 1e-5);
+}
+
+TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
+  TempDir dir;
+  const auto config = write(dir, "c.toml", kConfig);
+  const auto whole = run(config, dir.path() / "whole", "--threads 2");
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const fs::path out = dir.path() / "resumed";
+  const auto stopped =
+      run(write(dir, "stop.toml", std::string(kConfig) + "stop_after_evaluations = 6\n"), out,
+          "--threads 2");
+  EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
+  EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
+  ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
+  const auto resumed = run(config, out, "--threads 1 --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(read_file(out / "calibrated_walker.toml"),
+            read_file(dir.path() / "whole" / "calibrated_walker.toml"));
+  EXPECT_EQ(read_file(out / "convergence.csv"),
+            read_file(dir.path() / "whole" / "convergence.csv"));
+  EXPECT_EQ(metric(out, "stage1_replayed"), 6);
+}
+
+}  // namespace
