@@ -6,6 +6,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "gaitlab/io/progress.h"
 #include "gaitlab/models/toddler/config.h"
@@ -223,22 +224,20 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
                                                              ", " + shown(f.hi) + "], default " +
                                                              shown(f.get(base, base));
   }
-  for (const char* key : {"frontal_radius", "sagittal_radius", "foot_outer_lateral", "leg_mass",
-                          "computer_mass", "leg_com_below_hip", "computer_com_below_hip",
-                          "leg_inertia_roll", "leg_inertia_pitch", "leg_inertia_yaw"}) {
-    const std::string k(key);
-    const double v = k == "frontal_radius"           ? fitted.frontal_radius
-                     : k == "sagittal_radius"        ? fitted.sagittal_radius
-                     : k == "foot_outer_lateral"     ? fitted.foot_outer_lateral
-                     : k == "leg_mass"               ? fitted.leg_mass
-                     : k == "computer_mass"          ? fitted.computer_mass
-                     : k == "leg_com_below_hip"      ? fitted.leg_com_below_hip
-                     : k == "computer_com_below_hip" ? fitted.computer_com_below_hip
-                     : k == "leg_inertia_roll"       ? fitted.leg_inertia_roll
-                     : k == "leg_inertia_pitch"      ? fitted.leg_inertia_pitch
-                                                     : fitted.leg_inertia_yaw;
-    toml += k + " = " + shown(v) + "\n";
-  }
+  // Every [walker] key the fitted parameters set (the mass split sets two, the inertia three).
+  const std::pair<const char*, double w3::Params::*> keys[] = {
+      {"frontal_radius", &w3::Params::frontal_radius},
+      {"sagittal_radius", &w3::Params::sagittal_radius},
+      {"foot_outer_lateral", &w3::Params::foot_outer_lateral},
+      {"leg_mass", &w3::Params::leg_mass},
+      {"computer_mass", &w3::Params::computer_mass},
+      {"leg_com_below_hip", &w3::Params::leg_com_below_hip},
+      {"computer_com_below_hip", &w3::Params::computer_com_below_hip},
+      {"leg_inertia_roll", &w3::Params::leg_inertia_roll},
+      {"leg_inertia_pitch", &w3::Params::leg_inertia_pitch},
+      {"leg_inertia_yaw", &w3::Params::leg_inertia_yaw}};
+  for (const auto& [key, field] : keys)
+    toml += std::string(key) + " = " + shown(fitted.*field) + "\n";
   ctx.writer->write_csv("parameters.csv", params);
   ctx.writer->write_text("calibrated_walker.toml", toml);
   io::CsvTable curve{{"evaluation", "cost", "best_cost"}, {}};
