@@ -4,16 +4,22 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/io/progress.h"
 #include "gaitlab/models/toddler/config.h"
+#include "gaitlab/models/toddler/controllers.h"
 #include "gaitlab/models/toddler/passive_gait.h"
+#include "gaitlab/models/toddler/stability_trials.h"
 #include "gaitlab/optimization/sampled_objective.h"
 #include "gaitlab/optimization/search.h"
 #include "gaitlab/parallel/mpi.h"
+#include "gaitlab/util/random.h"
 #include "gaitlab/version.h"
 
 namespace gaitlab::experiments {
@@ -77,10 +83,32 @@ double from_range(const FreeParameter& f, double v) {
   return std::asin(u);
 }
 
-w3::Params robot_at(const w3::Params& base, std::span<const double> z) {
+// Stage 2's parameters: the losses, on stage 1's robot. Rolling friction switches the contacts
+// to condim 6, where it acts.
+const std::array<FreeParameter, 4> kStage2{{
+    {"servo_kd", "N m s/rad", 0.05, 1.0,
+     [](w3::Params& p, double v, const w3::Params&) { p.servo_kd = v; },
+     [](const w3::Params& p, const w3::Params&) { return p.servo_kd; }},
+    {"rolling_friction", "m", 0.0, 0.003,
+     [](w3::Params& p, double v, const w3::Params&) {
+       p.contact_condim = 6;
+       p.rolling_friction = v;
+     },
+     [](const w3::Params& p, const w3::Params&) {
+       return p.contact_condim == 6 ? p.rolling_friction : 0.0;
+     }},
+    {"hip_damping", "N m s/rad", 0.0, 0.1,
+     [](w3::Params& p, double v, const w3::Params&) { p.hip_damping = v; },
+     [](const w3::Params& p, const w3::Params&) { return p.hip_damping; }},
+    {"sole_time_constant", "s", 0.002, 0.02,
+     [](w3::Params& p, double v, const w3::Params&) { p.sole_time_constant = v; },
+     [](const w3::Params& p, const w3::Params&) { return p.sole_time_constant; }},
+}};
+
+w3::Params robot_at(const w3::Params& base, std::span<const FreeParameter> free,
+                    std::span<const double> z) {
   w3::Params p = base;
-  for (std::size_t i = 0; i < kStage1.size(); ++i)
-    kStage1[i].set(p, to_range(kStage1[i], z[i]), base);
+  for (std::size_t i = 0; i < free.size(); ++i) free[i].set(p, to_range(free[i], z[i]), base);
   return p;
 }
 
@@ -122,6 +150,93 @@ std::string shown(double v) {
   return b;
 }
 
+// Stage 2's targets (the thesis's; issue 13's agreement) and how they are measured.
+struct LossTargets {
+  Target passive_eigenvalue{0.88, 0.05};  // largest, passive down passive_slope (4.5, 5.7)
+  double feedback_falls = 0.05;           // the thesis's gains stable: >= 38 of 40 (5.3.2)
+  double stand_roll = 0.03;               // released at rest below 1.25φ it comes to a stand (4.5)
+  double walk_roll = 0.06;                // from 2φ it walks (4.5)
+};
+
+struct LossSpec {
+  int trials = 20;               // per condition, from the same seeds every evaluation
+  double duration = 15;          // [s] each
+  int skip = 2;                  // first crossings left out of the fit
+  double passive_slope = 0.027;  // [rad] (Table 5.7's passive row, Fig. 4-10)
+  double rest_duration = 20;     // [s] of each release at rest
+};
+
+struct LossMeasures {
+  double passive_eigenvalue = std::nan("");  // largest modulus, the thesis's pipeline
+  int feedback_fell = 0, feedback_trials = 0;
+  bool stands = false, walks = false;  // from rest at stand_roll, walk_roll
+  w3::PassiveGait gait;                // the stage-1 measures on the robot's own slope
+};
+
+LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOptions& env,
+                            const LossSpec& s, const LossTargets& t,
+                            const w3::PassiveGaitSpec& gait,
+                            const control::FeedbackController::Params& feedback, std::uint64_t seed,
+                            int threads) {
+  LossMeasures out;
+  w3::TrialSpec trials;
+  trials.trials = s.trials;
+  trials.duration = s.duration;
+  trials.skip = s.skip;
+  w3::Params ramp = robot;
+  ramp.ramp_slope = s.passive_slope;
+  const auto passive = w3::run_trials(
+      ramp, env, trials, [] { return std::unique_ptr<w3::Controller>(); }, seed, 1000000, threads,
+      "toddler-calibrate passive trials");
+  std::vector<analysis::Trial> sensed;
+  for (const auto& r : passive) {
+    if (static_cast<int>(r.sensed.size()) >= s.skip + 3) sensed.push_back(r.sensed);
+  }
+  analysis::ReturnMapFitOptions fit;
+  fit.skip = s.skip;
+  fit.equilibrium = analysis::EquilibriumEstimate::kTrialMean;
+  try {
+    out.passive_eigenvalue = std::abs(analysis::fit_linear_return_map(sensed, fit).eigenvalues[0]);
+  } catch (const std::invalid_argument&) {
+  }
+  w3::Params flat = robot;
+  flat.ramp_slope = 0;
+  const auto fb = w3::run_trials(
+      flat, env, trials,
+      [&] { return std::unique_ptr<w3::Controller>(new control::FeedbackController(feedback)); },
+      seed, 3000000, threads, "toddler-calibrate feedback trials");
+  out.feedback_trials = static_cast<int>(fb.size());
+  for (const auto& r : fb) out.feedback_fell += r.fell ? 1 : 0;
+  w3::DomainOfAttractionSpec rest;
+  rest.roll_max = t.walk_roll;
+  rest.points = 2;
+  rest.duration = s.rest_duration;
+  // Two releases: at stand_roll and at walk_roll (the spec's grid is 0 … roll_max).
+  for (double roll : {t.stand_roll, t.walk_roll}) {
+    rest.roll_max = roll;
+    const auto starts = w3::domain_of_attraction(ramp, env, rest, seed, 5000000, 1);
+    const auto outcome = starts.back().outcome;
+    if (roll == t.stand_roll) out.stands = outcome == w3::RestingStart::Outcome::kStands;
+    if (roll == t.walk_roll) out.walks = outcome == w3::RestingStart::Outcome::kWalks;
+  }
+  out.gait = w3::measure_passive_gait(robot, gait, threads);
+  return out;
+}
+
+// Stage 2's cost: the eigenvalue's and the gait's scaled squared residuals, the feedback
+// controller's falls beyond those allowed (in units of the allowance), 4 for each wrong outcome
+// from rest, 100 for an eigenvalue that cannot be fitted or a gait that does not walk.
+double loss_cost(const LossMeasures& m, const Targets& g, const LossTargets& t) {
+  double c = std::isfinite(m.passive_eigenvalue)
+                 ? squared(m.passive_eigenvalue, t.passive_eigenvalue)
+                 : 100;
+  const double fell = m.feedback_trials ? double(m.feedback_fell) / m.feedback_trials : 1;
+  if (fell > t.feedback_falls) c += std::pow((fell - t.feedback_falls) / t.feedback_falls, 2);
+  c += (m.stands ? 0 : 4) + (m.walks ? 0 : 4);
+  if (m.gait.walked == 0) return c + 100;
+  return c + squared(m.gait.frequency, g.frequency) + squared(m.gait.step_length, g.step_length) +
+         squared(m.gait.section_roll_rate, g.section_roll_rate);
+}
 }  // namespace
 
 void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
@@ -149,12 +264,39 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       static_cast<std::uint64_t>(stage1.integer("checkpoint_every", 10, 1, 1000000));
   options.stop_after =
       static_cast<std::uint64_t>(stage1.integer("stop_after_evaluations", 0, 0, 1000000));
+  LossTargets loss_targets;
+  loss_targets.passive_eigenvalue =
+      read_target(target_table, "passive_eigenvalue", loss_targets.passive_eigenvalue);
+  loss_targets.feedback_falls =
+      target_table.number("feedback_falls", loss_targets.feedback_falls, io::Range::open(0, 1));
+  loss_targets.stand_roll =
+      target_table.number("stand_roll", loss_targets.stand_roll, io::Range::open(0, 0.5));
+  loss_targets.walk_roll = target_table.number("walk_roll", loss_targets.walk_roll,
+                                               io::Range::open(loss_targets.stand_roll, 0.5));
+  io::Config& stage2 = config.table("stage2");
+  LossSpec loss;
+  loss.trials = static_cast<int>(stage2.integer("trials", loss.trials, 3, 10000));
+  loss.duration = stage2.number("duration", loss.duration, io::Range::open(2, 1e3));
+  loss.skip = static_cast<int>(stage2.integer("skip", loss.skip, 0, 100));
+  loss.passive_slope =
+      stage2.number("passive_slope", loss.passive_slope, io::Range::open(-0.2, 0.2));
+  loss.rest_duration = stage2.number("rest_duration", loss.rest_duration, io::Range::open(5, 1e3));
+  optimization::SearchOptions options2;
+  options2.method = optimization::Method::kCmaes;
+  options2.max_evaluations =
+      static_cast<std::uint64_t>(stage2.integer("evaluations", 64, 1, 1000000));
+  options2.step = stage2.number("step", 0.5, io::Range::open(0, 3));
+  options2.checkpoint_every =
+      static_cast<std::uint64_t>(stage2.integer("checkpoint_every", 8, 1, 1000000));
+  const w3::EnvironmentOptions env =
+      w3::read_environment(config.table("environment"), base.timestep);
+  const auto feedback = w3::read_feedback(config.table("feedback"));
   ctx.parameters_read();
 
   std::vector<double> z0;
   for (const auto& f : kStage1) z0.push_back(from_range(f, f.get(base, base)));
   const auto cost = [&](std::span<const double> z, std::size_t i) {
-    w3::Params p = robot_at(base, z);
+    w3::Params p = robot_at(base, kStage1, z);
     try {
       p.validate();
     } catch (const std::invalid_argument&) {
@@ -177,10 +319,40 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
         " evaluations (stage1.stop_after_evaluations); continue with --resume");
   }
 
+  // Stage 2 from stage 1's robot: the losses, by CMA-ES on the same trials every evaluation
+  // (common random numbers). Each evaluation runs every trial on this rank's threads.
+  const w3::Params geometry = robot_at(base, kStage1, r.best_w);
+  std::vector<double> z2;
+  for (const auto& f : kStage2) z2.push_back(from_range(f, f.get(geometry, base)));
+  const optimization::Objective J2 = [&](std::span<const double> z) {
+    const w3::Params p = robot_at(geometry, kStage2, z);
+    return loss_cost(
+        measure_losses(p, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads), targets,
+        loss_targets);
+  };
+  options2.seed = splitmix64(ctx.seed ^ 0x57a6e2ULL);
+  options2.checkpoint = ctx.writer->destination().string() + ".checkpoint/stage2.json";
+  options2.resume = ctx.resume;
+  options2.stop_after = options.stop_after > r.evaluations ? options.stop_after - r.evaluations : 0;
+  io::Progress progress2("toddler-calibrate stage 2", options2.max_evaluations);
+  options2.on_evaluation = [&](std::uint64_t) { progress2.advance(); };
+  const LossMeasures losses_before =
+      measure_losses(geometry, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads);
+  const double initial_cost2 = loss_cost(losses_before, targets, loss_targets);
+  const optimization::SearchResult r2 = optimization::minimize(J2, z2, options2);
+  if (r2.interrupted) {
+    throw std::runtime_error("toddler-calibrate: stopped in stage 2 after " +
+                             std::to_string(r2.evaluations) +
+                             " evaluations (stage1.stop_after_evaluations counts both stages); "
+                             "continue with --resume");
+  }
+
   // The fitted robot, its gait measured on every start, and each target's residual.
-  const w3::Params fitted = robot_at(base, r.best_w);
+  const w3::Params fitted = robot_at(geometry, kStage2, r2.best_w);
+  const LossMeasures losses_after =
+      measure_losses(fitted, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads);
   const w3::PassiveGait before = w3::measure_passive_gait(base, gait, ctx.threads);
-  const w3::PassiveGait after = w3::measure_passive_gait(fitted, gait, ctx.threads);
+  const w3::PassiveGait after = losses_after.gait;
   io::Metrics& m = *ctx.metrics;
   m.add("stage1_evaluations", static_cast<double>(r.evaluations)).note =
       "downhill simplex evaluations, each " + std::to_string(gait.initial_rolls.size()) +
@@ -209,15 +381,51 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   m.add("starts_walked", static_cast<double>(after.walked)).note =
       "of " + std::to_string(after.starts) + " starts, the fitted robot walking at the end";
   m.add("starts_walked_default", static_cast<double>(before.walked));
+  m.add("stage2_evaluations", static_cast<double>(r2.evaluations)).note =
+      "CMA-ES evaluations, each " + std::to_string(loss.trials) + " passive and " +
+      std::to_string(loss.trials) + " feedback trials of " + shown(loss.duration) +
+      " s (the same seeds every time), two releases at rest and the gait";
+  m.add("stage2_initial_cost", initial_cost2).note = "stage 1's robot";
+  m.add("stage2_final_cost", r2.best_cost);
+  m.add("stage2_replayed", static_cast<double>(r2.replayed));
+  const auto stage2_report = [&](const std::string& key, double was, double now,
+                                 std::optional<double> thesis, std::optional<double> tolerance,
+                                 const std::string& what) {
+    m.add(key + "_stage1", was).note = what + ", stage 1's robot";
+    auto& fit = m.add(key, now);
+    fit.thesis = thesis;
+    fit.tolerance = tolerance;
+    fit.note = what + ", the fitted robot";
+  };
+  stage2_report("passive_largest_eigenvalue", losses_before.passive_eigenvalue,
+                losses_after.passive_eigenvalue, loss_targets.passive_eigenvalue.value,
+                loss_targets.passive_eigenvalue.tolerance,
+                "the thesis's pipeline (filtered sensors, equilibrium per trial), " +
+                    std::to_string(loss.trials) + " passive trials down " +
+                    shown(loss.passive_slope) + " rad");
+  stage2_report("feedback_trials_fell", losses_before.feedback_fell, losses_after.feedback_fell,
+                std::nullopt, std::nullopt,
+                "of " + std::to_string(loss.trials) +
+                    " trials of the feedback controller (thesis gains) on flat ground; thesis: "
+                    "stable");
+  stage2_report("stands_from_rest", losses_before.stands, losses_after.stands, 1.0, 0.0,
+                "1 if released at rest at " + shown(loss_targets.stand_roll) +
+                    " rad (below 1.25φ) down the ramp it comes to a stand");
+  stage2_report("walks_from_rest", losses_before.walks, losses_after.walks, 1.0, 0.0,
+                "1 if released at rest at " + shown(loss_targets.walk_roll) +
+                    " rad (2φ) down the ramp it walks");
   m.add("mpi_ranks", parallel::mpi_size());
 
   // The fitted values, and a [walker] table that any Toddler experiment reads.
   io::CsvTable params{{"index", "default", "fitted", "low", "high"}, {}};
-  std::string toml = "# toddler-calibrate stage 1 (geometry and masses), " +
+  std::string toml = "# toddler-calibrate (geometry and masses, then losses), " +
                      std::string(kGitDescribe) + ", seed " + std::to_string(ctx.seed) +
-                     ", final cost " + shown(r.best_cost) + "\n[walker]\n";
-  for (std::size_t i = 0; i < kStage1.size(); ++i) {
-    const FreeParameter& f = kStage1[i];
+                     ", final costs " + shown(r.best_cost) + " and " + shown(r2.best_cost) +
+                     "\n[walker]\n";
+  std::vector<FreeParameter> all(kStage1.begin(), kStage1.end());
+  all.insert(all.end(), kStage2.begin(), kStage2.end());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const FreeParameter& f = all[i];
     const double v = f.get(fitted, base);
     params.add_row({double(i), f.get(base, base), v, f.lo, f.hi});
     m.add(std::string("fitted_") + f.name, v, f.unit).note = std::string("range [") + shown(f.lo) +
@@ -235,14 +443,22 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       {"computer_com_below_hip", &w3::Params::computer_com_below_hip},
       {"leg_inertia_roll", &w3::Params::leg_inertia_roll},
       {"leg_inertia_pitch", &w3::Params::leg_inertia_pitch},
-      {"leg_inertia_yaw", &w3::Params::leg_inertia_yaw}};
+      {"leg_inertia_yaw", &w3::Params::leg_inertia_yaw},
+      {"servo_kd", &w3::Params::servo_kd},
+      {"rolling_friction", &w3::Params::rolling_friction},
+      {"hip_damping", &w3::Params::hip_damping},
+      {"sole_time_constant", &w3::Params::sole_time_constant}};
   for (const auto& [key, field] : keys)
     toml += std::string(key) + " = " + shown(fitted.*field) + "\n";
+  toml += "contact_condim = " + std::to_string(fitted.contact_condim) + "\n";
   ctx.writer->write_csv("parameters.csv", params);
   ctx.writer->write_text("calibrated_walker.toml", toml);
-  io::CsvTable curve{{"evaluation", "cost", "best_cost"}, {}};
+  io::CsvTable curve{{"stage", "evaluation", "cost", "best_cost"}, {}};
   for (std::size_t k = 0; k < r.costs.size(); ++k) {
-    curve.add_row({double(k + 1), r.costs[k], r.best_so_far[k]});
+    curve.add_row({1, double(k + 1), r.costs[k], r.best_so_far[k]});
+  }
+  for (std::size_t k = 0; k < r2.costs.size(); ++k) {
+    curve.add_row({2, double(k + 1), r2.costs[k], r2.best_so_far[k]});
   }
   ctx.writer->write_csv("convergence.csv", curve);
 }
