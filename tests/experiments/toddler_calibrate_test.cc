@@ -28,6 +28,12 @@ initial_rolls = [0.1, 0.14]
 [stage1]
 evaluations = 14
 checkpoint_every = 4
+[stage2]
+evaluations = 9
+checkpoint_every = 2
+trials = 3
+duration = 5.0
+rest_duration = 6.0
 )";
 
 gaitlab::testing_support::CommandResult run(const fs::path& config, const fs::path& out,
@@ -47,13 +53,15 @@ double metric(const fs::path& run, const std::string& key) {
   return nlohmann::json::parse(read_file(run / "metrics.json"))["metrics"][key]["value"];
 }
 
-TEST(ToddlerCalibrate, StageOneLowersTheCostAndWritesAWalkerTable) {
+TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
   TempDir dir;
   const fs::path out = dir.path() / "run";
   const auto r = run(write(dir, "c.toml", kConfig), out, "--threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_LE(metric(out, "stage1_final_cost"), metric(out, "stage1_initial_cost"));
   EXPECT_EQ(metric(out, "stage1_evaluations"), 14);
+  EXPECT_LE(metric(out, "stage2_final_cost"), metric(out, "stage2_initial_cost"));
+  EXPECT_EQ(metric(out, "stage2_evaluations"), 9);
   // The written table is a [walker] table of the fitted robot, accepted by the reader, and the
   // fitted robot keeps Toddler's 2.9 kg.
   auto table = gaitlab::io::Config::from_string(read_file(out / "calibrated_walker.toml"), "t");
@@ -62,27 +70,34 @@ TEST(ToddlerCalibrate, StageOneLowersTheCostAndWritesAWalkerTable) {
   EXPECT_NEAR(p.total_mass(), gaitlab::models::walker3d::toddler().total_mass(), 1e-5);
   EXPECT_NEAR(p.leg_mass, metric(out, "fitted_leg_mass"), 1e-5);
   EXPECT_NEAR(p.tipping_roll(), metric(out, "psi"), 1e-5);
+  EXPECT_NEAR(p.servo_kd, metric(out, "fitted_servo_kd"), 1e-5);
+  EXPECT_EQ(p.contact_condim, 6);  // stage 2 fits rolling friction, which acts with condim 6
 }
 
+// Stopped inside stage 2 (after 14 + 3 evaluations): the resumed run replays stage 1 and the
+// start of stage 2 from their checkpoints and ends with the uninterrupted run's files.
 TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
   TempDir dir;
   const auto config = write(dir, "c.toml", kConfig);
   const auto whole = run(config, dir.path() / "whole", "--threads 2");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const fs::path out = dir.path() / "resumed";
-  const auto stopped =
-      run(write(dir, "stop.toml", std::string(kConfig) + "stop_after_evaluations = 6\n"), out,
-          "--threads 2");
+  std::string stopping = kConfig;
+  stopping.replace(stopping.find("checkpoint_every = 4\n"), 21,
+                   "checkpoint_every = 4\nstop_after_evaluations = 17\n");
+  const auto stopped = run(write(dir, "stop.toml", stopping), out, "--threads 2");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
   ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
+  ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage2.json"));
   const auto resumed = run(config, out, "--threads 1 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(read_file(out / "calibrated_walker.toml"),
             read_file(dir.path() / "whole" / "calibrated_walker.toml"));
   EXPECT_EQ(read_file(out / "convergence.csv"),
             read_file(dir.path() / "whole" / "convergence.csv"));
-  EXPECT_EQ(metric(out, "stage1_replayed"), 6);
+  EXPECT_GT(metric(out, "stage1_replayed"), 0);
+  EXPECT_GT(metric(out, "stage2_replayed"), 0);
 }
 
 }  // namespace

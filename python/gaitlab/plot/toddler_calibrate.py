@@ -1,5 +1,5 @@
-"""toddler-calibrate: stage 1's cost against evaluations, and each fitted parameter's place in
-its range against the default robot's."""
+"""toddler-calibrate: each stage's cost against its evaluations, and each fitted parameter's
+place in its range against the default robot's."""
 
 from ._source import plt
 
@@ -9,13 +9,21 @@ def draw(src):
     curve = src.csv("convergence.csv")
     params = src.csv("parameters.csv")
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.5))
-    a.semilogy(curve["evaluation"], curve["cost"], ".", color="0.6", ms=3, label="evaluated")
-    a.semilogy(curve["evaluation"], curve["best_cost"], color="tab:blue", label="best so far")
-    a.set_xlabel("evaluation")
-    a.set_ylabel("cost: mean Σ ((measure − thesis)/tolerance)²")
-    a.set_title("Stage 1: geometry and masses (downhill simplex)")
+    stage = curve.get("stage", [1] * len(curve["evaluation"]))
+    for k, (label, color) in ((1, ("stage 1: geometry, masses (simplex)", "tab:blue")),
+                              (2, ("stage 2: losses (CMA-ES)", "tab:orange"))):
+        rows = [i for i, s in enumerate(stage) if s == k]
+        if not rows:
+            continue
+        x = [curve["evaluation"][i] for i in rows]
+        a.semilogy(x, [curve["cost"][i] for i in rows], ".", color=color, alpha=0.35, ms=3)
+        a.semilogy(x, [curve["best_cost"][i] for i in rows], color=color, label=label)
+    a.set_xlabel("evaluation (of its stage)")
+    a.set_ylabel("cost: Σ ((measure − thesis)/tolerance)² (+ penalties)")
+    a.set_title("Toddler's calibration")
     a.legend(fontsize=8)
-    names = ["Rf", "Rs", "outer edge", "leg mass", "leg COM", "computer COM", "leg inertia ×"]
+    names = ["Rf", "Rs", "outer edge", "leg mass", "leg COM", "computer COM", "leg inertia ×",
+             "servo kd", "rolling friction", "hip damping", "sole softness"]
     for k, (d, f, lo, hi) in enumerate(zip(params["default"], params["fitted"], params["low"],
                                             params["high"])):
         b.plot([0, 1], [k, k], color="0.85", lw=6)
