@@ -153,7 +153,7 @@ std::string shown(double v) {
 // Stage 2's targets (the thesis's; issue 13's agreement) and how they are measured.
 struct LossTargets {
   Target passive_eigenvalue{0.88, 0.05};  // largest, passive down passive_slope (4.5, 5.7)
-  double feedback_falls = 0.05;           // the thesis's gains stable: >= 38 of 40 (5.3.2)
+  double feedback_falls = 0.05;           // the thesis's gains stable: >= 38 of 40 walk on (5.3.2)
   double stand_roll = 0.03;               // released at rest below 1.25φ it comes to a stand (4.5)
   double walk_roll = 0.06;                // from 2φ it walks (4.5)
 };
@@ -167,10 +167,10 @@ struct LossSpec {
 };
 
 struct LossMeasures {
-  double passive_eigenvalue = std::nan("");  // largest modulus, the thesis's pipeline
-  int feedback_fell = 0, feedback_trials = 0;
-  bool stands = false, walks = false;  // from rest at stand_roll, walk_roll
-  w3::PassiveGait gait;                // the stage-1 measures on the robot's own slope
+  double passive_eigenvalue = std::nan("");      // largest modulus, the thesis's pipeline
+  int feedback_failed = 0, feedback_trials = 0;  // failed: fell, or stopped walking
+  bool stands = false, walks = false;            // from rest at stand_roll, walk_roll
+  w3::PassiveGait gait;                          // the stage-1 measures on the robot's own slope
 };
 
 LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOptions& env,
@@ -206,7 +206,11 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
       [&] { return std::unique_ptr<w3::Controller>(new control::FeedbackController(feedback)); },
       seed, 3000000, threads, "toddler-calibrate feedback trials");
   out.feedback_trials = static_cast<int>(fb.size());
-  for (const auto& r : fb) out.feedback_fell += r.fell ? 1 : 0;
+  // A trial that comes to a stand (too few crossings to fit) is no more stable walking than a
+  // fall: a torque-limited servo can stop the robot as surely as tip it over.
+  for (const auto& r : fb) {
+    out.feedback_failed += r.fell || static_cast<int>(r.sensed.size()) < s.skip + 3 ? 1 : 0;
+  }
   w3::DomainOfAttractionSpec rest;
   rest.roll_max = t.walk_roll;
   rest.points = 2;
@@ -224,13 +228,13 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
 }
 
 // Stage 2's cost: the eigenvalue's and the gait's scaled squared residuals, the feedback
-// controller's falls beyond those allowed (in units of the allowance), 4 for each wrong outcome
-// from rest, 100 for an eigenvalue that cannot be fitted or a gait that does not walk.
+// controller's failed trials beyond those allowed (in units of the allowance), 4 for each wrong
+// outcome from rest, 100 for an eigenvalue that cannot be fitted or a gait that does not walk.
 double loss_cost(const LossMeasures& m, const Targets& g, const LossTargets& t) {
   double c = std::isfinite(m.passive_eigenvalue)
                  ? squared(m.passive_eigenvalue, t.passive_eigenvalue)
                  : 100;
-  const double fell = m.feedback_trials ? double(m.feedback_fell) / m.feedback_trials : 1;
+  const double fell = m.feedback_trials ? double(m.feedback_failed) / m.feedback_trials : 1;
   if (fell > t.feedback_falls) c += std::pow((fell - t.feedback_falls) / t.feedback_falls, 2);
   c += (m.stands ? 0 : 4) + (m.walks ? 0 : 4);
   if (m.gait.walked == 0) return c + 100;
@@ -403,11 +407,11 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
                 "the thesis's pipeline (filtered sensors, equilibrium per trial), " +
                     std::to_string(loss.trials) + " passive trials down " +
                     shown(loss.passive_slope) + " rad");
-  stage2_report("feedback_trials_fell", losses_before.feedback_fell, losses_after.feedback_fell,
-                std::nullopt, std::nullopt,
+  stage2_report("feedback_trials_failed", losses_before.feedback_failed,
+                losses_after.feedback_failed, std::nullopt, std::nullopt,
                 "of " + std::to_string(loss.trials) +
-                    " trials of the feedback controller (thesis gains) on flat ground; thesis: "
-                    "stable");
+                    " trials of the feedback controller (thesis gains) on flat ground, those "
+                    "that fell or came to a stand; thesis: stable");
   stage2_report("stands_from_rest", losses_before.stands, losses_after.stands, 1.0, 0.0,
                 "1 if released at rest at " + shown(loss_targets.stand_roll) +
                     " rad (below 1.25φ) down the ramp it comes to a stand");
