@@ -1,7 +1,6 @@
 #include "gaitlab/experiments/frontal_plane.h"
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -10,6 +9,7 @@
 #include "gaitlab/models/curved_foot/walker_config.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/sim/simulate.h"
+#include "gaitlab/util/short_number.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -37,10 +37,8 @@ FrontalParams read_params(io::Config& c) {
   p.rf_max = sweep.number("max", p.rf_max, io::Range::open(0, 100));
   p.rf_points = static_cast<int>(sweep.integer("points", p.rf_points, 2, 100000));
   p.amplitudes = sweep.numbers("amplitudes", p.amplitudes, io::Range::open(0, 1), 1, 16);
-  char height[32];
-  std::snprintf(height, sizeof height, "%.6g", p.walker.com_height());
   sweep.require(p.walker.com_height() < p.rf_min && p.rf_min < p.rf_max,
-                "COM height < min < max, the COM height " + std::string(height) +
+                "COM height < min < max, the COM height " + short_number(p.walker.com_height()) +
                     " m from keys 'walker.leg_mass', 'walker.hip_mass', 'walker.leg_length' "
                     "and 'walker.com_below_hip'",
                 {"min", "max"});

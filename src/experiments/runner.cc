@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <iostream>
@@ -17,6 +16,7 @@
 #include <mutex>
 
 #include "gaitlab/util/interrupt.h"
+#include "gaitlab/util/short_number.h"
 #include "gaitlab/version.h"
 
 extern char** environ;
@@ -97,12 +97,6 @@ std::string iso8601_utc(std::chrono::system_clock::time_point t) {
 std::string host_name() {
   char buf[256] = {};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
-
-std::string short_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 

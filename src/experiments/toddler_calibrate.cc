@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -20,6 +19,7 @@
 #include "gaitlab/optimization/search.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/random.h"
+#include "gaitlab/util/short_number.h"
 #include "gaitlab/version.h"
 
 namespace gaitlab::experiments {
@@ -129,25 +129,37 @@ double squared(double residual, const Target& t) {
   return r * r;
 }
 
-// One start's cost: its gait's normalised squared residuals and ψ's; a start that does not
-// walk to the end costs 100 (ten tolerances) beside ψ's, so the search leaves such robots.
-double start_cost(const w3::PassiveGait& g, double psi, const Targets& t) {
-  const double geometry = squared(psi, t.psi);
-  if (g.walked == 0) return 100 + geometry;
+// A gait's normalised squared residuals (frequency, step length, x_d); a gait that does not
+// walk to the end costs 100 (ten tolerances), so the search leaves such robots.
+double gait_cost(const w3::PassiveGait& g, const Targets& t) {
+  if (g.walked == 0) return 100;
   return squared(g.frequency, t.frequency) + squared(g.step_length, t.step_length) +
-         squared(g.section_roll_rate, t.section_roll_rate) + geometry;
+         squared(g.section_roll_rate, t.section_roll_rate);
+}
+
+// Stage 1's cost of one start: its gait's and ψ's.
+double start_cost(const w3::PassiveGait& g, double psi, const Targets& t) {
+  return gait_cost(g, t) + squared(psi, t.psi);
+}
+
+// A stage's search settings: evaluations, step (in the unbounded coordinates) and
+// checkpoint_every, with these fallbacks.
+optimization::SearchOptions read_search(io::Config& t, optimization::Method method,
+                                        std::int64_t evaluations, double step,
+                                        std::int64_t checkpoint_every) {
+  optimization::SearchOptions o;
+  o.method = method;
+  o.max_evaluations = static_cast<std::uint64_t>(t.integer("evaluations", evaluations, 1, 1000000));
+  o.step = t.number("step", step, io::Range::open(0, 3));
+  o.checkpoint_every =
+      static_cast<std::uint64_t>(t.integer("checkpoint_every", checkpoint_every, 1, 1000000));
+  return o;
 }
 
 Target read_target(io::Config& t, const std::string& key, Target d) {
   d.value = t.number(key, d.value, io::Range::open(0, 10));
   d.tolerance = t.number(key + "_tolerance", d.tolerance, io::Range::open(0, 10));
   return d;
-}
-
-std::string shown(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
 }
 
 // Stage 2's targets (the thesis's; issue 13's agreement) and how they are measured.
@@ -188,16 +200,14 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
   const auto passive = w3::run_trials(
       ramp, env, trials, [] { return std::unique_ptr<w3::Controller>(); }, seed, 1000000, threads,
       "toddler-calibrate passive trials");
-  std::vector<analysis::Trial> sensed;
-  for (const auto& r : passive) {
-    if (static_cast<int>(r.sensed.size()) >= s.skip + 3) sensed.push_back(r.sensed);
-  }
-  analysis::ReturnMapFitOptions fit;
-  fit.skip = s.skip;
-  fit.equilibrium = analysis::EquilibriumEstimate::kTrialMean;
   try {
-    out.passive_eigenvalue = std::abs(analysis::fit_linear_return_map(sensed, fit).eigenvalues[0]);
+    out.passive_eigenvalue =
+        std::abs(analysis::fit_linear_return_map(
+                     w3::fittable_trials(passive, s.skip, &w3::TrialResult::sensed),
+                     w3::thesis_fit_options(s.skip))
+                     .eigenvalues[0]);
   } catch (const std::invalid_argument&) {
+    // Too few crossings to fit: the eigenvalue stays NaN, which loss_cost charges.
   }
   w3::Params flat = robot;
   flat.ramp_slope = 0;
@@ -208,21 +218,13 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
   out.feedback_trials = static_cast<int>(fb.size());
   // A trial that comes to a stand (too few crossings to fit) is no more stable walking than a
   // fall: a torque-limited servo can stop the robot as surely as tip it over.
-  for (const auto& r : fb) {
-    out.feedback_failed += r.fell || static_cast<int>(r.sensed.size()) < s.skip + 3 ? 1 : 0;
-  }
-  w3::DomainOfAttractionSpec rest;
-  rest.roll_max = t.walk_roll;
-  rest.points = 2;
-  rest.duration = s.rest_duration;
-  // Two releases: at stand_roll and at walk_roll (the spec's grid is 0 … roll_max).
-  for (double roll : {t.stand_roll, t.walk_roll}) {
-    rest.roll_max = roll;
-    const auto starts = w3::domain_of_attraction(ramp, env, rest, seed, 5000000, 1);
-    const auto outcome = starts.back().outcome;
-    if (roll == t.stand_roll) out.stands = outcome == w3::RestingStart::Outcome::kStands;
-    if (roll == t.walk_roll) out.walks = outcome == w3::RestingStart::Outcome::kWalks;
-  }
+  for (const auto& r : fb) out.feedback_failed += r.fell || !w3::fittable(r.sensed, s.skip) ? 1 : 0;
+  using Outcome = w3::RestingStart::Outcome;
+  const auto release = [&](double roll) {
+    return w3::release_at_rest(ramp, env, roll, s.rest_duration, seed, 5000001).outcome;
+  };
+  out.stands = release(t.stand_roll) == Outcome::kStands;
+  out.walks = release(t.walk_roll) == Outcome::kWalks;
   out.gait = w3::measure_passive_gait(robot, gait, threads);
   return out;
 }
@@ -237,9 +239,7 @@ double loss_cost(const LossMeasures& m, const Targets& g, const LossTargets& t) 
   const double fell = m.feedback_trials ? double(m.feedback_failed) / m.feedback_trials : 1;
   if (fell > t.feedback_falls) c += std::pow((fell - t.feedback_falls) / t.feedback_falls, 2);
   c += (m.stands ? 0 : 4) + (m.walks ? 0 : 4);
-  if (m.gait.walked == 0) return c + 100;
-  return c + squared(m.gait.frequency, g.frequency) + squared(m.gait.step_length, g.step_length) +
-         squared(m.gait.section_roll_rate, g.section_roll_rate);
+  return c + gait_cost(m.gait, g);
 }
 }  // namespace
 
@@ -259,13 +259,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       read_target(target_table, "section_roll_rate", targets.section_roll_rate);
   targets.psi = read_target(target_table, "psi", targets.psi);
   io::Config& stage1 = config.table("stage1");
-  optimization::SearchOptions options;
-  options.method = optimization::Method::kSimplex;
-  options.max_evaluations =
-      static_cast<std::uint64_t>(stage1.integer("evaluations", 300, 1, 1000000));
-  options.step = stage1.number("step", 0.3, io::Range::open(0, 3));
-  options.checkpoint_every =
-      static_cast<std::uint64_t>(stage1.integer("checkpoint_every", 10, 1, 1000000));
+  optimization::SearchOptions options =
+      read_search(stage1, optimization::Method::kSimplex, 300, 0.3, 10);
   options.stop_after =
       static_cast<std::uint64_t>(stage1.integer("stop_after_evaluations", 0, 0, 1000000));
   LossTargets loss_targets;
@@ -285,13 +280,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   loss.passive_slope =
       stage2.number("passive_slope", loss.passive_slope, io::Range::open(-0.2, 0.2));
   loss.rest_duration = stage2.number("rest_duration", loss.rest_duration, io::Range::open(5, 1e3));
-  optimization::SearchOptions options2;
-  options2.method = optimization::Method::kCmaes;
-  options2.max_evaluations =
-      static_cast<std::uint64_t>(stage2.integer("evaluations", 64, 1, 1000000));
-  options2.step = stage2.number("step", 0.5, io::Range::open(0, 3));
-  options2.checkpoint_every =
-      static_cast<std::uint64_t>(stage2.integer("checkpoint_every", 8, 1, 1000000));
+  optimization::SearchOptions options2 =
+      read_search(stage2, optimization::Method::kCmaes, 64, 0.5, 8);
   const w3::EnvironmentOptions env =
       w3::read_environment(config.table("environment"), base.timestep);
   const auto feedback = w3::read_feedback(config.table("feedback"));
@@ -300,12 +290,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   std::vector<double> z0;
   for (const auto& f : kStage1) z0.push_back(from_range(f, f.get(base, base)));
   const auto cost = [&](std::span<const double> z, std::size_t i) {
-    w3::Params p = robot_at(base, kStage1, z);
-    try {
-      p.validate();
-    } catch (const std::invalid_argument&) {
-      return 1e6;  // outside the model's domain (cannot happen inside the ranges; kept safe)
-    }
+    const w3::Params p = robot_at(base, kStage1, z);
     return start_cost(w3::measure_passive_start(p, gait, gait.initial_rolls[i]), p.tipping_roll(),
                       targets);
   };
@@ -360,7 +345,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   io::Metrics& m = *ctx.metrics;
   m.add("stage1_evaluations", static_cast<double>(r.evaluations)).note =
       "downhill simplex evaluations, each " + std::to_string(gait.initial_rolls.size()) +
-      " starts of " + shown(gait.duration) + " s";
+      " starts of " + short_number(gait.duration) + " s";
   m.add("stage1_initial_cost", initial_cost).note =
       "mean over the starts of Σ ((measure − thesis)/tolerance)², the default robot";
   m.add("stage1_final_cost", r.best_cost);
@@ -375,7 +360,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
     fit.note = what + ", the fitted robot";
   };
   report("step_frequency", before.frequency, after.frequency, targets.frequency, "Hz",
-         "passive roll cycles per second down " + shown(base.ramp_slope) + " rad");
+         "passive roll cycles per second down " + short_number(base.ramp_slope) + " rad");
   report("step_length", before.step_length, after.step_length, targets.step_length, "m",
          "forward distance per footfall");
   report("section_roll_rate", before.section_roll_rate, after.section_roll_rate,
@@ -387,7 +372,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   m.add("starts_walked_default", static_cast<double>(before.walked));
   m.add("stage2_evaluations", static_cast<double>(r2.evaluations)).note =
       "CMA-ES evaluations, each " + std::to_string(loss.trials) + " passive and " +
-      std::to_string(loss.trials) + " feedback trials of " + shown(loss.duration) +
+      std::to_string(loss.trials) + " feedback trials of " + short_number(loss.duration) +
       " s (the same seeds every time), two releases at rest and the gait";
   m.add("stage2_initial_cost", initial_cost2).note = "stage 1's robot";
   m.add("stage2_final_cost", r2.best_cost);
@@ -406,17 +391,17 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
                 loss_targets.passive_eigenvalue.tolerance,
                 "the thesis's pipeline (filtered sensors, equilibrium per trial), " +
                     std::to_string(loss.trials) + " passive trials down " +
-                    shown(loss.passive_slope) + " rad");
+                    short_number(loss.passive_slope) + " rad");
   stage2_report("feedback_trials_failed", losses_before.feedback_failed,
                 losses_after.feedback_failed, std::nullopt, std::nullopt,
                 "of " + std::to_string(loss.trials) +
                     " trials of the feedback controller (thesis gains) on flat ground, those "
                     "that fell or came to a stand; thesis: stable");
   stage2_report("stands_from_rest", losses_before.stands, losses_after.stands, 1.0, 0.0,
-                "1 if released at rest at " + shown(loss_targets.stand_roll) +
+                "1 if released at rest at " + short_number(loss_targets.stand_roll) +
                     " rad (below 1.25φ) down the ramp it comes to a stand");
   stage2_report("walks_from_rest", losses_before.walks, losses_after.walks, 1.0, 0.0,
-                "1 if released at rest at " + shown(loss_targets.walk_roll) +
+                "1 if released at rest at " + short_number(loss_targets.walk_roll) +
                     " rad (2φ) down the ramp it walks");
   m.add("mpi_ranks", parallel::mpi_size());
 
@@ -424,17 +409,17 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   io::CsvTable params{{"index", "default", "fitted", "low", "high"}, {}};
   std::string toml = "# toddler-calibrate (geometry and masses, then losses), " +
                      std::string(kGitDescribe) + ", seed " + std::to_string(ctx.seed) +
-                     ", final costs " + shown(r.best_cost) + " and " + shown(r2.best_cost) +
-                     "\n[walker]\n";
+                     ", final costs " + short_number(r.best_cost) + " and " +
+                     short_number(r2.best_cost) + "\n[walker]\n";
   std::vector<FreeParameter> all(kStage1.begin(), kStage1.end());
   all.insert(all.end(), kStage2.begin(), kStage2.end());
   for (std::size_t i = 0; i < all.size(); ++i) {
     const FreeParameter& f = all[i];
     const double v = f.get(fitted, base);
     params.add_row({double(i), f.get(base, base), v, f.lo, f.hi});
-    m.add(std::string("fitted_") + f.name, v, f.unit).note = std::string("range [") + shown(f.lo) +
-                                                             ", " + shown(f.hi) + "], default " +
-                                                             shown(f.get(base, base));
+    m.add(std::string("fitted_") + f.name, v, f.unit).note =
+        std::string("range [") + short_number(f.lo) + ", " + short_number(f.hi) + "], default " +
+        short_number(f.get(base, base));
   }
   // Every [walker] key the fitted parameters set (the mass split sets two, the inertia three).
   const std::pair<const char*, double w3::Params::*> keys[] = {
@@ -453,7 +438,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       {"hip_damping", &w3::Params::hip_damping},
       {"sole_time_constant", &w3::Params::sole_time_constant}};
   for (const auto& [key, field] : keys)
-    toml += std::string(key) + " = " + shown(fitted.*field) + "\n";
+    toml += std::string(key) + " = " + short_number(fitted.*field) + "\n";
   toml += "contact_condim = " + std::to_string(fitted.contact_condim) + "\n";
   ctx.writer->write_csv("parameters.csv", params);
   ctx.writer->write_text("calibrated_walker.toml", toml);

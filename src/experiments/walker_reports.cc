@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 #include "gaitlab/analysis/fit_return_map.h"
@@ -10,6 +9,7 @@
 #include "gaitlab/mujoco/animation.h"
 #include "gaitlab/util/butterworth.h"
 #include "gaitlab/util/random.h"
+#include "gaitlab/util/short_number.h"
 
 namespace gaitlab::experiments {
 
@@ -19,16 +19,6 @@ using models::walker3d::TrialResult;
 using models::walker3d::TrialSpec;
 
 namespace {
-
-// The trials of `results` with at least skip + 3 crossings in `of` (true or sensed states).
-std::vector<analysis::Trial> usable(const std::vector<TrialResult>& results, int skip,
-                                    analysis::Trial TrialResult::*of) {
-  std::vector<analysis::Trial> trials;
-  for (const auto& r : results) {
-    if (static_cast<int>((r.*of).size()) >= skip + 3) trials.push_back(r.*of);
-  }
-  return trials;
-}
 
 // The same trials without yaw and yaw rate (components 0 and 3 of the section state).
 std::vector<analysis::Trial> without_yaw(const std::vector<analysis::Trial>& trials) {
@@ -45,12 +35,11 @@ std::vector<analysis::Trial> without_yaw(const std::vector<analysis::Trial>& tri
   return out;
 }
 
-// One fit with bootstrap intervals: eigenvalues_<file>.csv and the metrics
+// One fit with bootstrap intervals: eigenvalues_<name>.csv and the metrics
 // <name>_largest_eigenvalue{,_low,_high}, <name>_trials_used, <name>_fit_residual_rms.
 // `thesis` (NaN: none) is compared within 0.05. Returns the fit on all trials, or nothing (a
 // NaN metric saying why) if it cannot be fitted.
 std::optional<analysis::ReturnMapFit> fit_and_report(RunContext& ctx, const std::string& name,
-                                                     const std::string& file,
                                                      const std::vector<analysis::Trial>& trials,
                                                      const analysis::ReturnMapFitOptions& options,
                                                      const TrialSpec& s, std::uint64_t seed,
@@ -83,7 +72,7 @@ std::optional<analysis::ReturnMapFit> fit_and_report(RunContext& ctx, const std:
   } catch (const std::invalid_argument& e) {
     m.add(name + "_largest_eigenvalue", std::nan("")).note = std::string("not fitted: ") + e.what();
   }
-  ctx.writer->write_csv("eigenvalues_" + file + ".csv", csv);
+  ctx.writer->write_csv("eigenvalues_" + name + ".csv", csv);
   return fit;
 }
 
@@ -110,33 +99,28 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
   const std::uint64_t seed = splitmix64(ctx.seed ^ stream);
 
   // The thesis's pipeline (4.5), the reported one: sensed states, one equilibrium per trial.
-  analysis::ReturnMapFitOptions thesis_way;
-  thesis_way.skip = s.skip;
-  thesis_way.equilibrium = analysis::EquilibriumEstimate::kTrialMean;
-  const auto sensed_trials = usable(results, s.skip, &TrialResult::sensed);
-  const auto shown = [](double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", v);
-    return std::string(b);
-  };
-  const std::string filter = "sensor log at " + shown(s.sensor.sample_rate) + " Hz with " +
-                             shown(s.sensor.vibration_frequency) + " Hz vibration of " +
-                             shown(s.sensor.vibration_rms) + " rad RMS, 4th-order Butterworth at " +
-                             shown(s.sensor.cutoff) + " Hz, equilibrium per trial";
-  const auto fit = fit_and_report(ctx, key, key, sensed_trials, thesis_way, s, seed,
+  const analysis::ReturnMapFitOptions thesis_way = models::walker3d::thesis_fit_options(s.skip);
+  const auto sensed_trials =
+      models::walker3d::fittable_trials(results, s.skip, &TrialResult::sensed);
+  const std::string filter = "sensor log at " + short_number(s.sensor.sample_rate) + " Hz with " +
+                             short_number(s.sensor.vibration_frequency) + " Hz vibration of " +
+                             short_number(s.sensor.vibration_rms) +
+                             " rad RMS, 4th-order Butterworth at " + short_number(s.sensor.cutoff) +
+                             " Hz, equilibrium per trial";
+  const auto fit = fit_and_report(ctx, key, sensed_trials, thesis_way, s, seed,
                                   "the thesis's pipeline: " + filter, thesis_largest);
 
   // Beside it: the true simulated state, fixed effects (unbiased for converging trials).
   analysis::ReturnMapFitOptions fixed_effects;
   fixed_effects.skip = s.skip;
-  fit_and_report(ctx, key + "_true_state", key + "_true_state",
-                 usable(results, s.skip, &TrialResult::crossings), fixed_effects, s, seed,
-                 "true simulated state, fixed-effects fit", thesis_largest);
+  fit_and_report(ctx, key + "_true_state",
+                 models::walker3d::fittable_trials(results, s.skip, &TrialResult::crossings),
+                 fixed_effects, s, seed, "true simulated state, fixed-effects fit", thesis_largest);
 
   // The spectrum without yaw, and the yaw mode: the mode whose eigenvector (in units of each
   // component's spread) has the largest share in yaw and yaw rate.
-  fit_and_report(ctx, key + "_no_yaw", key + "_no_yaw", without_yaw(sensed_trials), thesis_way, s,
-                 seed, "the thesis's pipeline without yaw and yaw rate", std::nan(""));
+  fit_and_report(ctx, key + "_no_yaw", without_yaw(sensed_trials), thesis_way, s, seed,
+                 "the thesis's pipeline without yaw and yaw rate", std::nan(""));
   if (fit) {
     const auto modes =
         analysis::mode_shares(fit->a, analysis::component_spread(sensed_trials), {0, 3});

@@ -20,6 +20,7 @@
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/io/results.h"
 #include "gaitlab/io/viewer.h"
+#include "gaitlab/util/short_number.h"
 #include "gaitlab/version.h"
 
 namespace gaitlab::report {
@@ -48,9 +49,7 @@ ordered_json read_json(const fs::path& p) {
 /// A number as the page shows it: 6 significant digits; "—" for null.
 std::string number(const ordered_json& v) {
   if (!v.is_number()) return "—";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v.get<double>());
-  return buf;
+  return short_number(v.get<double>());
 }
 
 /// A wall time: "12.3 s".

@@ -5,15 +5,10 @@
 #include <vector>
 
 #include "gaitlab/sim/simulate.h"
+#include "gaitlab/util/short_number.h"
 
 namespace gaitlab::experiments {
 namespace {
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 sim::SimulationOptions options_for(double t_final, double tolerance) {
   sim::SimulationOptions o;
@@ -27,9 +22,9 @@ sim::SimulationOptions options_for(double t_final, double tolerance) {
 
 InfeasibleTarget::InfeasibleTarget(std::string target, double requested, double nearest,
                                    std::string unit, const std::string& why)
-    : std::runtime_error("target " + target + " = " + number(requested) + " " + unit +
+    : std::runtime_error("target " + target + " = " + short_number(requested) + " " + unit +
                          " cannot be met: " + why + "; the nearest feasible value is " +
-                         number(nearest) + " " + unit),
+                         short_number(nearest) + " " + unit),
       target_(std::move(target)),
       requested_(requested),
       nearest_(nearest) {}
@@ -62,7 +57,7 @@ models::CurvedFoot sagittal_model(const WalkerProperties& w, double rs, double s
 
 double rocking_period(const models::FrontalPlane& model, double amplitude, double tolerance) {
   if (!(amplitude > 0) || !(amplitude < M_PI / 2)) {
-    throw std::invalid_argument("rocking_period: amplitude = " + number(amplitude) +
+    throw std::invalid_argument("rocking_period: amplitude = " + short_number(amplitude) +
                                 " is out of range; allowed (0, pi/2) rad");
   }
   using State = models::FrontalPlane::State;
@@ -108,7 +103,7 @@ FootDesign design_feet(const WalkerProperties& walker, const DesignTargets& targ
                        const DesignBounds& bounds) {
   auto require = [](bool ok, const char* name, double v, const char* range) {
     if (!ok || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("design_feet: ") + name + " = " + number(v) +
+      throw std::invalid_argument(std::string("design_feet: ") + name + " = " + short_number(v) +
                                   " is out of range; allowed " + range);
     }
   };
@@ -133,8 +128,8 @@ FootDesign design_feet(const WalkerProperties& walker, const DesignTargets& targ
     const bool low = targets.step_frequency < f_lo;
     throw InfeasibleTarget(
         "step_frequency", targets.step_frequency, low ? f_lo : f_hi, "Hz",
-        low ? "the frontal radius Rf cannot go below the COM height " + number(h) + " m"
-            : "Rf is limited to " + number(rf_hi) + " m");
+        low ? "the frontal radius Rf cannot go below the COM height " + short_number(h) + " m"
+            : "Rf is limited to " + short_number(rf_hi) + " m");
   }
   double lo = rf_lo, hi = rf_hi;
   for (int i = 0; i < 60 && hi - lo > 1e-9 * hi; ++i) {
@@ -188,13 +183,14 @@ FootDesign design_feet(const WalkerProperties& walker, const DesignTargets& targ
   }
   if (std::isnan(nearest)) {
     throw InfeasibleTarget("step_length", targets.step_length, 0.0, "m",
-                           "the walker finds no gait for any Rs in [" + number(rs_min) + ", " +
-                               number(rs_max) + "] m at this step frequency and slope");
+                           "the walker finds no gait for any Rs in [" + short_number(rs_min) +
+                               ", " + short_number(rs_max) +
+                               "] m at this step frequency and slope");
   }
   throw InfeasibleTarget("step_length", targets.step_length, nearest, "m",
-                         "no Rs in [" + number(rs_min) + ", " + number(rs_max) +
-                             "] m gives it at step frequency " + number(d.rocking_frequency) +
-                             " Hz and slope " + number(targets.slope) + " rad");
+                         "no Rs in [" + short_number(rs_min) + ", " + short_number(rs_max) +
+                             "] m gives it at step frequency " + short_number(d.rocking_frequency) +
+                             " Hz and slope " + short_number(targets.slope) + " rad");
 }
 
 }  // namespace gaitlab::experiments

@@ -33,28 +33,51 @@ std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o
   });
 }
 
+RestingStart release_at_rest(const Params& p, const EnvironmentOptions& o, double roll,
+                             double duration, std::uint64_t seed, std::uint64_t stream) {
+  RestingStart r;
+  r.initial_roll = roll;
+  Environment e(p, o, seed, stream);
+  e.reset(roll, 0);
+  int at_window = -1;
+  const bool up = e.run(duration, nullptr, [&](const Coordinates& c) {
+    if (at_window < 0 && c.time >= duration - 5) at_window = e.footfalls();
+  });
+  const int late_footfalls = at_window >= 0 ? e.footfalls() - at_window : 0;
+  r.outcome = !up                   ? RestingStart::Outcome::kFalls
+              : late_footfalls >= 4 ? RestingStart::Outcome::kWalks
+                                    : RestingStart::Outcome::kStands;
+  r.footfalls = e.footfalls();
+  r.distance = e.coordinates().forward;
+  return r;
+}
+
 std::vector<RestingStart> domain_of_attraction(const Params& p, const EnvironmentOptions& o,
                                                const DomainOfAttractionSpec& s, std::uint64_t seed,
                                                std::uint64_t stream, int threads) {
   io::Progress progress("domain of attraction", static_cast<std::size_t>(s.points));
   return parallel::parallel_map(static_cast<std::size_t>(s.points), threads, [&](std::size_t i) {
-    RestingStart r;
-    r.initial_roll = s.roll_max * static_cast<double>(i) / (s.points - 1);
-    Environment e(p, o, seed, stream + i);
-    e.reset(r.initial_roll, 0);
-    int at_window = -1;
-    const bool up = e.run(s.duration, nullptr, [&](const Coordinates& c) {
-      if (at_window < 0 && c.time >= s.duration - 5) at_window = e.footfalls();
-    });
-    const int late_footfalls = at_window >= 0 ? e.footfalls() - at_window : 0;
-    r.outcome = !up                   ? RestingStart::Outcome::kFalls
-                : late_footfalls >= 4 ? RestingStart::Outcome::kWalks
-                                      : RestingStart::Outcome::kStands;
-    r.footfalls = e.footfalls();
-    r.distance = e.coordinates().forward;
+    const double roll = s.roll_max * static_cast<double>(i) / (s.points - 1);
+    const RestingStart r = release_at_rest(p, o, roll, s.duration, seed, stream + i);
     progress.advance();
     return r;
   });
+}
+
+std::vector<analysis::Trial> fittable_trials(const std::vector<TrialResult>& results, int skip,
+                                             analysis::Trial TrialResult::*of) {
+  std::vector<analysis::Trial> trials;
+  for (const auto& r : results) {
+    if (fittable(r.*of, skip)) trials.push_back(r.*of);
+  }
+  return trials;
+}
+
+analysis::ReturnMapFitOptions thesis_fit_options(int skip) {
+  analysis::ReturnMapFitOptions o;
+  o.skip = skip;
+  o.equilibrium = analysis::EquilibriumEstimate::kTrialMean;
+  return o;
 }
 
 }  // namespace gaitlab::models::walker3d

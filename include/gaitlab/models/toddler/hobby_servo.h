@@ -57,11 +57,6 @@ class HobbyServo {
   /// Calls must come with non-decreasing t.
   double torque(double t, double q, double qdot, double dt);
 
-  /// The set-point the position loop is acting on now [rad].
-  double active_setpoint() const { return active_; }
-  /// The gear's output dog, in shaft angle [rad]; within backlash/2 of the shaft.
-  double gear() const { return gear_; }
-
  private:
   void advance_command(double t);
 
@@ -70,7 +65,7 @@ class HobbyServo {
   double pending_at_ = 0;  // when pending_ becomes active [s]
   long frame_ = 0;         // the next frame to sample, at frame_·frame_period [s]
   bool has_pending_ = false;
-  double gear_ = 0;
+  double gear_ = 0;  // the gear's output dog, in shaft angle [rad]; within backlash/2 of it
 };
 
 }  // namespace gaitlab::models::walker3d

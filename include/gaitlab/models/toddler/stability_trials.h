@@ -39,6 +39,20 @@ struct TrialResult {
 /// Mixed into the seed of the trials' sensor logs (a set of streams apart from the others).
 inline constexpr std::uint64_t kSensorLogSeed = 0x5e4503a1f11e7ULL;
 
+/// Whether a trial has crossings enough for the return-map fit: skip + 3 (two pairs past the
+/// transient, and one more so that its own equilibrium estimate is not the pair itself).
+inline bool fittable(const analysis::Trial& t, int skip) {
+  return static_cast<int>(t.size()) >= skip + 3;
+}
+
+/// The fittable trials of `results` in `of` (&TrialResult::crossings or ::sensed), in order.
+std::vector<analysis::Trial> fittable_trials(const std::vector<TrialResult>& results, int skip,
+                                             analysis::Trial TrialResult::*of);
+
+/// The fit of the thesis's pipeline (4.5): one equilibrium per trial, its mean, and the
+/// first `skip` crossings left out.
+analysis::ReturnMapFitOptions thesis_fit_options(int skip);
+
 /// Makes a fresh controller for each trial (nullptr: the servos at zero).
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
@@ -69,7 +83,12 @@ struct RestingStart {
   double distance = 0;  // forward [m]
 };
 
-/// Runs every start of `s` in parallel; start i in an environment of Rng(seed, stream + i).
+/// One start: the robot released at rest from `roll` [rad] and run for `duration` [s] (> 5) in
+/// an environment of Rng(seed, stream).
+RestingStart release_at_rest(const Params& p, const EnvironmentOptions& o, double roll,
+                             double duration, std::uint64_t seed, std::uint64_t stream);
+
+/// Runs every start of `s` in parallel; start i is release_at_rest with stream + i.
 std::vector<RestingStart> domain_of_attraction(const Params& p, const EnvironmentOptions& o,
                                                const DomainOfAttractionSpec& s, std::uint64_t seed,
                                                std::uint64_t stream, int threads);

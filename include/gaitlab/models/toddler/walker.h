@@ -63,9 +63,6 @@ class Walker {
     data_.step();
   }
 
-  /// The hobby servos' states (left roll, right roll, left pitch, right pitch); meaningful
-  /// with servo_model = hobby only.
-  const std::array<HobbyServo, 4>& servos() const { return servo_; }
   /// Takes over another walker's servo states (the same robot in a changed world).
   void copy_servo_states(const Walker& other) { servo_ = other.servo_; }
 
