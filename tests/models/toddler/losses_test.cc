@@ -90,7 +90,7 @@ void expect_each_takes_more_energy(const Params& base, const std::vector<Loss>& 
 TEST(Walker3dLosses, EachLossTakesMoreEnergyOutOfTheGait) {
   // Measured, the four windows' sum: 0.265 J without; hip damping 0.05 → 0.343, hip friction
   // 0.01 → 0.278, arm damping 0.01 → 0.302, pivot damping 0.05 → 0.309, pivot friction 0.01
-  // → 0.292, servo kd 0.6 (from 0.4) → 0.278, rolling friction 3e-3 (condim 6) → 0.322.
+  // → 0.291, servo kd 0.6 (from 0.4) → 0.2775, rolling friction 3e-3 (condim 6) → 0.322.
   expect_each_takes_more_energy(
       toddler(), {{"hip damping", [](Params& p) { p.hip_damping = 0.05; }},
                   {"hip friction", [](Params& p) { p.hip_friction = 0.01; }},
