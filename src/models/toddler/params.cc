@@ -113,13 +113,28 @@ Params passive_walker() {
   Params p;
   p.name = "passive_walker";
   p.actuated = false;
-  // Fig. 4-10 was recorded on Toddler with its ankles locked: the same masses, with the feet
-  // and (half each) the computer rigid parts of the legs, so one hip pin joint remains. Its own
-  // feet: with locked ankles Toddler's feet (Rf 0.30, Rs 0.40) rock too far and the walker
-  // falls from most starts down 0.027 rad; Rf 0.36, Rs 0.60 walk down 0.027 and 0.035 rad
-  // under D(t) (measured: 0 of 6 seeds fell in 25 s).
+  // Fig. 4-10 was recorded on Toddler with its ankles locked (4.5), with the feet and (half
+  // each) the computer rigid parts of the legs, so one hip pin joint remains. It keeps the
+  // design masses and feet of its own: with the calibrated Toddler's (params.h "fit"), locked
+  // ankles fall in 42 of fig4-10's 60 trials down 0.035 rad (15 with these feet), since the
+  // calibration fits the 4.5 targets on Toddler with its servos holding zero. With locked
+  // ankles the design feet (Rf 0.30, Rs 0.40) rock too far; Rf 0.36, Rs 0.60 walk down 0.027
+  // and 0.035 rad under D(t).
+  p.leg_mass = 0.75;
+  p.leg_com_below_hip = 0.14;
+  p.leg_inertia_pitch = 0.010;
+  p.leg_inertia_roll = 0.010;
+  p.leg_inertia_yaw = 0.002;
+  p.computer_mass = 0.50;
+  p.computer_com_below_hip = 0.06;
   p.frontal_radius = 0.36;
   p.sagittal_radius = 0.60;
+  p.foot_outer_lateral = 0.10;
+  p.contact_condim = 4;
+  p.rolling_friction = 0.0001;
+  p.sole_time_constant = 0.005;
+  p.hip_damping = 0;
+  p.servo_kd = 0.4;
   p.ramp_slope = 0.027;
   return p;
 }

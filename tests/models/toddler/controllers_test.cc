@@ -65,16 +65,23 @@ TEST(ToddlerControllers, FeedForwardAndFeedbackInjectRollEnergyOnFlatGround) {
   ZeroController zero;
   FeedForwardController ff({0.08, 0.55, 0});
   FeedbackController fb({0.08, 0.1, 0.5});
-  // From roll 0.15 at rest: by 3-5 s the passive rocking has lost about half its amplitude;
-  // both controllers (thesis parameters) hold or grow it.
-  const double passive = late_roll_amplitude(&zero, 5, 2);
-  const double feed_forward = late_roll_amplitude(&ff, 5, 2);
-  const double feedback = late_roll_amplitude(&fb, 5, 2);
-  std::cout << "mean |roll| 3-5 s on flat ground: passive " << passive << ", feed-forward "
-            << feed_forward << ", feedback " << feedback << "\n";
-  ASSERT_GE(passive, 0);
-  EXPECT_GT(feed_forward, 1.3 * passive);
-  EXPECT_GT(feedback, 1.3 * passive);
+  // From roll 0.15 at rest the passive rocking dies away (by 13-15 s it keeps a sixth of its
+  // amplitude); the feed-forward oscillator (thesis parameters) holds it. The feedback
+  // controller grows it within the first cycles; on the calibrated robot it keeps growing
+  // until the robot tips over (about 4 s), the target issue 13's calibration does not meet
+  // (docs/results.md#toddler-calibrate), so it is compared over 1-3 s.
+  const double passive_early = late_roll_amplitude(&zero, 3, 2);
+  const double passive_late = late_roll_amplitude(&zero, 15, 2);
+  const double feed_forward = late_roll_amplitude(&ff, 15, 2);
+  const double feedback = late_roll_amplitude(&fb, 3, 2);
+  std::cout << "mean |roll| on flat ground: passive " << passive_early << " (1-3 s), "
+            << passive_late << " (13-15 s); feed-forward " << feed_forward
+            << " (13-15 s); feedback " << feedback << " (1-3 s)\n";
+  ASSERT_GE(passive_early, 0);
+  ASSERT_GE(passive_late, 0);
+  EXPECT_LT(passive_late, 0.5 * passive_early);
+  EXPECT_GT(feed_forward, 2 * passive_late);
+  EXPECT_GT(feedback, 1.3 * passive_early);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 #include "gaitlab/models/toddler/walker.h"
@@ -55,6 +56,36 @@ std::vector<mujoco::State> gait_states(const Params& p) {
   return states;
 }
 
+// Toddler with none of the losses the calibration fits (params.h "fit"): condim 4 contacts, no
+// hip damping, the servo's datasheet damping (0.4, the hobby servo's stall/no-load), so that each
+// loss below is measured against none of itself.
+Params without_fitted_losses() {
+  Params p = toddler();
+  p.contact_condim = 4;
+  p.rolling_friction = 0;
+  p.hip_damping = 0;
+  p.servo_kd = 0.4;
+  return p;
+}
+
+// The design robot toddler-calibrate starts from (experiments/toddler-calibrate.toml): a
+// heavier computer hanging lower (0.5 kg, 6 cm) than the calibrated one, whose small swing
+// about its pivot leaves that pivot's losses below what an audit of 0.6 s can resolve.
+Params design_robot() {
+  Params p = without_fitted_losses();
+  p.frontal_radius = 0.30;
+  p.sagittal_radius = 0.40;
+  p.foot_outer_lateral = 0.10;
+  p.leg_mass = 0.75;
+  p.computer_mass = 0.50;
+  p.leg_com_below_hip = 0.14;
+  p.computer_com_below_hip = 0.06;
+  p.leg_inertia_roll = p.leg_inertia_pitch = 0.010;
+  p.leg_inertia_yaw = 0.002;
+  p.sole_time_constant = 0.005;
+  return p;
+}
+
 // The energy the walker `p` loses in 0.6 s from `state` [J].
 double energy_lost(const Params& p, const mujoco::State& state) {
   Walker w(p);
@@ -83,16 +114,19 @@ void expect_each_takes_more_energy(const Params& base, const std::vector<Loss>& 
       sum += lost;
       reference_sum += reference[k];
     }
+    std::cout << loss.name << ": " << sum << " J lost over the windows, " << reference_sum
+              << " J without\n";
     EXPECT_GT(sum, 1.03 * reference_sum) << loss.name;
   }
 }
 
 TEST(Walker3dLosses, EachLossTakesMoreEnergyOutOfTheGait) {
-  // Measured, the four windows' sum: 0.265 J without; hip damping 0.05 → 0.343, hip friction
+  // On the design robot. Measured, the four windows' sum: 0.265 J without; hip damping 0.05 → 0.343, hip friction
   // 0.01 → 0.278, arm damping 0.01 → 0.302, pivot damping 0.05 → 0.309, pivot friction 0.01
   // → 0.291, servo kd 0.6 (from 0.4) → 0.2775, rolling friction 3e-3 (condim 6) → 0.322.
   expect_each_takes_more_energy(
-      toddler(), {{"hip damping", [](Params& p) { p.hip_damping = 0.05; }},
+      design_robot(),
+      {{"hip damping", [](Params& p) { p.hip_damping = 0.05; }},
                   {"hip friction", [](Params& p) { p.hip_friction = 0.01; }},
                   {"arm damping", [](Params& p) { p.arm_damping = 0.01; }},
                   {"computer pivot damping", [](Params& p) { p.computer_pivot_damping = 0.05; }},
@@ -106,7 +140,7 @@ TEST(Walker3dLosses, EachLossTakesMoreEnergyOutOfTheGait) {
 
 TEST(Walker3dLosses, TheHobbyServosBackEmfIsALoss) {
   // The hobby servo's damping is its back-EMF, stall_torque/no_load_speed: a slower motor.
-  Params hobby = toddler();
+  Params hobby = without_fitted_losses();
   hobby.servo_model = ServoModel::hobby;
   expect_each_takes_more_energy(
       hobby, {{"slower servo motor", [](Params& p) { p.hobby_servo.no_load_speed = 3; }}});
@@ -115,7 +149,7 @@ TEST(Walker3dLosses, TheHobbyServosBackEmfIsALoss) {
 TEST(Walker3dLosses, IncompleteContactsCarryNoRollingFriction) {
   // Rolling friction acts through condim 6 contacts only: with condim 4 its value is inert (the
   // issue's finding on the old model), bit for bit.
-  Params a = toddler(), b = toddler();
+  Params a = without_fitted_losses(), b = a;
   b.rolling_friction = 5e-3;
   const mujoco::State s = gait_states(a)[0];
   EXPECT_EQ(energy_lost(a, s), energy_lost(b, s));

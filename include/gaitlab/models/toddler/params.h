@@ -22,6 +22,12 @@ enum class ServoModel {
 };
 
 /// Every physical and numerical parameter of a 3D walker (SI units). validate() checks them.
+///
+/// The values marked "fit" are Toddler as calibrated to the thesis's measurements (issue 13):
+/// `gaitlab run experiments/toddler-calibrate.toml` at commit c4f51a6938ff, seed 1, from the
+/// design values in that file; final costs 3.77 (geometry and masses) and 51.1 (losses); each
+/// target's residual is in docs/results.md#toddler-calibrate. The test
+/// `ToddlerDefaults.AreTheStoredCalibration` keeps them equal to the stored run.
 struct Params {
   std::string name = "toddler";
   bool actuated = true;  // Toddler: ankle roll/pitch servos and the hanging computer
@@ -29,56 +35,56 @@ struct Params {
   // Frame and masses.
   double hip_height = 0.30;              // hip axis above the ground, upright [m], > ankle_height
   double hip_width = 0.10;               // lateral distance between the legs' centrelines [m], > 0
-  double leg_mass = 0.75;                // each leg without its foot [kg], > 0
-  double leg_com_below_hip = 0.14;       // [m], in (0, hip_height)
-  double leg_inertia_pitch = 0.010;      // about the leg's COM, pitch (y) axis [kg m²], > 0
-  double leg_inertia_roll = 0.010;       // about the leg's COM, roll (x) axis [kg m²], > 0
-  double leg_inertia_yaw = 0.002;        // about the leg's COM, yaw (z) axis [kg m²], > 0; the
-                                         // three satisfy the triangle inequality
+  double leg_mass = 0.858739;            // fit: each leg without its foot [kg], > 0
+  double leg_com_below_hip = 0.0896689;  // fit [m], in (0, hip_height)
+  double leg_inertia_pitch = 0.0193347;  // fit: about the leg's COM, pitch (y) axis [kg m²], > 0
+  double leg_inertia_roll = 0.0193347;   // fit: about the leg's COM, roll (x) axis [kg m²], > 0
+  double leg_inertia_yaw = 0.00386694;   // fit: about the leg's COM, yaw (z) axis [kg m²],
+                                         // > 0; the three satisfy the triangle inequality
   double leg_top_above_hip = 0.14;       // the frame's top (for the drawing and height) [m], >= 0
   double foot_mass = 0.20;               // each foot (with the ankle servos) [kg], > 0
   double arm_mass = 0.25;                // each arm (batteries) [kg], >= 0 (0: no arms)
   double arm_com_below_hip = 0.10;       // the arms hang below the hip axis [m], > 0
   double arm_lateral_offset = 0.04;      // outside the leg's centreline [m], >= 0
-  double computer_mass = 0.50;           // Toddler's body, hanging from the hip (passive: rigid,
-                                         // half on each leg) [kg], >= 0
-  double computer_com_below_hip = 0.06;  // [m], > 0
-  double computer_inertia = 0.002;       // about its COM, each axis [kg m²], > 0
+  double computer_mass = 0.282523;  // fit: Toddler's body, hanging from the hip (passive: rigid,
+                                    // half on each leg) [kg], >= 0
+  double computer_com_below_hip = 0.0460027;  // fit [m], > 0
+  double computer_inertia = 0.002;            // about its COM, each axis [kg m²], > 0
 
   // Feet (the 4.5 surface). The outline is a rectangle: laterally from the inner edge
   // (arc angle φ) to `foot_outer_lateral` from the midline, fore-aft ±foot_half_length.
-  double frontal_radius = 0.30;      // Rf [m], > foot_outer_lateral
-  double sagittal_radius = 0.40;     // Rs [m], > foot_half_length
-  double inner_edge_angle = 0.03;    // φ [rad], in (0, π/4)
-  double foot_outer_lateral = 0.10;  // [m], > Rf sin φ
-  double foot_half_length = 0.07;    // [m], > 0
-  double foot_thickness = 0.02;      // flat back above the sole's highest point [m], > 0
-  double ankle_height = 0.05;        // ankle joints above the ground, upright [m], > 0
-  int mesh_cells_lateral = 60;       // grid cells across the sole (>= 60: notes) in [4, 400]
-  int mesh_cells_fore_aft = 80;      // grid cells along the sole (>= 80) in [4, 400]
-  double sole_friction = 1.0;        // sliding friction coefficient, > 0
-  double torsional_friction = 0.01;  // torsional friction (condim >= 4) [m], >= 0
+  double frontal_radius = 0.348535;       // fit: Rf [m], > foot_outer_lateral
+  double sagittal_radius = 0.590399;      // fit: Rs [m], > foot_half_length
+  double inner_edge_angle = 0.03;         // φ [rad], in (0, π/4)
+  double foot_outer_lateral = 0.0931851;  // fit [m], > Rf sin φ
+  double foot_half_length = 0.07;         // [m], > 0
+  double foot_thickness = 0.02;           // flat back above the sole's highest point [m], > 0
+  double ankle_height = 0.05;             // ankle joints above the ground, upright [m], > 0
+  int mesh_cells_lateral = 60;            // grid cells across the sole (>= 60: notes) in [4, 400]
+  int mesh_cells_fore_aft = 80;           // grid cells along the sole (>= 80) in [4, 400]
+  double sole_friction = 1.0;             // sliding friction coefficient, > 0
+  double torsional_friction = 0.01;       // torsional friction (condim >= 4) [m], >= 0
 
-  // Dissipation where the real robot has it (thesis 4.5, 5.1). The defaults add none beyond
-  // the contacts' and the servos'; the calibration (issue 13) fits them.
-  int contact_condim = 4;              // MuJoCo contact dimension: 3 sliding, 4 + torsional,
-                                       // 6 + rolling friction; in {3, 4, 6}
-  double rolling_friction = 0.0001;    // rolling friction (acts with condim 6 only) [m], >= 0
-  double sole_time_constant = 0.005;   // contact softness of the rubber soles: MuJoCo solref
-                                       // time constant [s], in (0, 0.1]; MuJoCo takes at
-                                       // least 2·timestep
-  double sole_damping_ratio = 1.0;     // the contact's damping ratio (solref), in (0, 10]
-  double hip_damping = 0;              // viscous friction at the hip [N m s/rad], >= 0
-  double hip_friction = 0;             // dry (Coulomb) friction at the hip [N m], >= 0
-  double computer_pivot_damping = 0;   // at the computer's pivot (Toddler) [N m s/rad], >= 0
-  double computer_pivot_friction = 0;  // [N m], >= 0
-  double arm_damping = 0;              // at each arm's pivot [N m s/rad], >= 0
+  // Dissipation where the real robot has it (thesis 4.5, 5.1); the calibration fits the rolling
+  // friction, the soles' softness and the hip's damping, and leaves the others at none.
+  int contact_condim = 6;                 // MuJoCo contact dimension: 3 sliding, 4 + torsional,
+                                          // 6 + rolling friction; in {3, 4, 6}
+  double rolling_friction = 0.000383431;  // fit: acts with condim 6 only [m], >= 0
+  double sole_time_constant = 0.0083773;  // fit: contact softness of the rubber soles, MuJoCo
+                                          // solref time constant [s], in (0, 0.1]; MuJoCo
+                                          // takes at least 2·timestep
+  double sole_damping_ratio = 1.0;        // the contact's damping ratio (solref), in (0, 10]
+  double hip_damping = 0.0243846;         // fit: viscous friction at the hip [N m s/rad], >= 0
+  double hip_friction = 0;                // dry (Coulomb) friction at the hip [N m], >= 0
+  double computer_pivot_damping = 0;      // at the computer's pivot (Toddler) [N m s/rad], >= 0
+  double computer_pivot_friction = 0;     // [N m], >= 0
+  double arm_damping = 0;                 // at each arm's pivot [N m s/rad], >= 0
 
   // Ankle servos (Toddler), eq. 5.4's h. The ideal PD is the hobby servo's linear limit with
   // kp = stall_torque/proportional_band, kd = stall_torque/no_load_speed (hobby_servo.h).
   ServoModel servo_model = ServoModel::ideal_pd;
   double servo_kp = 40;           // ideal PD [N m/rad], > 0
-  double servo_kd = 0.4;          // ideal PD [N m s/rad], >= 0
+  double servo_kd = 0.282984;     // fit: ideal PD [N m s/rad], >= 0
   double servo_torque_limit = 2;  // ideal PD [N m], > 0
   HobbyServoParams hobby_servo;   // the hobby servo's (servo_model = hobby)
   double ankle_range = 0.5;       // joint limit ± [rad], > 0

@@ -1,0 +1,83 @@
+// The 3D walkers' parameter sets: Toddler's defaults are the robot toddler-calibrate fitted
+// (issue 13), as its stored run (docs/results/toddler-calibrate.json) reports it; the passive
+// walker is Toddler with its ankles locked at the design masses the calibration starts from.
+#include "gaitlab/models/toddler/params.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+namespace gaitlab::models::walker3d {
+namespace {
+
+nlohmann::json stored_calibration() {
+  std::ifstream in(GAITLAB_SOURCE_DIR "/docs/results/toddler-calibrate.json");
+  EXPECT_TRUE(in.good());
+  return nlohmann::json::parse(in);
+}
+
+TEST(ToddlerDefaults, AreTheStoredCalibration) {
+  const nlohmann::json run = stored_calibration();
+  ASSERT_FALSE(run["quick"].get<bool>());
+  const nlohmann::json& m = run["metrics"];
+  const nlohmann::json& design = run["config"]["walker"];
+  const auto fitted = [&](const std::string& name) {
+    return m["fitted_" + name]["value"].get<double>();
+  };
+  const Params p = toddler();
+  // The defaults are written to 6 significant figures (calibrated_walker.toml's).
+  const auto expect_fitted = [&](double value, double stored, const char* name) {
+    EXPECT_NEAR(value, stored, 5e-6 * std::abs(stored) + 1e-12) << name;
+  };
+  expect_fitted(p.frontal_radius, fitted("frontal_radius"), "frontal_radius");
+  expect_fitted(p.sagittal_radius, fitted("sagittal_radius"), "sagittal_radius");
+  expect_fitted(p.foot_outer_lateral, fitted("foot_outer_lateral"), "foot_outer_lateral");
+  expect_fitted(p.leg_mass, fitted("leg_mass"), "leg_mass");
+  expect_fitted(p.leg_com_below_hip, fitted("leg_com_below_hip"), "leg_com_below_hip");
+  expect_fitted(p.computer_com_below_hip, fitted("computer_com_below_hip"),
+                "computer_com_below_hip");
+  const double scale = fitted("leg_inertia_scale");
+  expect_fitted(p.leg_inertia_roll, scale * design["leg_inertia_roll"].get<double>(),
+                "leg_inertia_roll");
+  expect_fitted(p.leg_inertia_pitch, scale * design["leg_inertia_pitch"].get<double>(),
+                "leg_inertia_pitch");
+  expect_fitted(p.leg_inertia_yaw, scale * design["leg_inertia_yaw"].get<double>(),
+                "leg_inertia_yaw");
+  expect_fitted(p.servo_kd, fitted("servo_kd"), "servo_kd");
+  expect_fitted(p.rolling_friction, fitted("rolling_friction"), "rolling_friction");
+  expect_fitted(p.hip_damping, fitted("hip_damping"), "hip_damping");
+  expect_fitted(p.sole_time_constant, fitted("sole_time_constant"), "sole_time_constant");
+  EXPECT_EQ(p.contact_condim, 6);  // where rolling friction acts
+  // The mass split keeps the design's total (the computer takes what the legs give up).
+  const double design_total = 2 * (design["leg_mass"].get<double>() + p.foot_mass + p.arm_mass) +
+                              design["computer_mass"].get<double>();
+  EXPECT_NEAR(p.total_mass(), design_total, 1e-5);
+  // And ψ, the fit's target, is the stored run's.
+  EXPECT_NEAR(p.tipping_roll(), m["psi"]["value"].get<double>(), 1e-5);
+}
+
+TEST(ToddlerDefaults, ThePassiveWalkerIsToddlerWithItsAnklesLockedAtTheDesignMasses) {
+  // params.cc: the calibration fits the 4.5 targets on Toddler with its servos at zero, and the
+  // locked-ankle walker keeps the design robot (toddler-calibrate's starting point).
+  const nlohmann::json design = stored_calibration()["config"]["walker"];
+  const Params t = toddler(), w = passive_walker();
+  EXPECT_FALSE(w.actuated);
+  EXPECT_NEAR(w.total_mass(), t.total_mass(), 1e-5);
+  for (const auto& [key, value] : {std::pair{"leg_mass", w.leg_mass},
+                                   {"computer_mass", w.computer_mass},
+                                   {"leg_com_below_hip", w.leg_com_below_hip},
+                                   {"computer_com_below_hip", w.computer_com_below_hip},
+                                   {"foot_outer_lateral", w.foot_outer_lateral},
+                                   {"leg_inertia_roll", w.leg_inertia_roll}}) {
+    EXPECT_EQ(value, design[key].get<double>()) << key;
+  }
+  EXPECT_EQ(w.ramp_slope, 0.027);  // Fig. 4-10's ramp
+}
+
+}  // namespace
+}  // namespace gaitlab::models::walker3d
