@@ -1,5 +1,6 @@
 #include "gaitlab/experiments/fig5_4.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -7,17 +8,20 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/analysis/fit_return_map.h"
+#include "gaitlab/control/learning_curve.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/policy.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/util/median.h"
 #include "gaitlab/util/random.h"
+#include "gaitlab/util/short_number.h"
 #include "gaitlab/version.h"
 
 namespace gaitlab::experiments {
@@ -29,6 +33,23 @@ using control::ToddlerLearnerParams;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The thesis's measure of learning time (issue 13): every seed learns `steps` steps (past
+// convergence) and its learning curve's level-off is timed in robot time.
+struct LevelOffSpec {
+  int steps = 0;  // > 0: every seed learns this many steps, no stop at convergence
+  control::LevelOffRule rule;
+};
+
+LevelOffSpec read_level_off(io::Config& run) {
+  LevelOffSpec s;
+  s.steps = static_cast<int>(run.integer("level_steps", s.steps, 0, 10000000));
+  s.rule.window = static_cast<int>(run.integer("level_window", s.rule.window, 1, 100000));
+  s.rule.final_fraction =
+      run.number("level_final_fraction", s.rule.final_fraction, io::Range{0, 1, false, true});
+  s.rule.tolerance = run.number("level_tolerance", s.rule.tolerance, io::Range::at_least(0));
+  return s;
+}
 
 // Every rank's SeedRuns of its block shared with every rank (records, w, v and visit counts, as
 // JSON text: doubles round-trip exactly).
@@ -55,67 +76,122 @@ void share_seed_runs(const parallel::MpiWorld& world, int seeds, std::vector<w3:
   }
 }
 
+// The steps seed i learns, and whether it stops at convergence: the figure seed (0) learns
+// figure_steps in full; with level_steps > 0 every seed learns at least that many (the level-off
+// needs the curve past convergence), otherwise the others stop at convergence or max_steps.
+std::pair<int, bool> seed_steps(const w3::LearningParams& p, const LevelOffSpec& level,
+                                std::size_t i) {
+  if (i == 0) return {std::max(p.figure_steps, level.steps), false};
+  if (level.steps > 0) return {level.steps, false};
+  return {p.max_steps, true};
+}
+
 // Learning from a blank slate, one seed per index, in parallel (one MuJoCo data per thread and
-// environment); seed 0 is the figure seed and learns figure_steps steps in full. Under mpirun
+// environment); seed_steps says how long each learns. Under mpirun
 // each rank learns its block of the seeds and every rank then holds all of them. Only rank 0
 // keeps checkpoints (its own seeds'); on --resume the other ranks' seeds learn afresh, to the
 // same result, since each seed's learning depends on its seed alone.
-std::vector<w3::SeedRun> learn_all_seeds(const w3::LearningParams& p, RunContext& ctx) {
+std::vector<w3::SeedRun> learn_all_seeds(const w3::LearningParams& p, const LevelOffSpec& level,
+                                         RunContext& ctx) {
   const parallel::MpiWorld world;
   const parallel::Block mine = parallel::block_of(p.seeds, world.rank(), world.size());
   std::vector<w3::SeedRun> runs(p.seeds);
-  io::Progress progress("fig5-4 learning steps",
-                        static_cast<std::size_t>(p.seeds - 1) * p.max_steps + p.figure_steps);
+  std::size_t total_steps = 0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(p.seeds); ++i) {
+    total_steps += static_cast<std::size_t>(seed_steps(p, level, i).first);
+  }
+  io::Progress progress("fig5-4 learning steps", total_steps);
   const std::string settings = ctx.settings_text({"run.interrupt_after_trials"});
   parallel::parallel_for(mine.size(), ctx.threads, [&](std::size_t k) {
     const std::size_t i = mine.begin + k;
     ToddlerLearnerParams q = p.learner;
     q.learner.seed = ctx.seed * 1000 + i;
     ToddlerLearner learner(q);
-    const bool figure = i == 0;
+    const auto [steps, stop_at_convergence] = seed_steps(p, level, i);
     const std::string checkpoint =
         world.rank() == 0 ? ctx.checkpoint_path("seed-" + std::to_string(i) + ".json") : "";
-    runs[i] = w3::learn_seed(p, q.learner.seed, learner, figure ? p.figure_steps : p.max_steps,
-                             !figure, {checkpoint, settings}, &progress);
+    runs[i] = w3::learn_seed(p, q.learner.seed, learner, steps, stop_at_convergence,
+                             {checkpoint, settings}, &progress);
   });
   if (world.size() > 1) share_seed_runs(world, p.seeds, runs);
   return runs;
 }
 
-// steps_to_converge.csv and the metrics of convergence over the seeds.
+// steps_to_converge.csv and the metrics of learning time over the seeds: today's convergence
+// criterion in steps, and the thesis's measure, robot time until the learning curve levels off.
 void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
-                              const std::vector<w3::SeedRun>& runs) {
+                              const LevelOffSpec& level, const std::vector<w3::SeedRun>& runs) {
   io::Metrics& m = *ctx.metrics;
-  io::CsvTable steps{
-      {"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls", "simulated_s"},
-      {}};
-  std::vector<double> converged;
-  int all = 0;
+  io::CsvTable steps{{"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls",
+                      "simulated_s", "robot_s", "steps_to_level_off", "robot_s_to_level_off"},
+                     {}};
+  std::vector<double> converged, converged_minutes, level_steps, level_minutes;
+  int all = 0, levelled = 0;
+  const auto minutes_at = [](const w3::SeedRun& r, int step) {
+    return step > 0 ? r.robot_time[static_cast<std::size_t>(step) - 1] / 60 : kNaN;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
   for (int i = 0; i < p.seeds; ++i) {
     const auto& r = runs[i];
     const double at = r.converged_at < 0 ? kNaN : r.converged_at;
+    const control::LevelOff lo =
+        level.steps > 0 ? control::level_off(r.cost, level.rule) : control::LevelOff{};
+    const double lo_step = lo.step < 0 ? kNaN : lo.step;
     steps.add_row({static_cast<double>(i), static_cast<double>(ctx.seed * 1000 + i), at,
                    static_cast<double>(r.cost.size()), static_cast<double>(r.trials),
-                   static_cast<double>(r.falls), r.simulated});
-    converged.push_back(r.converged_at < 0 ? std::numeric_limits<double>::infinity()
-                                           : r.converged_at);
+                   static_cast<double>(r.falls), r.simulated, r.robot_clock, lo_step,
+                   60 * minutes_at(r, lo.step)});
+    converged.push_back(r.converged_at < 0 ? inf : r.converged_at);
+    converged_minutes.push_back(r.converged_at < 0 ? inf : minutes_at(r, r.converged_at));
     all += r.converged_at >= 0;
     m.add("steps_to_converge_seed_" + std::to_string(i), at, "steps");
+    if (level.steps > 0) {
+      level_steps.push_back(lo.step < 0 ? inf : lo.step);
+      level_minutes.push_back(lo.step < 0 ? inf : minutes_at(r, lo.step));
+      levelled += lo.step >= 0;
+      m.add("steps_to_level_off_seed_" + std::to_string(i), lo_step, "steps");
+      m.add("robot_minutes_to_level_off_seed_" + std::to_string(i), minutes_at(r, lo.step), "min");
+    }
   }
   ctx.writer->write_csv("steps_to_converge.csv", steps);
   auto& med = m.add("median_steps_to_converge", median(converged), "steps");
-  med.thesis = 960;
   med.note =
-      "first evaluation (every check_every steps) whose fixed point is within tolerance of "
-      "x_d and still walking; target <= 1000";
+      "first of confirm_checks consecutive evaluations (every check_every steps) whose fixed "
+      "point is within tolerance of x_d, still walking; not the thesis's measure (its 960 steps "
+      "are robot time to the level-off: median_steps_to_level_off)";
+  m.add("median_robot_minutes_to_converge", median(converged_minutes), "min").note =
+      "robot time (learning, falls, evaluation walks, reset_time per trial) to the step above";
   m.add("seeds_converged", all).reference = p.seeds;
   m.add("seeds", p.seeds);
+  if (level.steps == 0) return;
+  const std::string rule = "the trailing " + std::to_string(level.rule.window) +
+                           "-step average of the per-step cost first comes within " +
+                           short_number(100 * level.rule.tolerance) +
+                           "% above its final level (the mean of the last " +
+                           short_number(100 * level.rule.final_fraction) + "% of " +
+                           std::to_string(level.steps) + " steps)";
+  auto& ls = m.add("median_steps_to_level_off", median(level_steps), "steps");
+  ls.thesis = 960;
+  ls.note = "learning curve levelled off: " + rule;
+  const double minutes = median(level_minutes);
+  auto& lm = m.add("median_robot_minutes_to_level_off", minutes, "min");
+  lm.thesis = 20;
+  lm.note =
+      "robot time (learning with D(t), falls, evaluation walks, reset_time per trial) to "
+      "the level-off; thesis: within 20 minutes on the robot";
+  auto& ratio = m.add("level_off_time_log2_ratio", std::log2(minutes / 20));
+  ratio.thesis = 0;
+  ratio.tolerance = 1;
+  ratio.note =
+      "log2(median robot minutes to level off / the thesis's 20): issue 13's target is "
+      "within a factor of 2";
+  m.add("seeds_levelled_off", levelled).reference = p.seeds;
 }
 
 // Fig. 5-4: the learning curve of every seed (cost and its running average per step), and the
 // evaluations of the deterministic policy.
 void write_learning_curves(RunContext& ctx, const std::vector<w3::SeedRun>& runs) {
-  io::CsvTable curve{{"seed_index", "step", "cost", "average_cost", "sim_time"}, {}};
+  io::CsvTable curve{{"seed_index", "step", "cost", "average_cost", "sim_time", "robot_time"}, {}};
   io::CsvTable checks{{"seed_index", "step", "fixed_point", "converged"}, {}};
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
@@ -123,7 +199,7 @@ void write_learning_curves(RunContext& ctx, const std::vector<w3::SeedRun>& runs
     for (std::size_t n = 0; n < r.cost.size(); ++n) {
       sum += r.cost[n];
       curve.add_row({static_cast<double>(i), static_cast<double>(n + 1), r.cost[n],
-                     sum / static_cast<double>(n + 1), r.sim_time[n]});
+                     sum / static_cast<double>(n + 1), r.sim_time[n], r.robot_time[n]});
     }
     for (const auto& c : r.checks) checks.add_row({static_cast<double>(i), c[0], c[1], c[2]});
   }
@@ -251,6 +327,7 @@ void write_learned(RunContext& ctx, const w3::LearningParams& p, const w3::SeedR
 
 void run_fig5_4(io::Config& config, RunContext& ctx) {
   w3::LearningParams p = w3::read_learning(config);
+  const LevelOffSpec level = read_level_off(config.table("run"));
   p.resume = ctx.resume;  // `gaitlab run --resume`
   ctx.parameters_read();
   if (p.measure_desired) p.learner.learner.desired_rate = w3::passive_desired_rate(p, ctx.seed);
@@ -258,8 +335,8 @@ void run_fig5_4(io::Config& config, RunContext& ctx) {
       p.measure_desired ? "x_d: mean roll rate at the section, passive gait down passive_slope"
                         : "x_d from the config";
 
-  const std::vector<w3::SeedRun> runs = learn_all_seeds(p, ctx);
-  report_steps_to_converge(ctx, p, runs);
+  const std::vector<w3::SeedRun> runs = learn_all_seeds(p, level, ctx);
+  report_steps_to_converge(ctx, p, level, runs);
   write_learning_curves(ctx, runs);
 
   const w3::SeedRun& fig = runs[0];

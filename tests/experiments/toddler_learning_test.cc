@@ -122,6 +122,56 @@ TEST(Fig54, ResumedFromCheckpointsEqualsUninterrupted) {
   EXPECT_FALSE(fs::exists(tmp.path() / "resumed.checkpoints"));  // removed when complete
 }
 
+// Column `name` of the first data row of a CSV file.
+double first_row_value(const fs::path& file, const std::string& name) {
+  std::istringstream in(read_file(file));
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::istringstream hs(header), rs(row);
+  std::string h, v;
+  while (std::getline(hs, h, ',') && std::getline(rs, v, ',')) {
+    if (h == name) return std::stod(v);
+  }
+  ADD_FAILURE() << "no column " << name << " in " << file;
+  return 0;
+}
+
+TEST(Fig54, RobotTimeIsLearningPlusAPlacingTimePerTrialPlusEvaluationWalks) {
+  testing_support::TempDir tmp;
+  // No evaluation runs in 60 steps (check_every 100): the robot time is the learning trials'
+  // time and reset_time for every trial.
+  io::Config config = quick_config("fig5-4.toml", small_learning_run());
+  run_into(tmp.path() / "run", config);
+  const fs::path steps = tmp.path() / "run" / "steps_to_converge.csv";
+  const double trials = first_row_value(steps, "trials");
+  const double simulated = first_row_value(steps, "simulated_s");
+  ASSERT_GT(trials, 1);
+  EXPECT_NEAR(first_row_value(steps, "robot_s"), simulated + 3.0 * trials, 1e-9);
+  // With evaluations every 10 steps, each adds the length of its walks (up to 12 s each).
+  auto checked = small_learning_run();
+  checked.emplace_back("run.check_every", "10");
+  io::Config with_checks = quick_config("fig5-4.toml", checked);
+  run_into(tmp.path() / "checked", with_checks);
+  const fs::path steps2 = tmp.path() / "checked" / "steps_to_converge.csv";
+  const double extra = first_row_value(steps2, "robot_s") - first_row_value(steps2, "simulated_s") -
+                       3.0 * first_row_value(steps2, "trials");
+  EXPECT_GT(extra, 1.0);
+  EXPECT_LE(extra, 6 * 12.0 + 1e-9);  // at most 6 evaluations of one 12 s push
+}
+
+TEST(Fig54, TheDisturbanceActsWhileItLearns) {
+  testing_support::TempDir tmp;
+  auto calm = small_learning_run();
+  calm.emplace_back("run.learning_disturbance", "0.0");
+  io::Config a = quick_config("fig5-4.toml", calm);
+  io::Config b = quick_config("fig5-4.toml", small_learning_run());  // the committed 0.01 N m
+  run_into(tmp.path() / "calm", a);
+  run_into(tmp.path() / "disturbed", b);
+  EXPECT_NE(read_file(tmp.path() / "calm" / "learning_curve.csv"),
+            read_file(tmp.path() / "disturbed" / "learning_curve.csv"));
+}
+
 // A checkpoint that is truncated, of another format, or written under other settings is refused
 // with an error naming the file, never resumed into a wrong result.
 TEST(Fig54, AHostileCheckpointIsRefusedNamingItsFile) {

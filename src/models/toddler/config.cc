@@ -173,6 +173,9 @@ void read_run(io::Config& r, LearningParams& p) {
       r.number("checkpoint_interval", p.checkpoint_interval, io::Range::greater_than(0));
   p.interrupt_after_trials =
       count(r, "interrupt_after_trials", p.interrupt_after_trials, 0, 100000000);
+  p.learning_disturbance =
+      r.number("learning_disturbance", p.learning_disturbance, io::Range::at_least(0));
+  p.reset_time = r.number("reset_time", p.reset_time, io::Range::at_least(0));
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ using control::ToddlerLearner;
 using control::ToddlerLearnerParams;
 
 /// The format of learn_seed's checkpoints (a file of another is refused on resume).
-constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-1";
+constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-2";
 
 EnvironmentOptions plain_options(const Params& robot) {
   EnvironmentOptions o;
@@ -84,6 +84,7 @@ PolicyRun run_policy(Environment& env, const LearningParams& p, std::span<const 
   Controller* controller = with_sagittal(p, loop, sagittal);
   out.fell = !env.run(duration, controller, observer);
   out.crossings = env.crossings();
+  out.duration = env.coordinates().time;
   return out;
 }
 
@@ -96,6 +97,7 @@ Evaluation evaluate(Environment& env, const LearningParams& p, std::span<const d
   for (std::size_t k = 0; k < p.eval_fractions.size(); ++k) {
     const PolicyRun r =
         run_policy(env, p, w, p.eval_fractions[k] * xd, p.eval_time, seed, index * 16 + k);
+    e.walked += r.duration;
     const int n = static_cast<int>(r.crossings.size());
     const int tail = 5;
     // Walking to the end: no fall, enough crossings, the last within 3 s of the end.
@@ -136,6 +138,7 @@ nlohmann::json seed_run_to_json(const SeedRun& r) {
   nlohmann::json j;
   j["cost"] = r.cost;
   j["sim_time"] = r.sim_time;
+  j["robot_time"] = r.robot_time;
   nlohmann::json checks = nlohmann::json::array();
   for (const auto& c : r.checks) {
     checks.push_back({c[0], std::isfinite(c[1]) ? nlohmann::json(c[1]) : nlohmann::json(), c[2]});
@@ -147,12 +150,14 @@ nlohmann::json seed_run_to_json(const SeedRun& r) {
   j["trials"] = r.trials;
   j["falls"] = r.falls;
   j["simulated"] = r.simulated;
+  j["robot_clock"] = r.robot_clock;
   return j;
 }
 
 void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
   r.cost = j.at("cost").get<std::vector<double>>();
   r.sim_time = j.at("sim_time").get<std::vector<double>>();
+  r.robot_time = j.at("robot_time").get<std::vector<double>>();
   r.checks.clear();
   for (const auto& c : j.at("checks")) {
     if (!c.is_array() || c.size() != 3) {
@@ -169,6 +174,10 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
   r.trials = io::json_integer<int>(j.at("trials"), "trials");
   r.falls = io::json_integer<int>(j.at("falls"), "falls");
   r.simulated = j.at("simulated").get<double>();
+  r.robot_clock = j.at("robot_clock").get<double>();
+  if (r.robot_time.size() != r.cost.size() || r.sim_time.size() != r.cost.size()) {
+    throw std::runtime_error("'cost', 'sim_time' and 'robot_time' must have one entry per step");
+  }
 }
 
 LearningResume read_learning_checkpoint(std::string_view text, const LearningCheckpoint& checkpoint,
@@ -205,7 +214,9 @@ LearningResume read_learning_checkpoint(std::string_view text, const LearningChe
 SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& learner,
                    int max_steps, bool stop_at_convergence, const LearningCheckpoint& checkpoint,
                    io::Progress* progress) {
-  Environment env(p.robot, plain_options(p.robot), seed, 0);
+  EnvironmentOptions learning = plain_options(p.robot);
+  learning.disturbance_torque = p.learning_disturbance;
+  Environment env(p.robot, learning, seed, 0);
   Environment eval_env(p.robot, plain_options(p.robot), seed, 1);
   LearnerLoop loop(learner, p.loop, seed);
   std::optional<control::VelocityController> sagittal;
@@ -225,9 +236,12 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
     if (progress) progress->advance(run.cost.size());
   }
   const auto start_trial = [&](double rate) {
-    const double estimate = loop.begin_trial(static_cast<std::uint64_t>(run.trials), rate);
+    const auto trial = static_cast<std::uint64_t>(run.trials);
+    const double estimate = loop.begin_trial(trial, rate);
+    env.reseed(seed, kDisturbanceStream + trial);  // D(t) of this trial, whatever came before
     env.reset(0, rate);
     learner.start_trial(0, estimate);
+    run.robot_clock += p.reset_time;  // the robot placed for the trial
     ++run.trials;
   };
   // Saved at a trial boundary, with the initial rate of the trial about to start: the robot's
@@ -250,6 +264,7 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   while (static_cast<int>(run.cost.size()) < max_steps) {
     const bool up = env.run(chunk, controller);
     run.simulated += chunk;
+    run.robot_clock += chunk;
     since_checkpoint += chunk;
     if (!up && !learner.waiting_for_reset()) {
       const auto tick = learner.fallen(env.coordinates().time);
@@ -261,6 +276,7 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
     for (const auto& u : loop.updates()) {
       run.cost.push_back(u.cost);
       run.sim_time.push_back(run.simulated);
+      run.robot_time.push_back(run.robot_clock);
       if (progress) progress->advance();
     }
     loop.updates().clear();
@@ -268,6 +284,7 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
       // Once converged, a seed that learns on (the figure seed) is checked 4× less often.
       next_check += run.converged_at < 0 ? p.check_every : 4 * p.check_every;
       const Evaluation e = evaluate(eval_env, p, learner.core().w(), seed, run.checks.size());
+      run.robot_clock += e.walked;
       const bool ok = e.converged;
       run.checks.push_back({static_cast<double>(run.cost.size()), e.fixed_point, ok ? 1.0 : 0.0});
       if (!ok) {

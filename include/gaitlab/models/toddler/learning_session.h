@@ -30,6 +30,8 @@ namespace gaitlab::models::walker3d {
 /// learning use kLoopStream + trial.
 inline constexpr std::uint64_t kLoopStream = 0x100b000000ULL;
 inline constexpr std::uint64_t kEvalStream = 0xe7a1000000ULL;
+/// Stream of the disturbance torques D(t) in learning trial k: kDisturbanceStream + k.
+inline constexpr std::uint64_t kDisturbanceStream = 0xd15b000000ULL;
 
 /// The control loop the learner sees (thesis 5.2): an interval uniform in mean ± spread and
 /// Gaussian noise on the estimated roll and roll rate. Drawn from counter-based streams (not by
@@ -51,10 +53,16 @@ struct LearningParams {
   bool measure_desired = true;  // x_d from the passive gait on passive_slope
   double passive_slope = 0.03;  // [rad]
   int seeds = 10;
-  int max_steps = 1500;     // learning steps (return-map updates) allowed per seed
+  int max_steps = 1500;     // learning steps (return-map updates) allowed per seed (level_steps 0)
   int figure_steps = 1000;  // steps the figure seed learns (Fig. 5-7 "after 1000 steps")
-  int check_every = 10;     // steps between evaluations of the deterministic policy
-  double eval_time = 15;    // [s] of each evaluation
+  // Learning as on the robot (issue 13): D(t) acts while it learns, and SeedRun keeps robot
+  // time (learning trials, falls, evaluation walks and a placing time per trial). The placing
+  // itself is a reset onto the section, charged `reset_time`: no placing controller runs in
+  // the simulation.
+  double learning_disturbance = 0.01;  // std of each component of D(t) (eq. 5.1) [N m], >= 0
+  double reset_time = 3.0;             // robot time charged to placing the robot per trial [s]
+  int check_every = 10;                // steps between evaluations of the deterministic policy
+  double eval_time = 15;               // [s] of each evaluation
   std::vector<double> eval_fractions{0.5, 1.5};  // its initial roll rates, in units of x_d
   double tolerance = 0.1;           // converged: fixed point within this fraction of x_d
   int confirm_checks = 3;           // consecutive passing evaluations that make convergence
@@ -119,6 +127,7 @@ std::unique_ptr<control::ToddlerLearner> frozen_learner(const LearningParams& p,
 struct PolicyRun {
   std::vector<SectionCrossing> crossings;
   bool fell = false;
+  double duration = 0;  // [s] walked: the run's length, or until the fall
 };
 
 /// Runs the frozen policy w from (θ = 0, θ̇ = rate) for `duration` s, its loop noise from stream
@@ -133,6 +142,7 @@ PolicyRun run_policy(Environment& env, const LearningParams& p, std::span<const 
 struct Evaluation {
   bool converged = false;
   double fixed_point = std::numeric_limits<double>::quiet_NaN();  // [rad/s], NaN: not walking
+  double walked = 0;  // robot time of the evaluation's walks [s] (it stops at the first failure)
 };
 
 /// Evaluates w from each of p.eval_fractions × x_d for p.eval_time s (loop streams from index).
@@ -145,13 +155,15 @@ double passive_desired_rate(const LearningParams& p, std::uint64_t seed);
 
 /// One learning run (one seed) and what the experiments report of it.
 struct SeedRun {
-  std::vector<double> cost;                   // g of each update (the fall cost for a fall)
-  std::vector<double> sim_time;               // simulated time at each update [s]
+  std::vector<double> cost;        // g of each update (the fall cost for a fall)
+  std::vector<double> sim_time;    // simulated learning time at each update [s]
+  std::vector<double> robot_time;  // robot time at each update [s]: learning, evaluations, resets
   std::vector<std::array<double, 3>> checks;  // (step, fixed point or NaN, converged)
   int converged_at = -1;  // first step of the first run of confirm_checks passing evaluations
   int streak = 0, streak_start = -1;  // the current run of passing evaluations
   int trials = 0, falls = 0;
-  double simulated = 0;  // [s]
+  double simulated = 0;    // learning trials [s]
+  double robot_clock = 0;  // robot time so far [s] (LearningParams, "Learning as on the robot")
   std::vector<double> w, v;
   std::vector<std::int64_t> visits;
 };
