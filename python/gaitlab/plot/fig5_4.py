@@ -22,24 +22,39 @@ def draw(src):
     after = src.csv("return_map_after.csv")
     steps = src.csv("steps_to_converge.csv")
 
-    # Fig. 5-4: the running average of the last 50 steps' error, per seed.
-    fig, ax = plt.subplots(figsize=(7, 4))
+    # Fig. 5-4: the running average of the last 50 steps' error, per seed, against steps and
+    # against robot time (learning, falls, evaluation walks, placing), with each seed's
+    # convergence (green) and the level-off of its curve (orange; issue 13's measure).
+    fig, (ax, at) = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
     seeds = sorted({int(s) for s in curve["seed_index"]})
+    level = dict(zip(steps["seed_index"], steps.get("steps_to_level_off", [])))
     for s in seeds:
         part = rows_of(curve, "seed_index", s)
         cost = part["cost"]
         window = [sum(cost[max(0, n - 49):n + 1]) / len(cost[max(0, n - 49):n + 1])
                   for n in range(len(cost))]
-        ax.plot(part["step"], window, lw=1.6 if s == 0 else 0.6,
-                color="k" if s == 0 else None, alpha=1.0 if s == 0 else 0.6,
-                label="figure seed" if s == 0 else None)
+        style = dict(lw=1.6 if s == 0 else 0.6, color="k" if s == 0 else None,
+                     alpha=1.0 if s == 0 else 0.6)
+        ax.plot(part["step"], window, label="figure seed" if s == 0 else None, **style)
+        minutes = [t / 60 for t in part["robot_time"]]
+        at.plot(minutes, window, **style)
+        lo = level.get(s, math.nan)
+        if not math.isnan(lo):
+            k = int(lo) - 1
+            ax.plot(part["step"][k], window[k], "o", color="tab:orange", ms=4)
+            at.plot(minutes[k], window[k], "o", color="tab:orange", ms=4)
     for s, c in zip(steps["seed_index"], steps["steps_to_converge"]):
         if not math.isnan(c):
             ax.axvline(c, color="tab:green", lw=0.5, alpha=0.5)
+    at.axvline(20, color="tab:red", lw=0.8, ls="--", label="thesis: within 20 min")
+    ax.set_yscale("log")  # the level-off is a factor of ten below the first steps' error
     ax.set_xlabel("step (return-map crossing)")
     ax.set_ylabel("mean error per step (last 50)")
-    ax.set_title("Learning curve (green: each seed's convergence)")
+    ax.set_title("Learning curve (green: convergence; orange: level-off)")
     ax.legend(fontsize=8)
+    at.set_xlabel("robot time [min]")
+    at.set_title("Against robot time")
+    at.legend(fontsize=8)
     src.save(fig, "fig5-4.png")
 
     # Fig. 5-5: roll from standing still with the learned policy.
