@@ -210,19 +210,26 @@ void write_learning_curves(RunContext& ctx, const std::vector<w3::SeedRun>& runs
 // Fig. 5-5: roll from standing still under the learned policy, sampled at 100 Hz.
 void write_roll_from_standing(RunContext& ctx, const w3::LearningParams& p, w3::Environment& env,
                               const w3::SeedRun& fig) {
+  // With sensor noise alone, and with D(t) as while learning (the figure's series).
+  const w3::PolicyRun quiet = w3::run_policy(env, p, fig.w, 0.0, p.standing_time, ctx.seed, 900000);
+  w3::EnvironmentOptions disturbed = w3::plain_options(p.robot);
+  disturbed.disturbance_torque = p.learning_disturbance;
+  w3::Environment robot(p.robot, disturbed, ctx.seed, 9);
   io::CsvTable roll{{"time", "roll", "roll_rate"}, {}};
   double next_sample = 0;
-  const w3::PolicyRun standing = w3::run_policy(env, p, fig.w, 0.0, p.standing_time, ctx.seed,
-                                                900000, [&](const w3::Coordinates& c) {
+  const w3::PolicyRun standing = w3::run_policy(robot, p, fig.w, 0.0, p.standing_time, ctx.seed,
+                                                900001, [&](const w3::Coordinates& c) {
                                                   if (c.time + 1e-9 < next_sample) return;
                                                   next_sample += 0.01;
                                                   roll.add_row({c.time, c.roll, c.roll_rate});
                                                 });
   ctx.writer->write_csv("roll_from_standing.csv", roll);
-  ctx.metrics->add("standing_start_crossings", static_cast<double>(standing.crossings.size()))
-      .note =
-      "return-map crossings in standing_time from θ = θ̇ = 0 (sensor noise breaks the "
-      "symmetry)";
+  ctx.metrics->add("standing_start_crossings", static_cast<double>(quiet.crossings.size())).note =
+      "return-map crossings in standing_time from θ = θ̇ = 0, sensor noise alone breaking the "
+      "symmetry";
+  ctx.metrics
+      ->add("standing_start_crossings_disturbed", static_cast<double>(standing.crossings.size()))
+      .note = "the same with D(t) at run.learning_disturbance, as while learning (Fig. 5-5)";
 }
 
 // Fig. 5-6: the learned policy surface on a 41 × 41 grid over the policy's tile domain.
