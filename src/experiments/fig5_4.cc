@@ -224,12 +224,23 @@ void write_roll_from_standing(RunContext& ctx, const w3::LearningParams& p, w3::
                                                   roll.add_row({c.time, c.roll, c.roll_rate});
                                                 });
   ctx.writer->write_csv("roll_from_standing.csv", roll);
-  ctx.metrics->add("standing_start_crossings", static_cast<double>(quiet.crossings.size())).note =
-      "return-map crossings in standing_time from θ = θ̇ = 0, sensor noise alone breaking the "
-      "symmetry";
-  ctx.metrics
-      ->add("standing_start_crossings_disturbed", static_cast<double>(standing.crossings.size()))
-      .note = "the same with D(t) at run.learning_disturbance, as while learning (Fig. 5-5)";
+  // Walking off, not jitter: crossings at half x_d or faster (the gait's are near x_d).
+  const double xd = p.learner.learner.desired_rate;
+  const auto walking = [&](const w3::PolicyRun& r) {
+    int n = 0;
+    for (const auto& c : r.crossings) n += c.at.roll_rate >= 0.5 * xd ? 1 : 0;
+    return static_cast<double>(n);
+  };
+  double largest = 0;
+  for (const auto& row : roll.rows) largest = std::max(largest, std::abs(row[1]));
+  io::Metrics& m = *ctx.metrics;
+  m.add("standing_start_walking_crossings", walking(quiet)).note =
+      "return-map crossings at >= 0.5 x_d in standing_time from θ = θ̇ = 0, sensor noise alone "
+      "breaking the symmetry (thesis Fig. 5-5: the learned controller walks off)";
+  m.add("standing_start_walking_crossings_disturbed", walking(standing)).note =
+      "the same with D(t) at run.learning_disturbance, as while learning (the figure's series)";
+  m.add("standing_start_largest_roll_disturbed", largest, "rad").note =
+      "largest |θ_roll| of that run";
 }
 
 // Fig. 5-6: the learned policy surface on a 41 × 41 grid over the policy's tile domain.
