@@ -266,11 +266,11 @@ class ToddlerEnv(GaitlabEnv):
     Reset: upright, rolling at a rate uniform in [0.2, 1.2] rad/s (or options={'roll': ...,
     'roll_rate': ...}). Keyword arguments: slope, sole_friction, timestep, control_interval,
     control_interval_spread, angle_noise, rate_noise, disturbance_torque, fall_roll,
-    fall_pitch (the C++ defaults), desired_rate (0.8 rad/s: x_d of our Toddler, fig5-4),
-    fall_cost, max_episode_steps.
+    fall_pitch (the C++ defaults), desired_rate (1.0 rad/s: the thesis's x_d, and the
+    calibrated Toddler's passive gait's, fig5-4), fall_cost, max_episode_steps.
     """
 
-    def __init__(self, *, desired_rate: float = 0.8, fall_cost: float = 2.0,
+    def __init__(self, *, desired_rate: float = 1.0, fall_cost: float = 2.0,
                  max_episode_steps: int = 1000, **settings):
         super().__init__(max_episode_steps)
         self._core = _gaitlab.ToddlerEnvCore(**settings)
@@ -318,7 +318,7 @@ class ToddlerStrideEnv(GaitlabEnv):
     max_step_time (the C++ learner's defaults; learner_defaults()).
     """
 
-    def __init__(self, *, desired_rate: float = 0.8, max_episode_steps: int = 10, **settings):
+    def __init__(self, *, desired_rate: float = 1.0, max_episode_steps: int = 10, **settings):
         super().__init__(max_episode_steps)
         d = _gaitlab.ToddlerStrideCore.learner_defaults()
         self.fall_cost = settings.pop("fall_cost", d["fall_cost"])

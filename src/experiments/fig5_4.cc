@@ -8,18 +8,14 @@
 #include <limits>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "gaitlab/analysis/fit_return_map.h"
-#include "gaitlab/control/learning_curve.h"
+#include "gaitlab/experiments/toddler_learning_time.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/policy.h"
-#include "gaitlab/parallel/mpi.h"
-#include "gaitlab/parallel/parallel_for.h"
-#include "gaitlab/util/median.h"
 #include "gaitlab/util/random.h"
 #include "gaitlab/util/short_number.h"
 #include "gaitlab/version.h"
@@ -27,141 +23,43 @@
 namespace gaitlab::experiments {
 
 namespace w3 = models::walker3d;
-using control::ToddlerLearner;
-using control::ToddlerLearnerParams;
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The thesis's measure of learning time (issue 13): every seed learns `steps` steps (past
-// convergence) and its learning curve's level-off is timed in robot time.
-struct LevelOffSpec {
-  int steps = 0;  // > 0: every seed learns this many steps, no stop at convergence
-  control::LevelOffRule rule;
-};
-
-LevelOffSpec read_level_off(io::Config& run) {
-  LevelOffSpec s;
-  s.steps = static_cast<int>(run.integer("level_steps", s.steps, 0, 10000000));
-  s.rule.window = static_cast<int>(run.integer("level_window", s.rule.window, 1, 100000));
-  s.rule.final_fraction =
-      run.number("level_final_fraction", s.rule.final_fraction, io::Range{0, 1, false, true});
-  s.rule.tolerance = run.number("level_tolerance", s.rule.tolerance, io::Range::at_least(0));
-  return s;
-}
-
-// Every rank's SeedRuns of its block shared with every rank (records, w, v and visit counts, as
-// JSON text: doubles round-trip exactly).
-void share_seed_runs(const parallel::MpiWorld& world, int seeds, std::vector<w3::SeedRun>& runs) {
-  const parallel::Block mine = parallel::block_of(seeds, world.rank(), world.size());
-  nlohmann::json out = nlohmann::json::array();
-  for (std::size_t i = mine.begin; i < mine.end; ++i) {
-    out.push_back({{"record", w3::seed_run_to_json(runs[i])},
-                   {"w", runs[i].w},
-                   {"v", runs[i].v},
-                   {"visits", runs[i].visits}});
-  }
-  const auto texts = world.all_gather_text(out.dump());
-  for (int r = 0; r < world.size(); ++r) {
-    const parallel::Block b = parallel::block_of(seeds, r, world.size());
-    const auto in = nlohmann::json::parse(texts[r]);
-    for (std::size_t i = b.begin; i < b.end; ++i) {
-      const auto& j = in.at(i - b.begin);
-      w3::seed_run_from_json(j.at("record"), runs[i]);
-      runs[i].w = j.at("w").get<std::vector<double>>();
-      runs[i].v = j.at("v").get<std::vector<double>>();
-      runs[i].visits = j.at("visits").get<std::vector<std::int64_t>>();
-    }
-  }
-}
-
-// The steps seed i learns, and whether it stops at convergence: the figure seed (0) learns
-// figure_steps in full; with level_steps > 0 every seed learns at least that many (the level-off
-// needs the curve past convergence), otherwise the others stop at convergence or max_steps.
-std::pair<int, bool> seed_steps(const w3::LearningParams& p, const LevelOffSpec& level,
-                                std::size_t i) {
-  if (i == 0) return {std::max(p.figure_steps, level.steps), false};
-  if (level.steps > 0) return {level.steps, false};
-  return {p.max_steps, true};
-}
-
-// Learning from a blank slate, one seed per index, in parallel (one MuJoCo data per thread and
-// environment); seed_steps says how long each learns. Under mpirun
-// each rank learns its block of the seeds and every rank then holds all of them. Only rank 0
-// keeps checkpoints (its own seeds'); on --resume the other ranks' seeds learn afresh, to the
-// same result, since each seed's learning depends on its seed alone.
-std::vector<w3::SeedRun> learn_all_seeds(const w3::LearningParams& p, const LevelOffSpec& level,
-                                         RunContext& ctx) {
-  const parallel::MpiWorld world;
-  const parallel::Block mine = parallel::block_of(p.seeds, world.rank(), world.size());
-  std::vector<w3::SeedRun> runs(p.seeds);
-  std::size_t total_steps = 0;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(p.seeds); ++i) {
-    total_steps += static_cast<std::size_t>(seed_steps(p, level, i).first);
-  }
-  io::Progress progress("fig5-4 learning steps", total_steps);
-  const std::string settings = ctx.settings_text({"run.interrupt_after_trials"});
-  parallel::parallel_for(mine.size(), ctx.threads, [&](std::size_t k) {
-    const std::size_t i = mine.begin + k;
-    ToddlerLearnerParams q = p.learner;
-    q.learner.seed = ctx.seed * 1000 + i;
-    ToddlerLearner learner(q);
-    const auto [steps, stop_at_convergence] = seed_steps(p, level, i);
-    const std::string checkpoint =
-        world.rank() == 0 ? ctx.checkpoint_path("seed-" + std::to_string(i) + ".json") : "";
-    runs[i] = w3::learn_seed(p, q.learner.seed, learner, steps, stop_at_convergence,
-                             {checkpoint, settings}, &progress);
-  });
-  if (world.size() > 1) share_seed_runs(world, p.seeds, runs);
-  return runs;
-}
 
 // steps_to_converge.csv and the metrics of learning time over the seeds: today's convergence
 // criterion in steps, and the thesis's measure, robot time until the learning curve levels off.
 void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
                               const LevelOffSpec& level, const std::vector<w3::SeedRun>& runs) {
   io::Metrics& m = *ctx.metrics;
+  const LearningTimes t = learning_times(runs, level);
   io::CsvTable steps{{"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls",
                       "simulated_s", "robot_s", "steps_to_level_off", "robot_s_to_level_off"},
                      {}};
-  std::vector<double> converged, converged_minutes, level_steps, level_minutes;
-  int all = 0, levelled = 0;
-  const auto minutes_at = [](const w3::SeedRun& r, int step) {
-    return step > 0 ? r.robot_time[static_cast<std::size_t>(step) - 1] / 60 : kNaN;
-  };
-  const double inf = std::numeric_limits<double>::infinity();
   for (int i = 0; i < p.seeds; ++i) {
     const auto& r = runs[i];
-    const double at = r.converged_at < 0 ? kNaN : r.converged_at;
-    const control::LevelOff lo =
-        level.steps > 0 ? control::level_off(r.cost, level.rule) : control::LevelOff{};
-    const double lo_step = lo.step < 0 ? kNaN : lo.step;
-    steps.add_row({static_cast<double>(i), static_cast<double>(ctx.seed * 1000 + i), at,
-                   static_cast<double>(r.cost.size()), static_cast<double>(r.trials),
-                   static_cast<double>(r.falls), r.simulated, r.robot_clock, lo_step,
-                   60 * minutes_at(r, lo.step)});
-    converged.push_back(r.converged_at < 0 ? inf : r.converged_at);
-    converged_minutes.push_back(r.converged_at < 0 ? inf : minutes_at(r, r.converged_at));
-    all += r.converged_at >= 0;
-    m.add("steps_to_converge_seed_" + std::to_string(i), at, "steps");
+    const double lo_step = level.steps > 0 ? t.steps_to_level_off[i] : kNaN;
+    const double lo_minutes = level.steps > 0 ? t.minutes_to_level_off[i] : kNaN;
+    steps.add_row({static_cast<double>(i), static_cast<double>(ctx.seed * 1000 + i),
+                   t.steps_to_converge[i], static_cast<double>(r.cost.size()),
+                   static_cast<double>(r.trials), static_cast<double>(r.falls), r.simulated,
+                   r.robot_clock, lo_step, 60 * lo_minutes});
+    m.add("steps_to_converge_seed_" + std::to_string(i), t.steps_to_converge[i], "steps");
     if (level.steps > 0) {
-      level_steps.push_back(lo.step < 0 ? inf : lo.step);
-      level_minutes.push_back(lo.step < 0 ? inf : minutes_at(r, lo.step));
-      levelled += lo.step >= 0;
       m.add("steps_to_level_off_seed_" + std::to_string(i), lo_step, "steps");
-      m.add("robot_minutes_to_level_off_seed_" + std::to_string(i), minutes_at(r, lo.step), "min");
+      m.add("robot_minutes_to_level_off_seed_" + std::to_string(i), lo_minutes, "min");
     }
   }
   ctx.writer->write_csv("steps_to_converge.csv", steps);
-  auto& med = m.add("median_steps_to_converge", median(converged), "steps");
+  auto& med = m.add("median_steps_to_converge", t.median_steps_to_converge, "steps");
   med.note =
       "first of confirm_checks consecutive evaluations (every check_every steps) whose fixed "
       "point is within tolerance of x_d, still walking; not the thesis's measure (its 960 steps "
       "are robot time to the level-off: median_steps_to_level_off)";
-  m.add("median_robot_minutes_to_converge", median(converged_minutes), "min").note =
+  m.add("median_robot_minutes_to_converge", t.median_minutes_to_converge, "min").note =
       "robot time (learning, falls, evaluation walks, reset_time per trial) to the step above";
-  m.add("seeds_converged", all).reference = p.seeds;
+  m.add("seeds_converged", t.converged).reference = p.seeds;
   m.add("seeds", p.seeds);
   if (level.steps == 0) return;
   const std::string rule = "the trailing " + std::to_string(level.rule.window) +
@@ -170,10 +68,10 @@ void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
                            "% above its final level (the mean of the last " +
                            short_number(100 * level.rule.final_fraction) + "% of " +
                            std::to_string(level.steps) + " steps)";
-  auto& ls = m.add("median_steps_to_level_off", median(level_steps), "steps");
+  auto& ls = m.add("median_steps_to_level_off", t.median_steps_to_level_off, "steps");
   ls.thesis = 960;
   ls.note = "learning curve levelled off: " + rule;
-  const double minutes = median(level_minutes);
+  const double minutes = t.median_minutes_to_level_off;
   auto& lm = m.add("median_robot_minutes_to_level_off", minutes, "min");
   lm.thesis = 20;
   lm.note =
@@ -185,7 +83,7 @@ void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
   ratio.note =
       "log2(median robot minutes to level off / the thesis's 20): issue 13's target is "
       "within a factor of 2";
-  m.add("seeds_levelled_off", levelled).reference = p.seeds;
+  m.add("seeds_levelled_off", t.levelled_off).reference = p.seeds;
 }
 
 // Fig. 5-4: the learning curve of every seed (cost and its running average per step), and the
@@ -353,7 +251,7 @@ void run_fig5_4(io::Config& config, RunContext& ctx) {
       p.measure_desired ? "x_d: mean roll rate at the section, passive gait down passive_slope"
                         : "x_d from the config";
 
-  const std::vector<w3::SeedRun> runs = learn_all_seeds(p, level, ctx);
+  const std::vector<w3::SeedRun> runs = learn_seeds(p, level, ctx, "", "fig5-4 learning steps");
   report_steps_to_converge(ctx, p, level, runs);
   write_learning_curves(ctx, runs);
 

@@ -25,6 +25,7 @@
 #include "gaitlab/experiments/table5_7.h"
 #include "gaitlab/experiments/toddler_adaptation.h"
 #include "gaitlab/experiments/toddler_calibrate.h"
+#include "gaitlab/experiments/toddler_sensitivity.h"
 
 namespace gaitlab::experiments {
 namespace {
@@ -86,6 +87,10 @@ constexpr std::array kRegistry{
                "A learned Toddler policy under a mid-run change of slope or sole friction; "
                "learning again with the value estimate kept",
                "toddler_adaptation", &run_toddler_adaptation},
+    Experiment{"toddler-sensitivity", "Sec. 5.6",
+               "Which physical property makes walking hard to learn: Toddler's learning time "
+               "against each calibrated loss and servo parameter (beyond the thesis)",
+               "toddler_sensitivity", &run_toddler_sensitivity},
     Experiment{"fig6-2", "Fig. 6-2",
                "Raibert's hopper controller falls from a large body angle; its steady gait",
                "fig6_2", &run_fig6_2, true},

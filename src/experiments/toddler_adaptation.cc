@@ -15,6 +15,7 @@
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/util/median.h"
+#include "gaitlab/util/short_number.h"
 
 namespace gaitlab::experiments {
 
@@ -49,10 +50,13 @@ struct ChangeWalk {
   bool walking_at_end = false;
 };
 
+// The change is abrupt (ramp_time 0: the robot's state moves into a walker of the changed world)
+// or, for a slope, slow: the ground tilts linearly from the robot's slope to changed.ramp_slope
+// over ramp_time from t_change (Walker::set_ramp_slope every 50 ms).
 ChangeWalk walk_through_change(const w3::LearningParams& p, const w3::Params& changed,
-                               std::span<const double> w, std::span<const double> v, bool learn,
-                               double t_change, double t_end, std::uint64_t seed,
-                               std::uint64_t stream) {
+                               double ramp_time, std::span<const double> w,
+                               std::span<const double> v, bool learn, double t_change, double t_end,
+                               std::uint64_t seed, std::uint64_t stream) {
   ToddlerLearnerParams q = p.learner;
   q.learn = learn;
   q.learner.seed = seed * 7919 + stream;
@@ -74,9 +78,19 @@ ChangeWalk walk_through_change(const w3::LearningParams& p, const w3::Params& ch
   std::optional<control::VelocityController> sagittal;
   w3::Controller* robot_controller = w3::with_sagittal(p, loop, sagittal);
   out.fell = !before.run(t_change, robot_controller);
-  for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
-  out.crossings_before = static_cast<int>(out.crossings.size());
-  if (!out.fell) {
+  out.crossings_before = static_cast<int>(before.crossings().size());
+  if (ramp_time > 0) {
+    const double from = p.robot.ramp_slope, to = changed.ramp_slope, dt = 0.05;
+    for (double t = 0; !out.fell && t < ramp_time - 1e-9; t += dt) {
+      before.walker().set_ramp_slope(from + (to - from) * std::min(1.0, (t + dt) / ramp_time));
+      out.fell = !before.run(dt, robot_controller);
+    }
+    if (!out.fell) out.fell = !before.run(t_end - t_change - ramp_time, robot_controller);
+    for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
+  } else {
+    for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
+  }
+  if (!out.fell && ramp_time == 0) {
     transfer_state(before, after);
     out.fell = !after.run(t_end - t_change, robot_controller);
     for (const auto& c : after.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
@@ -120,11 +134,13 @@ double steps_to_reconverge(const ChangeWalk& walk, double tolerance) {
 
 /// The [adaptation] table: the worlds switched to mid-walk and the warm-start comparison.
 struct AdaptationParams {
-  std::vector<double> slopes{0.02, -0.02};  // ramp slopes switched to [rad], in (-0.2, 0.2)
-  std::vector<double> frictions{0.3};       // sole friction coefficients switched to, > 0
-  double change_time = 20;                  // [s], > 0
-  double end_time = 60;                     // [s], > change_time
-  int warm_seeds = 3;                       // seeds with the value kept, and as many blank
+  std::vector<double> slopes{0.02, -0.02};       // ramp slopes switched to [rad], in (-0.2, 0.2)
+  std::vector<double> frictions{0.3};            // sole friction coefficients switched to, > 0
+  std::vector<double> slow_slopes{0.02, -0.02};  // slopes tilted to over ramp_time [rad]
+  double ramp_time = 20;                         // [s] of a slow change, > 0
+  double change_time = 20;                       // [s], > 0
+  double end_time = 60;                          // [s], > change_time + ramp_time
+  int warm_seeds = 3;                            // seeds with the value kept, and as many blank
 };
 
 AdaptationParams read_adaptation(io::Config& config) {
@@ -134,7 +150,10 @@ AdaptationParams read_adaptation(io::Config& config) {
   a.frictions = t.numbers("frictions", a.frictions, io::Range::greater_than(0), 0, 10);
   a.change_time = t.number("change_time", a.change_time, io::Range::greater_than(0));
   a.end_time = t.number("end_time", a.end_time, io::Range::greater_than(0));
-  t.require(a.end_time > a.change_time, "end_time > change_time", {"change_time", "end_time"});
+  a.slow_slopes = t.numbers("slow_slopes", a.slow_slopes, io::Range::open(-0.2, 0.2), 0, 10);
+  a.ramp_time = t.number("ramp_time", a.ramp_time, io::Range::greater_than(0));
+  t.require(a.end_time > a.change_time + a.ramp_time, "end_time > change_time + ramp_time",
+            {"change_time", "ramp_time", "end_time"});
   a.warm_seeds = static_cast<int>(t.integer("warm_seeds", a.warm_seeds, 1, 100));
   return a;
 }
@@ -188,27 +207,35 @@ void report_changes(RunContext& ctx, const w3::LearningParams& p, const Adaptati
   struct Scenario {
     std::string name;
     w3::Params robot;
+    double ramp_time = 0;  // 0: abrupt
   };
   std::vector<Scenario> scenarios;
   for (double s : a.slopes) {
-    Scenario sc{std::string("slope ") + std::to_string(s), p.robot};
+    Scenario sc{std::string("slope ") + short_number(s), p.robot};
     sc.robot.ramp_slope = s;
     scenarios.push_back(sc);
   }
   for (double f : a.frictions) {
-    Scenario sc{std::string("friction ") + std::to_string(f), p.robot};
+    Scenario sc{std::string("friction ") + short_number(f), p.robot};
     sc.robot.sole_friction = f;
+    scenarios.push_back(sc);
+  }
+  for (double s : a.slow_slopes) {
+    Scenario sc{
+        std::string("slope ") + short_number(s) + " over " + short_number(a.ramp_time) + " s",
+        p.robot, a.ramp_time};
+    sc.robot.ramp_slope = s;
     scenarios.push_back(sc);
   }
   std::vector<ChangeWalk> walks(2 * scenarios.size());
   parallel::parallel_for(walks.size(), ctx.threads, [&](std::size_t i) {
     const bool learn = i % 2 == 1;
-    walks[i] = walk_through_change(p, scenarios[i / 2].robot, learned.w, learned.v, learn,
-                                   a.change_time, a.end_time, ctx.seed, i);
+    walks[i] = walk_through_change(p, scenarios[i / 2].robot, scenarios[i / 2].ramp_time, learned.w,
+                                   learned.v, learn, a.change_time, a.end_time, ctx.seed, i);
   });
   io::CsvTable trace{{"scenario", "learning", "time", "rate"}, {}};
-  io::CsvTable summary{{"scenario", "learning", "slope", "friction", "fell", "walking_at_end",
-                        "rate_before", "rate_after", "steps_to_reconverge"},
+  io::CsvTable summary{{"scenario", "learning", "slope", "friction", "ramp_time", "fell",
+                        "walking_at_end", "rate_before", "rate_after", "steps_to_reconverge"},
                        {}};
   for (std::size_t i = 0; i < walks.size(); ++i) {
     const auto& wk = walks[i];
@@ -222,8 +249,9 @@ void report_changes(RunContext& ctx, const w3::LearningParams& p, const Adaptati
     }
     const double steps = steps_to_reconverge(wk, p.tolerance);
     const auto& robot = scenarios[i / 2].robot;
-    summary.add_row({sc, learn, robot.ramp_slope, robot.sole_friction, wk.fell ? 1.0 : 0.0,
-                     wk.walking_at_end ? 1.0 : 0.0, rate_before(wk), after, steps});
+    summary.add_row({sc, learn, robot.ramp_slope, robot.sole_friction, scenarios[i / 2].ramp_time,
+                     wk.fell ? 1.0 : 0.0, wk.walking_at_end ? 1.0 : 0.0, rate_before(wk), after,
+                     steps});
     const std::string key =
         std::string("scenario_") + std::to_string(i / 2) + (i % 2 ? "_learning" : "_frozen");
     m.add(key + "_walking_at_end", wk.walking_at_end ? 1.0 : 0.0).note =

@@ -102,7 +102,8 @@ def test_toddler_walks_in_place_and_the_stride_env_sees_the_crossings():
     y, r, term, trunc, info = stride.step(np.zeros(35))
     assert info["outcome"] == "crossing" and 0.3 < y[0] < 1.5
     assert 0.5 < info["time"] < 2.5 and info["section"].shape == (9,)
-    assert r == pytest.approx(-0.5 * (y[0] - 0.8) ** 2, abs=1e-6)
+    assert stride.desired_rate == 1.0  # the default x_d (the thesis's)
+    assert r == pytest.approx(-0.5 * (y[0] - stride.desired_rate) ** 2, abs=1e-6)
 
 
 def test_hopper_pushed_hard_falls_and_says_so():

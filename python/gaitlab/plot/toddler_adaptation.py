@@ -23,8 +23,10 @@ def draw(src):
             ax.plot([trace["time"][i] for i in keep], [trace["rate"][i] for i in keep], ".-",
                     ms=3, lw=0.6, color=color, label=label)
         k = [i for i in range(len(summary["scenario"])) if int(summary["scenario"][i]) == s][0]
+        ramp = summary.get("ramp_time", [0] * len(summary["scenario"]))[k]
+        how = f"tilting over {ramp:.0f} s" if ramp > 0 else "at once"
         ax.set_title(f"slope {summary['slope'][k]:.3f} rad, friction {summary['friction'][k]:.2f} "
-                     "from the change on", fontsize=9)
+                     f"from the change on ({how})", fontsize=9)
         ax.set_ylabel("θ̇_roll at crossing [rad/s]")
         ax.legend(fontsize=8)
     axes[-1][0].set_xlabel("time [s]")

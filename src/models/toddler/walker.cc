@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaitlab/models/require_parameter.h"
 #include "gaitlab/models/toddler/mjcf.h"
 
 namespace gaitlab::models::walker3d {
@@ -138,6 +139,16 @@ void Walker::command(const AnkleCommand& u) {
       d->ctrl[actuator_[k]] = setpoint;
     }
   }
+}
+
+void Walker::set_ramp_slope(double slope) {
+  require_finite_parameter(slope > -0.2 && slope < 0.2, "walker3d", "ramp_slope", slope,
+                           "(-0.2, 0.2) rad");
+  params_.ramp_slope = slope;
+  const double g = params_.gravity;
+  model_->opt.gravity[0] = g * std::sin(slope);
+  model_->opt.gravity[1] = 0;
+  model_->opt.gravity[2] = -g * std::cos(slope);
 }
 
 void Walker::drive_servos() {

@@ -152,6 +152,20 @@ double lowest_sole_point(const Walker& w, const char* sole) {
   return lowest;
 }
 
+TEST(Walker3dWalker, SetRampSlopeTiltsGravityAsTheCompiledModelDoes) {
+  Params flat = toddler_on_flat_ground(), ramp = flat;
+  ramp.ramp_slope = 0.02;
+  Walker tilted(flat);
+  const Walker compiled(ramp);
+  tilted.set_ramp_slope(0.02);
+  EXPECT_EQ(tilted.params().ramp_slope, 0.02);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(tilted.model()->opt.gravity[i], compiled.model()->opt.gravity[i], 1e-9) << i;
+  }
+  EXPECT_GT(tilted.model()->opt.gravity[0], 0);  // downhill along +x
+  EXPECT_THROW(tilted.set_ramp_slope(0.3), std::invalid_argument);
+}
+
 TEST(Walker3dWalker, ResetBeyondTheOuterEdgePivotsOnTheEdge) {
   const Params p = passive_walker();
   Walker w(p);

@@ -63,6 +63,11 @@ class Walker {
     data_.step();
   }
 
+  /// Tilts gravity to the ramp slope `slope` [rad] (what the MJCF's option sets), for a ground
+  /// that changes under the walking robot; params().ramp_slope follows. Throws
+  /// std::invalid_argument outside (−0.2, 0.2) rad.
+  void set_ramp_slope(double slope);
+
   /// Takes over another walker's servo states (the same robot in a changed world).
   void copy_servo_states(const Walker& other) { servo_ = other.servo_; }
 
