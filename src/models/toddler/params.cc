@@ -103,6 +103,26 @@ double Params::tipping_roll() const {
 
 Params toddler() { return Params{}; }
 
+Params toddler_design() {
+  Params p;
+  p.leg_mass = 0.75;
+  p.leg_com_below_hip = 0.14;
+  p.leg_inertia_pitch = 0.010;
+  p.leg_inertia_roll = 0.010;
+  p.leg_inertia_yaw = 0.002;
+  p.computer_mass = 0.50;
+  p.computer_com_below_hip = 0.06;
+  p.frontal_radius = 0.30;
+  p.sagittal_radius = 0.40;
+  p.foot_outer_lateral = 0.10;
+  p.contact_condim = 4;
+  p.rolling_friction = 0.0001;
+  p.sole_time_constant = 0.005;
+  p.hip_damping = 0;
+  p.servo_kd = 0.4;
+  return p;
+}
+
 Params toddler_on_flat_ground() {
   Params p;
   p.ramp_slope = 0;
@@ -110,7 +130,7 @@ Params toddler_on_flat_ground() {
 }
 
 Params passive_walker() {
-  Params p;
+  Params p = toddler_design();
   p.name = "passive_walker";
   p.actuated = false;
   // Fig. 4-10 was recorded on Toddler with its ankles locked (4.5), with the feet and (half
@@ -120,21 +140,8 @@ Params passive_walker() {
   // calibration fits the 4.5 targets on Toddler with its servos holding zero. With locked
   // ankles the design feet (Rf 0.30, Rs 0.40) rock too far; Rf 0.36, Rs 0.60 walk down 0.027
   // and 0.035 rad under D(t).
-  p.leg_mass = 0.75;
-  p.leg_com_below_hip = 0.14;
-  p.leg_inertia_pitch = 0.010;
-  p.leg_inertia_roll = 0.010;
-  p.leg_inertia_yaw = 0.002;
-  p.computer_mass = 0.50;
-  p.computer_com_below_hip = 0.06;
   p.frontal_radius = 0.36;
   p.sagittal_radius = 0.60;
-  p.foot_outer_lateral = 0.10;
-  p.contact_condim = 4;
-  p.rolling_friction = 0.0001;
-  p.sole_time_constant = 0.005;
-  p.hip_damping = 0;
-  p.servo_kd = 0.4;
   p.ramp_slope = 0.027;
   return p;
 }

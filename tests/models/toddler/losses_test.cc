@@ -68,24 +68,6 @@ Params without_fitted_losses() {
   return p;
 }
 
-// The design robot toddler-calibrate starts from (experiments/toddler-calibrate.toml): a
-// heavier computer hanging lower (0.5 kg, 6 cm) than the calibrated one, whose small swing
-// about its pivot leaves that pivot's losses below what an audit of 0.6 s can resolve.
-Params design_robot() {
-  Params p = without_fitted_losses();
-  p.frontal_radius = 0.30;
-  p.sagittal_radius = 0.40;
-  p.foot_outer_lateral = 0.10;
-  p.leg_mass = 0.75;
-  p.computer_mass = 0.50;
-  p.leg_com_below_hip = 0.14;
-  p.computer_com_below_hip = 0.06;
-  p.leg_inertia_roll = p.leg_inertia_pitch = 0.010;
-  p.leg_inertia_yaw = 0.002;
-  p.sole_time_constant = 0.005;
-  return p;
-}
-
 // The energy the walker `p` loses in 0.6 s from `state` [J].
 double energy_lost(const Params& p, const mujoco::State& state) {
   Walker w(p);
@@ -121,21 +103,23 @@ void expect_each_takes_more_energy(const Params& base, const std::vector<Loss>& 
 }
 
 TEST(Walker3dLosses, EachLossTakesMoreEnergyOutOfTheGait) {
-  // On the design robot. Measured, the four windows' sum: 0.265 J without; hip damping 0.05 → 0.343, hip friction
-  // 0.01 → 0.278, arm damping 0.01 → 0.302, pivot damping 0.05 → 0.309, pivot friction 0.01
-  // → 0.291, servo kd 0.6 (from 0.4) → 0.2775, rolling friction 3e-3 (condim 6) → 0.322.
+  // On the design robot (toddler_design(): the calibrated computer's small swing about its
+  // pivot leaves that pivot's losses below what an audit of 0.6 s resolves). Measured, the four
+  // windows' sum: 0.265 J without; hip damping 0.05 → 0.343, hip friction 0.01 → 0.278, arm damping
+  // 0.01 → 0.302, pivot damping 0.05 → 0.309, pivot friction 0.01 → 0.291, servo kd 0.6 (from 0.4)
+  // → 0.2775, rolling friction 3e-3 (condim 6) → 0.322.
   expect_each_takes_more_energy(
-      design_robot(),
+      toddler_design(),
       {{"hip damping", [](Params& p) { p.hip_damping = 0.05; }},
-                  {"hip friction", [](Params& p) { p.hip_friction = 0.01; }},
-                  {"arm damping", [](Params& p) { p.arm_damping = 0.01; }},
-                  {"computer pivot damping", [](Params& p) { p.computer_pivot_damping = 0.05; }},
-                  {"computer pivot friction", [](Params& p) { p.computer_pivot_friction = 0.01; }},
-                  {"servo damping", [](Params& p) { p.servo_kd = 0.6; }},
-                  {"rolling friction (condim 6)", [](Params& p) {
-                     p.contact_condim = 6;
-                     p.rolling_friction = 3e-3;
-                   }}});
+       {"hip friction", [](Params& p) { p.hip_friction = 0.01; }},
+       {"arm damping", [](Params& p) { p.arm_damping = 0.01; }},
+       {"computer pivot damping", [](Params& p) { p.computer_pivot_damping = 0.05; }},
+       {"computer pivot friction", [](Params& p) { p.computer_pivot_friction = 0.01; }},
+       {"servo damping", [](Params& p) { p.servo_kd = 0.6; }},
+       {"rolling friction (condim 6)", [](Params& p) {
+          p.contact_condim = 6;
+          p.rolling_friction = 3e-3;
+        }}});
 }
 
 TEST(Walker3dLosses, TheHobbyServosBackEmfIsALoss) {

@@ -1,6 +1,6 @@
 // The 3D walkers' parameter sets: Toddler's defaults are the robot toddler-calibrate fitted
-// (issue 13), as its stored run (docs/results/toddler-calibrate.json) reports it; the passive
-// walker is Toddler with its ankles locked at the design masses the calibration starts from.
+// (issue 13), as its stored run (docs/results/toddler-calibrate.json) reports it, from the design
+// robot it started from; the passive walker is that design robot with its ankles locked.
 #include "gaitlab/models/toddler/params.h"
 
 #include <gtest/gtest.h>
@@ -61,21 +61,40 @@ TEST(ToddlerDefaults, AreTheStoredCalibration) {
   EXPECT_NEAR(p.tipping_roll(), m["psi"]["value"].get<double>(), 1e-5);
 }
 
-TEST(ToddlerDefaults, ThePassiveWalkerIsToddlerWithItsAnklesLockedAtTheDesignMasses) {
-  // params.cc: the calibration fits the 4.5 targets on Toddler with its servos at zero, and the
-  // locked-ankle walker keeps the design robot (toddler-calibrate's starting point).
+TEST(ToddlerDefaults, TheCalibrationStartsFromTheDesignRobot) {
+  // toddler_design() is the [walker] table toddler-calibrate started from (its stored run's
+  // configuration, which docs.results keeps equal to the committed TOML).
   const nlohmann::json design = stored_calibration()["config"]["walker"];
-  const Params t = toddler(), w = passive_walker();
+  const Params d = toddler_design();
+  const std::pair<const char*, double Params::*> keys[] = {
+      {"frontal_radius", &Params::frontal_radius},
+      {"sagittal_radius", &Params::sagittal_radius},
+      {"foot_outer_lateral", &Params::foot_outer_lateral},
+      {"leg_mass", &Params::leg_mass},
+      {"computer_mass", &Params::computer_mass},
+      {"leg_com_below_hip", &Params::leg_com_below_hip},
+      {"computer_com_below_hip", &Params::computer_com_below_hip},
+      {"leg_inertia_roll", &Params::leg_inertia_roll},
+      {"leg_inertia_pitch", &Params::leg_inertia_pitch},
+      {"leg_inertia_yaw", &Params::leg_inertia_yaw},
+      {"servo_kd", &Params::servo_kd},
+      {"rolling_friction", &Params::rolling_friction},
+      {"hip_damping", &Params::hip_damping},
+      {"sole_time_constant", &Params::sole_time_constant}};
+  for (const auto& [key, field] : keys) EXPECT_EQ(d.*field, design[key].get<double>()) << key;
+  EXPECT_EQ(d.contact_condim, design["contact_condim"].get<int>());
+}
+
+TEST(ToddlerDefaults, ThePassiveWalkerIsTheDesignRobotWithItsAnklesLocked) {
+  // params.cc: the calibration fits the 4.5 targets on Toddler with its servos at zero, and the
+  // locked-ankle walker keeps the design robot, with feet of its own.
+  const Params d = toddler_design(), w = passive_walker();
   EXPECT_FALSE(w.actuated);
-  EXPECT_NEAR(w.total_mass(), t.total_mass(), 1e-5);
-  for (const auto& [key, value] : {std::pair{"leg_mass", w.leg_mass},
-                                   {"computer_mass", w.computer_mass},
-                                   {"leg_com_below_hip", w.leg_com_below_hip},
-                                   {"computer_com_below_hip", w.computer_com_below_hip},
-                                   {"foot_outer_lateral", w.foot_outer_lateral},
-                                   {"leg_inertia_roll", w.leg_inertia_roll}}) {
-    EXPECT_EQ(value, design[key].get<double>()) << key;
-  }
+  EXPECT_NEAR(w.total_mass(), toddler().total_mass(), 1e-5);
+  EXPECT_EQ(w.com_height(), d.com_height());
+  EXPECT_EQ(w.foot_outer_lateral, d.foot_outer_lateral);
+  EXPECT_EQ(w.frontal_radius, 0.36);
+  EXPECT_EQ(w.sagittal_radius, 0.60);
   EXPECT_EQ(w.ramp_slope, 0.027);  // Fig. 4-10's ramp
 }
 

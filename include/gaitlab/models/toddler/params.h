@@ -121,11 +121,17 @@ struct Params {
 /// 0.03 rad with its servos holding zero.
 Params toddler();
 
+/// The design robot before the calibration, which toddler-calibrate starts from (its TOML's
+/// [walker] table, test ToddlerDefaults.TheCalibrationStartsFromTheDesignRobot): legs 0.75 kg
+/// with their centres of mass 14 cm below the hip, a 0.5 kg computer 6 cm below it, feet
+/// Rf 0.30 m, Rs 0.40 m and 10 cm wide, condim 4 contacts, no hip damping, servo kd 0.4.
+Params toddler_design();
+
 /// Toddler on flat ground (ramp_slope = 0), as chapter 5's controllers and learning run it.
 Params toddler_on_flat_ground();
 
-/// The passive walker of 4.5 (Toddler with its ankles locked and no separate computer),
-/// on the 0.027 rad ramp of Fig. 4-10.
+/// The passive walker of 4.5 (Toddler with its ankles locked and no separate computer) on the
+/// 0.027 rad ramp of Fig. 4-10: the design robot with feet of its own (params.cc says why).
 Params passive_walker();
 
 }  // namespace gaitlab::models::walker3d
