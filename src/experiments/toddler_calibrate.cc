@@ -3,11 +3,14 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include <Eigen/SVD>
 
 #include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/io/progress.h"
@@ -135,6 +138,63 @@ double gait_cost(const w3::PassiveGait& g, const Targets& t) {
   if (g.walked == 0) return 100;
   return squared(g.frequency, t.frequency) + squared(g.step_length, t.step_length) +
          squared(g.section_roll_rate, t.section_roll_rate);
+}
+
+// The fit's own uncertainty (issue 13) about stage 1's optimum: the Jacobian J of the four
+// normalised residuals (frequency, step length, x_d, ψ, each over its tolerance; the gait
+// averaged over the starts) with respect to the seven parameters, each in units of its range,
+// by central differences of ±h of the range. Its singular values say how many combinations of
+// the parameters the targets determine (at most four of seven); the diagonal of the resolution
+// matrix V_k V_kᵀ (k: singular values above 1e-3 of the largest) how well each parameter is
+// determined (1 fully, 0 not at all); and 1/|J e_i| × range, the conditional 1σ of parameter i
+// alone (the others held), is the change that raises the cost by one.
+struct Identifiability {
+  Eigen::MatrixXd jacobian;         // 4 × 7
+  Eigen::VectorXd singular_values;  // descending
+  int rank = 0;
+  std::vector<double> resolution, conditional_sigma;  // per parameter; sigma in its unit
+};
+
+Identifiability stage1_identifiability(const w3::Params& base, std::span<const double> z,
+                                       const w3::PassiveGaitSpec& gait, const Targets& t,
+                                       int threads, double h = 0.02) {
+  const auto residuals = [&](const w3::Params& p) {
+    const w3::PassiveGait g = w3::measure_passive_gait(p, gait, threads);
+    if (g.walked == 0) throw std::runtime_error("toddler-calibrate: a perturbed robot stopped");
+    Eigen::Vector4d r;
+    r << (g.frequency - t.frequency.value) / t.frequency.tolerance,
+        (g.step_length - t.step_length.value) / t.step_length.tolerance,
+        (g.section_roll_rate - t.section_roll_rate.value) / t.section_roll_rate.tolerance,
+        (p.tipping_roll() - t.psi.value) / t.psi.tolerance;
+    return r;
+  };
+  const std::size_t n = kStage1.size();
+  Identifiability out;
+  out.jacobian.resize(4, static_cast<Eigen::Index>(n));
+  const w3::Params at = robot_at(base, kStage1, z);
+  for (std::size_t i = 0; i < n; ++i) {
+    const FreeParameter& f = kStage1[i];
+    const double v = f.get(at, base), step = h * (f.hi - f.lo);
+    w3::Params up = at, down = at;
+    f.set(up, v + step, base);
+    f.set(down, v - step, base);
+    out.jacobian.col(static_cast<Eigen::Index>(i)) = (residuals(up) - residuals(down)) / (2 * h);
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(out.jacobian, Eigen::ComputeFullV);
+  out.singular_values = svd.singularValues();
+  const double largest = out.singular_values(0);
+  for (Eigen::Index k = 0; k < out.singular_values.size(); ++k) {
+    out.rank += out.singular_values(k) > 1e-3 * largest ? 1 : 0;
+  }
+  const Eigen::MatrixXd vk = svd.matrixV().leftCols(out.rank);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    out.resolution.push_back(vk.row(c).squaredNorm());
+    const double norm = out.jacobian.col(c).norm();
+    out.conditional_sigma.push_back(norm > 0 ? (kStage1[i].hi - kStage1[i].lo) / norm
+                                             : std::numeric_limits<double>::infinity());
+  }
+  return out;
 }
 
 // Stage 1's cost of one start: its gait's and ψ's.
@@ -311,6 +371,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   // Stage 2 from stage 1's robot: the losses, by CMA-ES on the same trials every evaluation
   // (common random numbers). Each evaluation runs every trial on this rank's threads.
   const w3::Params geometry = robot_at(base, kStage1, r.best_w);
+  const Identifiability id = stage1_identifiability(base, r.best_w, gait, targets, ctx.threads);
   std::vector<double> z2;
   for (const auto& f : kStage2) z2.push_back(from_range(f, f.get(geometry, base)));
   const optimization::Objective J2 = [&](std::span<const double> z) {
@@ -421,6 +482,28 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
         std::string("range [") + short_number(f.lo) + ", " + short_number(f.hi) + "], default " +
         short_number(f.get(base, base));
   }
+  // Stage 1's identifiability: what its four targets determine of its seven parameters.
+  io::CsvTable jac{{"parameter", "frequency", "step_length", "section_roll_rate", "psi",
+                    "resolution", "conditional_sigma"},
+                   {}};
+  for (std::size_t i = 0; i < kStage1.size(); ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    jac.add_row({double(i), id.jacobian(0, c), id.jacobian(1, c), id.jacobian(2, c),
+                 id.jacobian(3, c), id.resolution[i], id.conditional_sigma[i]});
+    const std::string name = std::string("fitted_") + kStage1[i].name;
+    m.add(name + "_resolution", id.resolution[i]).note =
+        "diagonal of the resolution matrix of stage 1's targets: 1 determined, 0 not";
+    m.add(name + "_conditional_sigma", id.conditional_sigma[i], kStage1[i].unit).note =
+        "the change of this parameter alone (the others held) that raises stage 1's cost by one";
+  }
+  ctx.writer->write_csv("jacobian.csv", jac);
+  m.add("stage1_identified_combinations", id.rank).note =
+      "singular values of the residuals' Jacobian above 1e-3 of the largest (of 4 targets, 7 "
+      "parameters): the parameter combinations the targets determine";
+  for (Eigen::Index k = 0; k < id.singular_values.size(); ++k) {
+    m.add("stage1_singular_value_" + std::to_string(k), id.singular_values(k));
+  }
+
   // Every [walker] key the fitted parameters set (the mass split sets two, the inertia three).
   const std::pair<const char*, double w3::Params::*> keys[] = {
       {"frontal_radius", &w3::Params::frontal_radius},

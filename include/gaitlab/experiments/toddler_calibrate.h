@@ -8,8 +8,10 @@
 /// Stage 2, stochastic: the losses (servo damping, rolling friction, hip damping, sole
 /// softness) by CMA-ES with common random numbers against the passive return map's largest
 /// eigenvalue through the thesis's pipeline (0.88), the feedback controller with the thesis's
-/// gains standing (5.3.2), the stand/walk thresholds from rest (4.5) and stage 1's gait. Not
-/// yet fitted: the hobby servo's parameters, the feed-forward target, the 0.035 rad slope.
+/// gains standing (5.3.2), the stand/walk thresholds from rest (4.5) and stage 1's gait. The
+/// fit's own uncertainty: stage 1's identifiability at its optimum (the residuals' Jacobian, its
+/// singular values, each parameter's resolution and conditional 1σ; jacobian.csv). Not yet
+/// fitted: the hobby servo's parameters, the feed-forward target, the 0.035 rad slope.
 #include "gaitlab/experiments/experiment.h"
 
 namespace gaitlab::experiments {
