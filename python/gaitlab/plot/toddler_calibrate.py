@@ -1,5 +1,5 @@
-"""toddler-calibrate: each stage's cost against its evaluations, and each fitted parameter's
-place in its range against the default robot's."""
+"""toddler-calibrate: each stage's cost against its evaluations, each fitted parameter's place
+in its range against the default robot's, and how well stage 1's targets determine each."""
 
 from ._source import plt
 
@@ -35,3 +35,16 @@ def draw(src):
     b.set_title("Fitted parameters")
     b.legend(fontsize=8)
     src.save(fig, "toddler-calibrate.png")
+
+    # Stage 1's identifiability: what its four targets determine of its seven parameters.
+    if src.has("jacobian.csv"):
+        jac = src.csv("jacobian.csv")
+        fig, ax = plt.subplots(figsize=(6, 3.8))
+        k = range(len(jac["resolution"]))
+        ax.barh(list(k), jac["resolution"], color="tab:purple")
+        ax.set_yticks(list(k))
+        ax.set_yticklabels(names[:len(jac["resolution"])])
+        ax.set_xlim(0, 1)
+        ax.set_xlabel("resolution (1: determined by the targets, 0: not)")
+        ax.set_title("Stage 1: 4 targets, 7 parameters")
+        src.save(fig, "toddler-calibrate-identifiability.png")
