@@ -62,10 +62,11 @@ void run_toddler_sensitivity(io::Config& config, RunContext& ctx) {
   m.add("desired_rate", p.learner.learner.desired_rate, "rad/s").note =
       "x_d of the calibrated robot's passive gait, kept for every variant";
 
-  io::CsvTable table{{"parameter", "factor", "value", "median_robot_minutes_to_level_off",
-                      "median_steps_to_level_off", "seeds_levelled_off", "median_steps_to_converge",
-                      "median_robot_minutes_to_converge", "seeds_converged"},
-                     {}};
+  io::CsvTable table{
+      {"parameter", "factor", "value", "median_robot_minutes_to_level_off", "robot_minutes_q25",
+       "robot_minutes_q75", "median_steps_to_level_off", "seeds_levelled_off",
+       "median_steps_to_converge", "median_robot_minutes_to_converge", "seeds_converged"},
+      {}};
   const auto study = [&](int index, double factor, const w3::Params& robot,
                          const std::string& tag) {
     w3::LearningParams q = p;
@@ -74,6 +75,7 @@ void run_toddler_sensitivity(io::Config& config, RunContext& ctx) {
     const LearningTimes t = learning_times(runs, level);
     const double value = index < 0 ? 0.0 : robot.*kParameters[index].field;
     table.add_row({double(index), factor, value, t.median_minutes_to_level_off,
+                   t.minutes_to_level_off_q25, t.minutes_to_level_off_q75,
                    t.median_steps_to_level_off, double(t.levelled_off), t.median_steps_to_converge,
                    t.median_minutes_to_converge, double(t.converged)});
     return t;
@@ -82,7 +84,8 @@ void run_toddler_sensitivity(io::Config& config, RunContext& ctx) {
   auto& b = m.add("calibrated_robot_minutes_to_level_off", base.median_minutes_to_level_off, "min");
   b.thesis = 20;
   b.note = "median over " + std::to_string(p.seeds) + " seeds of " + std::to_string(level.steps) +
-           " steps each";
+           " steps each; the seeds' quartiles " + short_number(base.minutes_to_level_off_q25) +
+           " to " + short_number(base.minutes_to_level_off_q75) + " min";
   for (std::size_t i = 0; i < kParameters.size(); ++i) {
     if (!enabled[i]) continue;
     const Scaled& k = kParameters[i];
@@ -96,7 +99,9 @@ void run_toddler_sensitivity(io::Config& config, RunContext& ctx) {
             t.median_minutes_to_level_off, "min")
           .note = std::string(k.name) + " = " + short_number(robot.*k.field) + " (" +
                   short_number(f) + "× the calibrated), " + std::to_string(t.levelled_off) +
-                  " of " + std::to_string(p.seeds) + " seeds levelled off";
+                  " of " + std::to_string(p.seeds) + " seeds levelled off, quartiles " +
+                  short_number(t.minutes_to_level_off_q25) + " to " +
+                  short_number(t.minutes_to_level_off_q75) + " min";
       if (lo_f == 0 || f < lo_f) lo_f = f, lo_t = t.median_minutes_to_level_off;
       if (f > hi_f) hi_f = f, hi_t = t.median_minutes_to_level_off;
     }

@@ -40,6 +40,7 @@ struct LearningTimes {
   std::vector<double> steps_to_level_off, minutes_to_level_off;  // per seed (level.steps > 0)
   double median_steps_to_converge = 0, median_minutes_to_converge = 0;
   double median_steps_to_level_off = 0, median_minutes_to_level_off = 0;
+  double minutes_to_level_off_q25 = 0, minutes_to_level_off_q75 = 0;  // the seeds' quartiles
   int converged = 0, levelled_off = 0;
 };
 
