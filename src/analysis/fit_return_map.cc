@@ -8,6 +8,7 @@
 
 #include "gaitlab/analysis/fixed_point.h"
 #include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/util/median.h"
 #include "gaitlab/util/random.h"
 
 namespace gaitlab::analysis {
@@ -17,15 +18,6 @@ Eigen::VectorXd mean_of(const Trial& t, std::size_t begin, std::size_t end) {
   Eigen::VectorXd m = Eigen::VectorXd::Zero(t[begin].size());
   for (std::size_t i = begin; i < end; ++i) m += t[i];
   return m / static_cast<double>(end - begin);
-}
-
-// Linear interpolation quantile of sorted values, q in [0, 1].
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
 }  // namespace

@@ -86,10 +86,8 @@ ChangeWalk walk_through_change(const w3::LearningParams& p, const w3::Params& ch
       out.fell = !before.run(dt, robot_controller);
     }
     if (!out.fell) out.fell = !before.run(t_end - t_change - ramp_time, robot_controller);
-    for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
-  } else {
-    for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
   }
+  for (const auto& c : before.crossings()) out.crossings.push_back({c.at.time, c.at.roll_rate});
   if (!out.fell && ramp_time == 0) {
     transfer_state(before, after);
     out.fell = !after.run(t_end - t_change, robot_controller);

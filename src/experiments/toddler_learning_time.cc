@@ -50,17 +50,6 @@ std::pair<int, bool> seed_steps(const w3::LearningParams& p, const LevelOffSpec&
   return {p.max_steps, true};
 }
 
-// The q-quantile of v, interpolating linearly between order statistics (inf counts as largest).
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(at);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  if (v[lo] == v[hi]) return v[lo];
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 }  // namespace
 
 LevelOffSpec read_level_off(io::Config& run) {

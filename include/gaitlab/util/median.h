@@ -1,5 +1,5 @@
 #pragma once
-/// The median of a sample.
+/// The median and the quantiles of a sample.
 #include <algorithm>
 #include <limits>
 #include <vector>
@@ -13,6 +13,19 @@ inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t m = v.size() / 2;
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/// The q-quantile of v, q in [0, 1], interpolating linearly between order statistics; NaN when
+/// empty. Infinite entries count as the largest values (equal neighbours are not interpolated,
+/// so two infinities give infinity).
+inline double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(at);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  if (v[lo] == v[hi]) return v[lo];
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
 }  // namespace gaitlab

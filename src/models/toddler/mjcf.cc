@@ -1,6 +1,7 @@
 #include "gaitlab/models/toddler/mjcf.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -93,7 +94,8 @@ std::vector<Eigen::Vector3d> sole_vertices(const Params& p, bool left) {
 std::string make_mjcf(const Params& p) {
   p.validate();
   Xml x;
-  const double g = p.gravity, s = p.ramp_slope;
+  const double s = p.ramp_slope;
+  const std::array<double, 3> g = p.tilted_gravity();
   const double w = p.hip_width / 2;  // each leg's centreline from the midline
   const double ha = p.ankle_height, hh = p.hip_height;
   // Sliding, torsional and rolling friction of the soles and the floor (MuJoCo takes the
@@ -110,9 +112,8 @@ std::string make_mjcf(const Params& p) {
               : "")
     << " -->\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-    << "  <option timestep=\"" << p.timestep << "\" gravity=\""
-    << vec3(g * std::sin(s), 0, -g * std::cos(s)) << "\" integrator=\"Euler\" noslip_iterations=\""
-    << p.noslip_iterations << "\"/>\n"
+    << "  <option timestep=\"" << p.timestep << "\" gravity=\"" << vec3(g[0], g[1], g[2])
+    << "\" integrator=\"Euler\" noslip_iterations=\"" << p.noslip_iterations << "\"/>\n"
     << "  <size nconmax=\"50\" njmax=\"200\"/>\n"
     << "  <default>\n"
     << "    <geom contype=\"0\" conaffinity=\"0\" solref=\"" << p.sole_time_constant << ' '

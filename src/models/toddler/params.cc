@@ -81,6 +81,10 @@ void Params::validate() const {
 
 double Params::total_mass() const { return 2 * (leg_mass + foot_mass + arm_mass) + computer_mass; }
 
+std::array<double, 3> Params::tilted_gravity() const {
+  return {gravity * std::sin(ramp_slope), 0.0, -gravity * std::cos(ramp_slope)};
+}
+
 double Params::inner_edge_lateral() const { return frontal_radius * std::sin(inner_edge_angle); }
 
 double Params::outer_edge_roll() const { return std::asin(foot_outer_lateral / frontal_radius); }

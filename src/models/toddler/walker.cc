@@ -1,6 +1,7 @@
 #include "gaitlab/models/toddler/walker.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "gaitlab/models/require_parameter.h"
@@ -145,10 +146,8 @@ void Walker::set_ramp_slope(double slope) {
   require_finite_parameter(slope > -0.2 && slope < 0.2, "walker3d", "ramp_slope", slope,
                            "(-0.2, 0.2) rad");
   params_.ramp_slope = slope;
-  const double g = params_.gravity;
-  model_->opt.gravity[0] = g * std::sin(slope);
-  model_->opt.gravity[1] = 0;
-  model_->opt.gravity[2] = -g * std::cos(slope);
+  const std::array<double, 3> g = params_.tilted_gravity();
+  std::copy(g.begin(), g.end(), model_->opt.gravity);
 }
 
 void Walker::drive_servos() {

@@ -9,6 +9,7 @@
 /// i.e. models/curved_foot/foot_surface.h turned sole-down: in the frontal plane the feet are
 /// one arc of radius Rf centred on the midline, cut away between the inner edges at arc angle
 /// ±φ.
+#include <array>
 #include <string>
 
 #include "gaitlab/models/toddler/hobby_servo.h"
@@ -100,6 +101,10 @@ struct Params {
 
   /// The robot's total mass [kg].
   double total_mass() const;
+
+  /// Gravity tilted by the ramp: (g sin γ, 0, −g cos γ) [m/s²], downhill along +x (the MJCF's
+  /// option and Walker::set_ramp_slope).
+  std::array<double, 3> tilted_gravity() const;
 
   /// The lateral position of a foot's inner edge from the midline, Rf sin φ [m].
   double inner_edge_lateral() const;
