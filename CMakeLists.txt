@@ -164,6 +164,17 @@ file(GLOB_RECURSE GAITLAB_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS
 file(GLOB_RECURSE GAITLAB_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/bridge/*.cc)
 file(GLOB_RECURSE GAITLAB_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/report/*.cc)
 
+# The hopper network's AVX2/FMA build (include/gaitlab/models/hopper/network_kernel.h): one file
+# compiled for AVX2, called only where the CPU has it (a run-time check), on x86-64 only.
+set(GAITLAB_NETWORK_AVX2_SOURCE ${CMAKE_SOURCE_DIR}/src/models/hopper/network_kernel_avx2.cc)
+list(REMOVE_ITEM GAITLAB_CORE_SOURCES ${GAITLAB_NETWORK_AVX2_SOURCE})
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  list(APPEND GAITLAB_CORE_SOURCES ${GAITLAB_NETWORK_AVX2_SOURCE})
+  set_source_files_properties(${GAITLAB_NETWORK_AVX2_SOURCE} PROPERTIES COMPILE_OPTIONS
+                              "-mavx2;-mfma")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/models/hopper/network_kernel.cc
+                              PROPERTIES COMPILE_DEFINITIONS GAITLAB_NETWORK_AVX2)
+endif()
 gaitlab_layer(gaitlab_core SOURCES ${GAITLAB_CORE_SOURCES}
               DEPENDS Eigen3::Eigen Threads::Threads)
 gaitlab_layer(gaitlab_io SOURCES ${GAITLAB_IO_SOURCES} ${GAITLAB_MODEL_IO_SOURCES}

@@ -8,6 +8,7 @@ file(GLOB GAITLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 if(GAITLAB_BENCH_SOURCES)
   add_executable(gaitlab_bench ${GAITLAB_BENCH_SOURCES})
   target_include_directories(gaitlab_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(gaitlab_bench PRIVATE GAITLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(gaitlab_bench PRIVATE gaitlab_experiments benchmark::benchmark Boost::boost)
 endif()
 

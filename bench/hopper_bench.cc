@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "gaitlab/models/hopper/outputs.h"
 #include "gaitlab/models/hopper/task.h"
 #include "gaitlab/parallel/parallel_for.h"
 #include "gaitlab/sim/simulate.h"
@@ -64,12 +65,23 @@ std::vector<double> small_weights(std::size_t n) {
   return w;
 }
 
-// range(0): threads; range(1): 0 for w = 0, 1 for a random small w (N(0, 0.05²) weights).
+// The weights hopper-search committed (experiments/data/hopper-weights.json): the network as
+// the figures run it, whose rollouts mostly last the whole horizon.
+std::vector<double> committed_weights(const HopperTask& task) {
+  return gaitlab::experiments::read_hopper_weights(
+             "bench", GAITLAB_SOURCE_DIR "/experiments/data/hopper-weights.json",
+             task.options().network)
+      .weights;
+}
+
+// range(0): threads; range(1): 0 for w = 0, 1 for a random small w (N(0, 0.05²) weights), 2 for
+// the committed weights.
 void BM_HopperRollouts(benchmark::State& state) {
   const HopperTask task;
   const int threads = static_cast<int>(state.range(0));
-  const std::vector<double> w =
-      state.range(1) ? small_weights(task.parameter_count()) : std::vector<double>{};
+  const std::vector<double> w = state.range(1) == 2   ? committed_weights(task)
+                                : state.range(1) == 1 ? small_weights(task.parameter_count())
+                                                      : std::vector<double>{};
   const auto& ics = drops();
   std::vector<HopperRollout> out(ics.size());
   for (auto _ : state) {
@@ -90,7 +102,7 @@ void BM_HopperRollouts(benchmark::State& state) {
   if (state.range(1) == 0) accuracy_counters(state, out);
 }
 BENCHMARK(BM_HopperRollouts)
-    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgsProduct({{1, 2}, {0, 1, 2}})
     ->ArgNames({"threads", "w"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
+
 #include "../../support/tight_options.h"
 #include "gaitlab/control/controlled_model.h"
 #include "gaitlab/sim/simulate.h"
@@ -40,6 +42,29 @@ double energy_change(const HopperParameters& p, double offset, double counted_of
   // The stop engages and releases many times (a kink in the force, none in the energy).
   EXPECT_NE(x0.leg_length(), r.x.leg_length());
   return h.energy(r.x, counted_offset) - h.energy(x0, counted_offset);
+}
+
+// The written-out mass matrix and right-hand side equal the Jacobian products of the Lagrangian
+// (hopper.h's file comment), in flight, in contact and against the stop, for any input, and the
+// Schur-complement solve gives what a Cholesky solve of M gives.
+TEST(Hopper, WrittenOutDynamicsTermsAreTheJacobianProducts) {
+  const Hopper h;
+  Hopper::State x = tumbling_state();
+  for (int k = 0; k < 50; ++k) {
+    for (int i = 0; i < 10; ++i) x[i] += 0.37 * std::sin(1.7 * k + i);
+    x[1] = 0.2 * std::cos(0.9 * k);  // above and below the ground
+    x[4] = 1.0 + 0.1 * std::sin(1.3 * k);
+    const Hopper::Input u(3 * std::sin(k), 0.05 * std::cos(k), 20 * std::sin(2.0 * k));
+    Hopper::Mat5 m, m_ref;
+    Hopper::Vec5 rhs, rhs_ref;
+    h.dynamics_terms(x, u, m, rhs);
+    h.dynamics_terms_from_jacobians(x, u, m_ref, rhs_ref);
+    EXPECT_LT((m - m_ref).norm(), 1e-12 * m_ref.norm()) << k;
+    EXPECT_LT((rhs - rhs_ref).norm(), 1e-12 * (1 + rhs_ref.norm())) << k;
+    const Hopper::Vec5 qdd = h.accelerations(x, u);
+    const Hopper::Vec5 qdd_ref = m_ref.llt().solve(rhs_ref);
+    EXPECT_LT((qdd - qdd_ref).norm(), 1e-11 * (1 + qdd_ref.norm())) << k;
+  }
 }
 
 TEST(Hopper, EnergyIsConservedAtAFixedSetPointWithoutGroundOrStopDamping) {

@@ -26,81 +26,22 @@
 /// the rollouts of a controller that spins the body through 360°, as the thesis's learned one
 /// does. (With body_radius = 0 a robot whose leg lies flat makes its foot chatter on the
 /// ground for thousands of tiny contacts before the hip lands: the envelope ends it first.)
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
 
 #include "gaitlab/models/hopper/hopper.h"
+#include "gaitlab/models/hopper/network.h"
 #include "gaitlab/models/hopper/raibert_controller.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/state.h"
 
 namespace gaitlab::models {
-
-/// The augmenting network π_w (thesis 6.3): 9 scaled inputs (z_ft, θ, φ, r, ẋ_ft, ż_ft, θ̇, φ̇,
-/// ṙ), `hidden` tanh units, 2 linear outputs scaled to (τ [N m], F [N]): a hip torque and a
-/// force along the leg (Hopper's u[0] and u[2]), added to Raibert's commands (6.3:
-/// u = π_raibert + π_w). The leg output is a force, not a further set-point offset: a
-/// set-point that moves continuously with the state (r and ṙ are inputs) lets the stop move
-/// with the leg, and the stop damper's jump then holds the leg in a sliding mode on it (with
-/// an offset output, the weights CMA-ES found ended 22 of 50 fresh drops in Zeno chatter).
-/// The thesis calls u_1 "the linear force from the pneumatic spring". Its weights use the
-/// layout of
-/// control::Mlp(9, hidden, 2): W1 (hidden × 9, column-major), b1, W2 (2 × hidden,
-/// column-major), b2; 12·hidden + 2 values (302 for the thesis's 25). w = 0 gives u = 0
-/// exactly, so the zero vector is the plain Raibert controller. The thesis squashes the outputs
-/// with a sigmoid to the actuator range; a linear output layer keeps π_0 = 0 (a sigmoid's
-/// zero-weight output is ½, not 0).
-struct HopperNetwork {
-  static constexpr int kInputs = 9;
-  static constexpr int kOutputs = 2;
-  int hidden = 25;           // tanh units, >= 1
-  double torque_scale = 50;  // τ per unit output [N m], > 0
-  double force_scale = 200;  // F per unit output [N], > 0
-
-  /// Number of weights: hidden·(9 + 1) + 2·(hidden + 1).
-  std::size_t parameter_count() const {
-    return static_cast<std::size_t>(hidden * (kInputs + 1) + kOutputs * (hidden + 1));
-  }
-  /// Throws std::invalid_argument naming the first field out of range.
-  void validate() const {
-    require_parameter(hidden >= 1 && hidden <= 10000, "Hopper network", "hidden", hidden,
-                      "[1, 10000]");
-    require_finite_parameter(torque_scale > 0, "Hopper network", "torque_scale", torque_scale,
-                             "(0, inf)");
-    require_finite_parameter(force_scale > 0, "Hopper network", "force_scale", force_scale,
-                             "(0, inf)");
-  }
-  /// The inputs, shifted and scaled so that hopping keeps most of them in [−1, 1].
-  static Eigen::Matrix<double, kInputs, 1> inputs(const Hopper::State& x) {
-    Eigen::Matrix<double, kInputs, 1> in;
-    in << x.foot_z() - 1.0, x.leg_angle() / M_PI, x.body_angle() / M_PI,
-        (x.leg_length() - 0.9) / 0.1, x.foot_x_rate() / 3, x.foot_z_rate() / 5,
-        x.leg_angle_rate() / 10, x.body_angle_rate() / 5, x.leg_length_rate() / 2;
-    return in;
-  }
-  /// π_w(x) for weights w (w.size() == parameter_count()); allocation-free.
-  Hopper::Input operator()(std::span<const double> w, const Hopper::State& x) const {
-    const auto in = inputs(x);
-    const std::size_t h = static_cast<std::size_t>(hidden);
-    const double* w1 = w.data();
-    const double* b1 = w1 + h * kInputs;
-    const double* w2 = b1 + h;
-    const double* b2 = w2 + h * kOutputs;
-    double y0 = b2[0], y1 = b2[1];
-    for (std::size_t j = 0; j < h; ++j) {
-      double a = b1[j];
-      for (std::size_t i = 0; i < kInputs; ++i) a += w1[i * h + j] * in[static_cast<int>(i)];
-      const double z = std::tanh(a);
-      y0 += w2[2 * j] * z;
-      y1 += w2[2 * j + 1] * z;
-    }
-    return {torque_scale * y0, 0, force_scale * y1};
-  }
-};
 
 /// The running cost of thesis 6.3, g = ½(y − y_d)² + (1 − cos(φ − φ_d)) + ½(ẋ − ẋ_d)², with y
 /// and ẋ the body COM's height and forward speed. The attitude term is 6.3's ½(φ − φ_d)² to
@@ -159,8 +100,10 @@ class HopperLoop {
       sim::Crossing::kRising,  sim::Crossing::kFalling, sim::Crossing::kRising,
       sim::Crossing::kFalling, sim::Crossing::kFalling};
 
-  /// `weights` empty (plain Raibert) or of network.parameter_count() values; it is not copied
-  /// and must outlive the loop. Throws std::invalid_argument for a wrong size or bad gains.
+  /// `weights` empty (plain Raibert) or of network.parameter_count() values. A network of at
+  /// most PackedHopperNetwork::kHidden units is copied into its packed form; a larger one is
+  /// not copied, and `weights` must then outlive the loop. Throws std::invalid_argument for a
+  /// wrong size or bad gains.
   HopperLoop(const Hopper& hopper, const RaibertGains& gains, RaibertForm form,
              const HopperCost& cost, const HopperNetwork& network,
              std::span<const double> weights = {})
@@ -172,6 +115,7 @@ class HopperLoop {
                                   " weights given; the network takes " +
                                   std::to_string(net_.parameter_count()));
     }
+    if (!weights_.empty() && PackedHopperNetwork::fits(net_)) packed_.emplace(net_, weights_);
   }
 
   const Hopper& hopper() const { return hopper_; }
@@ -328,7 +272,11 @@ class HopperLoop {
   Hopper::Input control(const State& x, const Hopper::State& p, double speed) const {
     const double ts = gains_.constant_stance_time ? gains_.stance_time : x.stance_time();
     Hopper::Input u = raibert_control(gains_, phase(x), ts, p, speed);
-    if (!weights_.empty()) u += net_(weights_, p);
+    if (packed_) {
+      u += (*packed_)(p);
+    } else if (!weights_.empty()) {
+      u += net_(weights_, p);
+    }
     return u;
   }
 
@@ -338,6 +286,7 @@ class HopperLoop {
   HopperCost cost_;
   HopperNetwork net_;
   std::span<const double> weights_;
+  std::optional<PackedHopperNetwork> packed_;
 };
 
 }  // namespace gaitlab::models

@@ -54,7 +54,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "gaitlab/models/require_parameter.h"
@@ -199,6 +198,38 @@ class Hopper {
     const double r = x.leg_length();
     const double st = tr.st, ct = tr.ct, sp = tr.sp, cp = tr.cp;
     const double l1 = p_.foot_to_leg_com, l2 = p_.hip_to_body_com;
+    const double ml = p_.leg_mass, mb = p_.body_mass, g = p_.gravity;
+    // M = m_l J_lᵀJ_l + m J_bᵀJ_b + diag(0, 0, J_l, J, 0) written out, with
+    //   J_l = [1 0 l1 cθ 0 0; 0 1 −l1 sθ 0 0],  J_b = [1 0 r cθ l2 cφ sθ; 0 1 −r sθ −l2 sφ cθ];
+    // J_b's columns θ and r are orthogonal, so M(2, 4) = 0 (tests/models/hopper/hopper_test.cc
+    // checks M against the Jacobian products).
+    const double lever = ml * l1 + mb * r;  // Σ m·(distance of its COM from the foot) for θ
+    const double m_total = ml + mb;
+    const double m23 = mb * r * l2 * (ct * cp + st * sp);  // m r l2 cos(θ − φ)
+    const double m34 = mb * l2 * (st * cp - ct * sp);      // m l2 sin(θ − φ)
+    m << m_total, 0, lever * ct, mb * l2 * cp, mb * st,    //
+        0, m_total, -lever * st, -mb * l2 * sp, mb * ct,   //
+        lever * ct, -lever * st, ml * l1 * l1 + mb * r * r + p_.leg_inertia, m23, 0,  //
+        mb * l2 * cp, -mb * l2 * sp, m23, mb * l2 * l2 + p_.body_inertia, m34,        //
+        mb * st, mb * ct, 0, m34, mb;
+    const double td = x.leg_angle_rate(), pd = x.body_angle_rate(), rd = x.leg_length_rate();
+    // −m_l J̇_l q̇ − m J̇_b q̇ − gravity, mapped through J_lᵀ and J_bᵀ.
+    const double flx = ml * l1 * td * td * st, flz = ml * (l1 * td * td * ct - g);
+    const double fbx = -mb * (2 * rd * td * ct - r * td * td * st - l2 * pd * pd * sp);
+    const double fbz = -mb * (-2 * rd * td * st - r * td * td * ct - l2 * pd * pd * cp + g);
+    const Eigen::Vector2d fg = ground_force(x);
+    rhs << flx + fbx + fg.x(), flz + fbz + fg.y(),
+        l1 * (ct * flx - st * flz) + r * (ct * fbx - st * fbz) + u[0],
+        l2 * (cp * fbx - sp * fbz) - u[0], st * fbx + ct * fbz + leg_force(x, u[1]) + u[2];
+  }
+
+  /// The same terms from the Jacobian products of the file comment, for tests of the
+  /// written-out form above.
+  void dynamics_terms_from_jacobians(const State& x, const Input& u, Mat5& m, Vec5& rhs) const {
+    const HopperTrig tr = trig(x);
+    const double r = x.leg_length();
+    const double st = tr.st, ct = tr.ct, sp = tr.sp, cp = tr.cp;
+    const double l1 = p_.foot_to_leg_com, l2 = p_.hip_to_body_com;
     Eigen::Matrix<double, 2, 5> jl, jb;
     jl << 1, 0, l1 * ct, 0, 0, 0, 1, -l1 * st, 0, 0;
     jb << 1, 0, r * ct, l2 * cp, st, 0, 1, -r * st, -l2 * sp, ct;
@@ -226,11 +257,31 @@ class Hopper {
   /// q̈ (5 accelerations) at state x under input u.
   Vec5 accelerations(const State& x, const Input& u) const { return accelerations(x, trig(x), u); }
   /// As above with tr == trig(x).
+  /// M's foot block is (m + m_l)·I with no coupling between x_ft and z_ft, so the solve
+  /// eliminates the foot coordinates and factors the 3×3 Schur complement S (SPD, as M is) by
+  /// LDLᵀ; tests/models/hopper/hopper_test.cc compares it with a Cholesky solve of M.
   Vec5 accelerations(const State& x, const HopperTrig& tr, const Input& u) const {
     Mat5 m;
     Vec5 rhs;
     dynamics_terms(x, tr, u, m, rhs);
-    return m.llt().solve(rhs);  // M is SPD: Cholesky without pivoting
+    const double inv_mass = 1 / m(0, 0);
+    const Eigen::Matrix<double, 3, 2> c = m.block<3, 2>(2, 0);  // coupling of (θ, φ, r) to the foot
+    const Eigen::Matrix3d sc = m.block<3, 3>(2, 2) - inv_mass * c * c.transpose();
+    const Eigen::Vector3d b = rhs.tail<3>() - inv_mass * c * rhs.head<2>();
+    const double d0 = sc(0, 0);
+    const double l10 = sc(1, 0) / d0, l20 = sc(2, 0) / d0;
+    const double d1 = sc(1, 1) - l10 * l10 * d0;
+    const double l21 = (sc(2, 1) - l20 * l10 * d0) / d1;
+    const double d2 = sc(2, 2) - l20 * l20 * d0 - l21 * l21 * d1;
+    const double y0 = b[0], y1 = b[1] - l10 * y0, y2 = b[2] - l20 * y0 - l21 * y1;
+    const double a2 = y2 / d2;
+    const double a1 = y1 / d1 - l21 * a2;
+    const double a0 = y0 / d0 - l10 * a1 - l20 * a2;
+    const Eigen::Vector3d ab(a0, a1, a2);
+    Vec5 qdd;
+    qdd.head<2>() = inv_mass * (rhs.head<2>() - c.transpose() * ab);
+    qdd.tail<3>() = ab;
+    return qdd;
   }
 
   /// ẋ = f(x, u); the anchor x_td has zero rate.
