@@ -129,23 +129,16 @@ BENCHMARK(BM_HopperRolloutsTolerance)
 // Fixed-step RK4 (events still located on its dense output) at step range(0)·1e-4 s (1e-4 s is
 // the step the thesis's footnote quotes), on one thread.
 void BM_HopperRolloutsRk4(benchmark::State& state) {
-  const HopperTask task;
   const double h = 1e-4 * static_cast<double>(state.range(0));
-  const auto loop = task.loop({});
-  auto o = task.simulation_options();
-  o.integrator.method = gaitlab::sim::Method::kRungeKutta4;
-  o.integrator.adaptive = false;
-  o.integrator.fixed_step = h;
+  HopperTaskOptions o;
+  o.method = gaitlab::sim::Method::kRungeKutta4;
+  o.fixed_step = h;
   o.max_steps = 10'000'000;
+  const HopperTask task(o);
   const auto& ics = drops();
   std::vector<HopperRollout> out(kAccuracyDrops);
   for (auto _ : state) {
-    for (std::size_t k = 0; k < kAccuracyDrops; ++k) {
-      const auto r = gaitlab::sim::simulate(loop, loop.initial(task.initial_state(ics[k])), 0.0, o);
-      out[k].duration = r.t;
-      out[k].fell = r.status == gaitlab::sim::Status::kTerminatedByModel;
-      out[k].steps = static_cast<std::size_t>(r.steps);
-    }
+    for (std::size_t k = 0; k < kAccuracyDrops; ++k) out[k] = task.rollout({}, ics[k]);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(kAccuracyDrops));

@@ -33,6 +33,17 @@ HopperTask::HopperTask(HopperTaskOptions options) : options_(options), hopper_(o
   models::require_finite_parameter(
       options_.event_tolerance >= 1e-13 && options_.event_tolerance <= 1e-3, kName,
       "event_tolerance", options_.event_tolerance, "[1e-13, 1e-3]");
+  const bool known_method = options_.method == sim::Method::kDormandPrince45 ||
+                            options_.method == sim::Method::kDormandPrince853 ||
+                            options_.method == sim::Method::kRungeKutta4;
+  models::require_parameter(known_method, kName, "method", static_cast<double>(options_.method),
+                            "{0 (DP5), 1 (RK4), 2 (DOP853)}");
+  models::require_finite_parameter(
+      options_.fixed_step >= 0 && options_.fixed_step <= options_.horizon, kName, "fixed_step",
+      options_.fixed_step, "[0, horizon]");
+  models::require_parameter(options_.method != sim::Method::kRungeKutta4 || options_.fixed_step > 0,
+                            kName, "fixed_step (kRungeKutta4 needs a fixed step)",
+                            options_.fixed_step, "(0, horizon]");
   models::require_parameter(options_.max_steps >= 1, kName, "max_steps",
                             static_cast<double>(options_.max_steps), "[1, inf)");
   models::require_finite_parameter(options_.drop_height > 0, kName, "drop_height",
@@ -54,7 +65,12 @@ models::HopperLoop HopperTask::loop(std::span<const double> w) const {
 sim::SimulationOptions HopperTask::simulation_options() const {
   sim::SimulationOptions o;
   o.t_final = options_.horizon;
+  o.integrator.method = options_.method;
   o.integrator.rtol = o.integrator.atol = options_.tolerance;
+  if (options_.fixed_step > 0) {
+    o.integrator.adaptive = false;
+    o.integrator.fixed_step = options_.fixed_step;
+  }
   o.events.time_tolerance = options_.event_tolerance;
   o.max_steps = options_.max_steps;
   o.sampling = sim::Sampling::kNone;

@@ -186,6 +186,38 @@ TEST(HopperTask, ConvergesAsTheToleranceTightens) {
   EXPECT_LT(e6, 0.1);
 }
 
+// HopperTaskOptions::method: DOP853 is another integrator of the same rollout, so at a tight
+// tolerance it ends where Dormand–Prince 5(4) does (fall or horizon, the time and the cost);
+// fixed-step RK4 at the thesis's 1e-4 s step comes close too.
+TEST(HopperTask, Dop853AndRk4RolloutsAgreeWithDormandPrince) {
+  auto task_with = [](sim::Method m, double tol, double h) {
+    HopperTaskOptions o;
+    o.method = m;
+    o.tolerance = o.event_tolerance = tol;
+    o.fixed_step = h;
+    o.max_steps = 10'000'000;
+    return HopperTask(o);
+  };
+  const HopperTask dp5 = task_with(sim::Method::kDormandPrince45, 1e-11, 0);
+  const HopperTask dop853 = task_with(sim::Method::kDormandPrince853, 1e-11, 0);
+  const HopperTask rk4 = task_with(sim::Method::kRungeKutta4, 1e-9, 1e-4);
+  EXPECT_EQ(dop853.simulation_options().integrator.method, sim::Method::kDormandPrince853);
+  EXPECT_FALSE(rk4.simulation_options().integrator.adaptive);
+  auto ics = dp5.sample_initial_conditions(4, 1);
+  ics.push_back({0.2, 0.1, 2.5});
+  for (const auto& ic : ics) {
+    const HopperRollout a = dp5.rollout({}, ic), b = dop853.rollout({}, ic),
+                        c = rk4.rollout({}, ic);
+    ASSERT_FALSE(a.budget_hit);
+    EXPECT_EQ(a.fell, b.fell);
+    EXPECT_NEAR(a.duration, b.duration, 1e-7);
+    EXPECT_NEAR(a.cost, b.cost, 1e-6);
+    EXPECT_EQ(a.fell, c.fell);
+    EXPECT_NEAR(a.duration, c.duration, 1e-3);
+    EXPECT_NE(a.steps, b.steps);  // really another integrator
+  }
+}
+
 TEST(HopperTask, RejectsOptionsOutOfRange) {
   HopperTaskOptions o;
   o.horizon = -1;
@@ -195,6 +227,16 @@ TEST(HopperTask, RejectsOptionsOutOfRange) {
   EXPECT_THROW(HopperTask{o}, std::invalid_argument);
   o = HopperTaskOptions{};
   o.network.hidden = 0;
+  EXPECT_THROW(HopperTask{o}, std::invalid_argument);
+  o = HopperTaskOptions{};
+  o.method = sim::Method::kRungeKutta4;  // no error estimate: needs a fixed step
+  EXPECT_THROW(HopperTask{o}, std::invalid_argument);
+  o.fixed_step = 1e-4;
+  EXPECT_NO_THROW(HopperTask{o});
+  o.fixed_step = -1e-4;
+  EXPECT_THROW(HopperTask{o}, std::invalid_argument);
+  o = HopperTaskOptions{};
+  o.method = static_cast<sim::Method>(7);
   EXPECT_THROW(HopperTask{o}, std::invalid_argument);
 }
 

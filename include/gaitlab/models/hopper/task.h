@@ -5,9 +5,10 @@
 ///
 /// A rollout is deterministic (same weights and initial condition give the same result, bit
 /// for bit, on any thread), const and thread-safe, and allocation-free in its integration
-/// loop. It integrates the closed loop models::HopperLoop with Dormand–Prince 5(4), every
-/// contact, leg-stop and controller phase switch located as an event; it ends at a fall, and
-/// its steps are bounded (max_steps) so that contact chatter cannot make it crawl.
+/// loop. It integrates the closed loop models::HopperLoop with Dormand–Prince 5(4) (or DOP853,
+/// or fixed-step RK4: HopperTaskOptions::method), every contact, leg-stop and controller phase
+/// switch located as an event; it ends at a fall, and its steps are bounded (max_steps) so
+/// that contact chatter cannot make it crawl.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -53,10 +54,18 @@ struct HopperTaskOptions {
   models::HopperCost cost;
   models::HopperNetwork network;  // π_w's shape and output scales
   double horizon = 5;             // T [s], > 0
-  // Dormand–Prince rtol = atol, in [1e-13, 1e-2]. At 1e-4, over 400 drops of 6.4 against
-  // 1e-10: the same fall / no-fall outcome for all, cost error mean 1.4e-3, max 0.05.
+  // The adaptive integrator's rtol = atol, in [1e-13, 1e-2]. At 1e-4 (Dormand–Prince), over
+  // 400 drops of 6.4 against 1e-10: the same fall / no-fall outcome for all, cost error mean
+  // 1.4e-3, max 0.05.
   double tolerance = 1e-4;
-  double event_tolerance = 1e-9;    // event location [s], in [1e-13, 1e-3]
+  double event_tolerance = 1e-9;  // event location [s], in [1e-13, 1e-3]
+  // The integrator. Dormand–Prince 5(4), the default, is what every stored result ran;
+  // kDormandPrince853 (Hairer's DOP853) adapts at the same `tolerance`; kRungeKutta4 has no
+  // error estimate and needs fixed_step > 0. Events are located on each one's dense output.
+  sim::Method method = sim::Method::kDormandPrince45;
+  // 0: adaptive steps at `tolerance`; > 0: fixed steps of this size [s] (any method; the
+  // tolerance is then unused). In [0, horizon].
+  double fixed_step = 0;
   std::int64_t max_steps = 200000;  // step budget per rollout, >= 1
   double drop_height = 2.5;         // COM height of sample_initial_conditions' drops [m], > 0
 };
