@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Work-precision diagrams (issue 15): achieved error against CPU time per map evaluation, one
-PNG per problem, one curve per method, from the CSVs of gaitlab_work_precision --csv and
-bench/peers/work_precision_scipy.py (same columns); rows that did not return are left out. And
-summary.md: at each decade of error 1e-4 … 1e-11, gaitlab's fastest method against the fastest
-peer, times interpolated log-log at that error.
+PNG per problem, one curve per method, from the CSVs of gaitlab_work_precision --csv,
+bench/peers/work_precision_scipy.py and gaitlab_bench hopper-work-precision --csv (same
+columns; the hopper's error is the mean fall-time error [s] and its time is per rollout); rows
+that did not return are left out. And summary.md: at each decade of error 1e-4 … 1e-11 (the
+hopper 1e-2 … 1e-11), gaitlab's fastest method against the fastest peer, times interpolated
+log-log at that error.
 
   /usr/bin/python3 bench/work_precision/plot.py OUT_DIR CSV [CSV...]
 """
@@ -35,15 +37,31 @@ def time_at_error(pts, error):
     return None
 
 
+# How each problem's axes read; the maps' default, the hopper's (gaitlab_bench
+# hopper-work-precision) its own. "decades": the summary's errors 10^-k.
+AXES = {
+    "hopper rollouts": {
+        "x": "mean |fall time − reference| [s] over 200 drops (reference DOP853 at 1e-13)",
+        "y": "CPU time per rollout [µs]",
+        "decades": range(2, 12),
+    },
+}
+DEFAULT_AXES = {
+    "x": "achieved error (max-norm against DOP853 at 1e-14)",
+    "y": "CPU time per map evaluation [µs]",
+    "decades": range(4, 12),
+}
+
+
 def summary(curves):
-    """Markdown: at each decade of error from 1e-4 to 1e-11, gaitlab's fastest method against
-    the fastest peer (times interpolated at that error)."""
+    """Markdown: at each decade of error (1e-4 to 1e-11; the hopper 1e-2 to 1e-11), gaitlab's
+    fastest method against the fastest peer (times interpolated at that error)."""
     lines = []
     for problem, methods in curves.items():
         lines += ["", "#### " + problem, "",
                   "| error | gaitlab's fastest | µs | fastest peer | µs | peer / gaitlab |",
                   "|---|---|---|---|---|---|"]
-        for k in range(4, 12):
+        for k in AXES.get(problem, DEFAULT_AXES)["decades"]:
             error = 10.0 ** -k
             best = {True: None, False: None}
             for method, pts in methods.items():
@@ -79,8 +97,9 @@ def main():
             gaitlab = method.startswith("gaitlab")
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-" if gaitlab else "s--",
                       label=method, linewidth=2 if gaitlab else 1, markersize=4)
-        ax.set_xlabel("achieved error (max-norm against DOP853 at 1e-14)")
-        ax.set_ylabel("CPU time per map evaluation [µs]")
+        axes = AXES.get(problem, DEFAULT_AXES)
+        ax.set_xlabel(axes["x"])
+        ax.set_ylabel(axes["y"])
         ax.set_title("Work-precision: " + problem)
         ax.invert_xaxis()
         ax.grid(True, which="both", alpha=0.3)
