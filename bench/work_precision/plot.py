@@ -38,18 +38,27 @@ def time_at_error(pts, error):
 
 
 # How each problem's axes read; the maps' default, the hopper's (gaitlab_bench
-# hopper-work-precision) its own. "decades": the summary's errors 10^-k.
+# hopper-work-precision) its own. "decades": the summary's errors 10^-k. "in_order": draw the
+# curve through the points in the CSV's (setting) order, not sorted by error, and label each
+# point with its setting (the hopper's error is not monotone in the tolerance). "or_better":
+# the summary's time of a method at an error is the smaller of the interpolated time and that of
+# its fastest point at least that accurate (marked "≤"; also where the error is outside the
+# method's range), i.e. the cost of reaching that error or better.
 AXES = {
     "hopper rollouts": {
-        "x": "mean |fall time − reference| [s] over 200 drops (reference DOP853 at 1e-13)",
+        "x": "mean |fall time − reference| [s] over 200 drops (reference DOP853 at 3e-12)",
         "y": "CPU time per rollout [µs]",
         "decades": range(2, 12),
+        "in_order": True,
+        "or_better": True,
     },
 }
 DEFAULT_AXES = {
     "x": "achieved error (max-norm against DOP853 at 1e-14)",
     "y": "CPU time per map evaluation [µs]",
     "decades": range(4, 12),
+    "in_order": False,
+    "or_better": False,
 }
 
 
@@ -64,11 +73,15 @@ def summary(curves):
         for k in AXES.get(problem, DEFAULT_AXES)["decades"]:
             error = 10.0 ** -k
             best = {True: None, False: None}
+            or_better = AXES.get(problem, DEFAULT_AXES)["or_better"]
             for method, pts in methods.items():
-                t = time_at_error(pts, error)
+                name, t = method, time_at_error([p[:2] for p in pts], error)
+                better = [p[1] for p in pts if p[0] <= error]
+                if or_better and better and (t is None or min(better) < t):
+                    name, t = method + " (≤)", min(better)
                 mine = method.startswith("gaitlab")
                 if t is not None and (best[mine] is None or t < best[mine][1]):
-                    best[mine] = (method, t)
+                    best[mine] = (name, t)
             g, q = best[True], best[False]
             cell = lambda b: ("–", "–") if b is None else (b[0], "%.2f" % b[1])  # noqa: E731
             ratio = "%.2f" % (q[1] / g[1]) if g and q else "–"
@@ -88,16 +101,22 @@ def main():
                 if not math.isfinite(error) or error <= 0:
                     continue
                 curves.setdefault(row["problem"], {}).setdefault(row["method"], []).append(
-                    (error, 1e6 * float(row["cpu_seconds"])))
+                    (error, 1e6 * float(row["cpu_seconds"]), row["setting"]))
     os.makedirs(out_dir, exist_ok=True)
     for problem, methods in curves.items():
         fig, ax = plt.subplots(figsize=(7, 5))
-        for method, pts in sorted(methods.items()):
-            pts.sort()
-            gaitlab = method.startswith("gaitlab")
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-" if gaitlab else "s--",
-                      label=method, linewidth=2 if gaitlab else 1, markersize=4)
         axes = AXES.get(problem, DEFAULT_AXES)
+        for method, pts in sorted(methods.items()):
+            if not axes["in_order"]:
+                pts.sort()
+            gaitlab = method.startswith("gaitlab")
+            line, = ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-" if gaitlab else "s--",
+                              label=method, linewidth=2 if gaitlab else 1, markersize=4)
+            if axes["in_order"]:
+                for e, t, setting in pts:
+                    ax.annotate(setting.replace("h = ", "").replace("dt = ", ""), (e, t),
+                                textcoords="offset points", xytext=(3, 3), fontsize=6,
+                                color=line.get_color())
         ax.set_xlabel(axes["x"])
         ax.set_ylabel(axes["y"])
         ax.set_title("Work-precision: " + problem)
