@@ -28,8 +28,6 @@
 // Not a timed test: nothing here passes or fails.
 #include "hopper_work_precision.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -47,6 +45,7 @@
 #include "gaitlab/sim/simulate.h"
 #include "gaitlab/version.h"
 #include "peers/hopper_mujoco.h"
+#include "work_precision/measure.h"
 
 namespace gaitlab::bench {
 namespace {
@@ -56,11 +55,6 @@ using experiments::HopperTask;
 using experiments::HopperTaskOptions;
 
 constexpr std::size_t kDrops = 200;
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 /// What a rollout ended with, as the error needs it.
 struct Outcome {
@@ -151,12 +145,6 @@ Row measure(const std::string& method, const std::string& setting, double tol, c
   std::fprintf(stderr, "  %-15s %-14s error %.2e s, %.1f µs/rollout\n", method.c_str(),
                setting.c_str(), row.error, 1e6 * row.seconds);
   return row;
-}
-
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1e", v);
-  return buf;
 }
 
 }  // namespace

@@ -14,8 +14,6 @@
 //
 // Not a timed test: nothing here passes or fails. Times are thread CPU time, the minimum over
 // 5 batches of at least 40 ms (10 ms with --quick) each.
-#include <time.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -46,6 +44,7 @@
 #include "gaitlab/sim/simulate.h"
 #include "gaitlab/version.h"
 #include "vdp_setup.h"
+#include "work_precision/measure.h"
 
 namespace {
 
@@ -53,6 +52,8 @@ namespace odeint = boost::numeric::odeint;
 using gaitlab::models::CompassGait;
 using gaitlab::models::VanDerPol;
 namespace sim = gaitlab::sim;
+using gaitlab::bench::sci;
+using gaitlab::bench::thread_cpu_seconds;
 
 /// One map evaluation's answer: the next section coordinates (empty when it did not return)
 /// and the derivative evaluations it took.
@@ -63,12 +64,6 @@ struct MapOut {
 
 /// A method on a problem at one setting: the map from the index of a start.
 using MapFn = std::function<MapOut(int start)>;
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // ---------------------------------------------------------------------------------------------
 // The two problems: starts on the section, the gaitlab map and the Odeint right-hand side,
@@ -377,12 +372,6 @@ Row measure(const std::string& method, const std::string& setting, double tol, c
   }
   row.seconds = best;
   return row;
-}
-
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1e", v);
-  return buf;
 }
 
 /// An error, or "no return" when a start did not come back to the section.

@@ -44,6 +44,39 @@ double energy_change(const HopperParameters& p, double offset, double counted_of
   return h.energy(r.x, counted_offset) - h.energy(x0, counted_offset);
 }
 
+// M and the right-hand side of M q̈ = rhs from the Jacobian products of hopper.h's file comment:
+// the reference for Hopper::dynamics_terms, which writes them out.
+void dynamics_terms_from_jacobians(const Hopper& h, const Hopper::State& x, const Hopper::Input& u,
+                                   Hopper::Mat5& m, Hopper::Vec5& rhs) {
+  const HopperParameters& p = h.parameters();
+  const HopperTrig tr = Hopper::trig(x);
+  const double r = x.leg_length();
+  const double st = tr.st, ct = tr.ct, sp = tr.sp, cp = tr.cp;
+  const double l1 = p.foot_to_leg_com, l2 = p.hip_to_body_com;
+  Eigen::Matrix<double, 2, 5> jl, jb;
+  jl << 1, 0, l1 * ct, 0, 0, 0, 1, -l1 * st, 0, 0;
+  jb << 1, 0, r * ct, l2 * cp, st, 0, 1, -r * st, -l2 * sp, ct;
+  const double td = x.leg_angle_rate(), pd = x.body_angle_rate(), rd = x.leg_length_rate();
+  const Eigen::Vector2d bias_l(-l1 * td * td * st, -l1 * td * td * ct);
+  const Eigen::Vector2d bias_b(2 * rd * td * ct - r * td * td * st - l2 * pd * pd * sp,
+                               -2 * rd * td * st - r * td * td * ct - l2 * pd * pd * cp);
+  const double ml = p.leg_mass, mb = p.body_mass, g = p.gravity;
+  m.noalias() = ml * jl.transpose() * jl;
+  m.noalias() += mb * jb.transpose() * jb;
+  m(2, 2) += p.leg_inertia;
+  m(3, 3) += p.body_inertia;
+  const Eigen::Vector2d fl(-ml * bias_l.x(), -ml * (bias_l.y() + g));
+  const Eigen::Vector2d fb(-mb * bias_b.x(), -mb * (bias_b.y() + g));
+  rhs.noalias() = jl.transpose() * fl;
+  rhs.noalias() += jb.transpose() * fb;
+  const Eigen::Vector2d fg = h.ground_force(x);
+  rhs[0] += fg.x();
+  rhs[1] += fg.y();
+  rhs[2] += u[0];
+  rhs[3] -= u[0];
+  rhs[4] += h.leg_force(x, u[1]) + u[2];
+}
+
 // The written-out mass matrix and right-hand side equal the Jacobian products of the Lagrangian
 // (hopper.h's file comment), in flight, in contact and against the stop, for any input, and the
 // Schur-complement solve gives what a Cholesky solve of M gives.
@@ -58,7 +91,7 @@ TEST(Hopper, WrittenOutDynamicsTermsAreTheJacobianProducts) {
     Hopper::Mat5 m, m_ref;
     Hopper::Vec5 rhs, rhs_ref;
     h.dynamics_terms(x, u, m, rhs);
-    h.dynamics_terms_from_jacobians(x, u, m_ref, rhs_ref);
+    dynamics_terms_from_jacobians(h, x, u, m_ref, rhs_ref);
     EXPECT_LT((m - m_ref).norm(), 1e-12 * m_ref.norm()) << k;
     EXPECT_LT((rhs - rhs_ref).norm(), 1e-12 * (1 + rhs_ref.norm())) << k;
     const Hopper::Vec5 qdd = h.accelerations(x, u);

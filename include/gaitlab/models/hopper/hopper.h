@@ -202,7 +202,7 @@ class Hopper {
     // M = m_l J_lᵀJ_l + m J_bᵀJ_b + diag(0, 0, J_l, J, 0) written out, with
     //   J_l = [1 0 l1 cθ 0 0; 0 1 −l1 sθ 0 0],  J_b = [1 0 r cθ l2 cφ sθ; 0 1 −r sθ −l2 sφ cθ];
     // J_b's columns θ and r are orthogonal, so M(2, 4) = 0 (tests/models/hopper/hopper_test.cc
-    // checks M against the Jacobian products).
+    // checks M and rhs against the Jacobian products themselves).
     const double lever = ml * l1 + mb * r;  // Σ m·(distance of its COM from the foot) for θ
     const double m_total = ml + mb;
     const double m23 = mb * r * l2 * (ct * cp + st * sp);  // m r l2 cos(θ − φ)
@@ -221,37 +221,6 @@ class Hopper {
     rhs << flx + fbx + fg.x(), flz + fbz + fg.y(),
         l1 * (ct * flx - st * flz) + r * (ct * fbx - st * fbz) + u[0],
         l2 * (cp * fbx - sp * fbz) - u[0], st * fbx + ct * fbz + leg_force(x, u[1]) + u[2];
-  }
-
-  /// The same terms from the Jacobian products of the file comment, for tests of the
-  /// written-out form above.
-  void dynamics_terms_from_jacobians(const State& x, const Input& u, Mat5& m, Vec5& rhs) const {
-    const HopperTrig tr = trig(x);
-    const double r = x.leg_length();
-    const double st = tr.st, ct = tr.ct, sp = tr.sp, cp = tr.cp;
-    const double l1 = p_.foot_to_leg_com, l2 = p_.hip_to_body_com;
-    Eigen::Matrix<double, 2, 5> jl, jb;
-    jl << 1, 0, l1 * ct, 0, 0, 0, 1, -l1 * st, 0, 0;
-    jb << 1, 0, r * ct, l2 * cp, st, 0, 1, -r * st, -l2 * sp, ct;
-    const double td = x.leg_angle_rate(), pd = x.body_angle_rate(), rd = x.leg_length_rate();
-    const Eigen::Vector2d bias_l(-l1 * td * td * st, -l1 * td * td * ct);
-    const Eigen::Vector2d bias_b(2 * rd * td * ct - r * td * td * st - l2 * pd * pd * sp,
-                                 -2 * rd * td * st - r * td * td * ct - l2 * pd * pd * cp);
-    const double ml = p_.leg_mass, mb = p_.body_mass, g = p_.gravity;
-    m.noalias() = ml * jl.transpose() * jl;
-    m.noalias() += mb * jb.transpose() * jb;
-    m(2, 2) += p_.leg_inertia;
-    m(3, 3) += p_.body_inertia;
-    const Eigen::Vector2d fl(-ml * bias_l.x(), -ml * (bias_l.y() + g));
-    const Eigen::Vector2d fb(-mb * bias_b.x(), -mb * (bias_b.y() + g));
-    rhs.noalias() = jl.transpose() * fl;
-    rhs.noalias() += jb.transpose() * fb;
-    const Eigen::Vector2d fg = ground_force(x);
-    rhs[0] += fg.x();
-    rhs[1] += fg.y();
-    rhs[2] += u[0];
-    rhs[3] -= u[0];
-    rhs[4] += leg_force(x, u[1]) + u[2];
   }
 
   /// q̈ (5 accelerations) at state x under input u.
