@@ -16,6 +16,7 @@
 #include "gaitlab/experiments/toddler_learning_time.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/policy.h"
+#include "gaitlab/util/median.h"
 #include "gaitlab/util/random.h"
 #include "gaitlab/util/short_number.h"
 #include "gaitlab/version.h"
@@ -34,17 +35,21 @@ void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
                               const LevelOffSpec& level, const std::vector<w3::SeedRun>& runs) {
   io::Metrics& m = *ctx.metrics;
   const LearningTimes t = learning_times(runs, level);
-  io::CsvTable steps{{"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls",
-                      "simulated_s", "robot_s", "steps_to_level_off", "robot_s_to_level_off"},
-                     {}};
+  io::CsvTable steps{
+      {"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls", "placing_falls",
+       "simulated_s", "placing_s", "robot_s", "steps_to_level_off", "robot_s_to_level_off"},
+      {}};
+  std::vector<double> placing_per_trial;
   for (int i = 0; i < p.seeds; ++i) {
     const auto& r = runs[i];
     const double lo_step = level.steps > 0 ? t.steps_to_level_off[i] : kNaN;
     const double lo_minutes = level.steps > 0 ? t.minutes_to_level_off[i] : kNaN;
     steps.add_row({static_cast<double>(i), static_cast<double>(ctx.seed * 1000 + i),
                    t.steps_to_converge[i], static_cast<double>(r.cost.size()),
-                   static_cast<double>(r.trials), static_cast<double>(r.falls), r.simulated,
-                   r.robot_clock, lo_step, 60 * lo_minutes});
+                   static_cast<double>(r.trials), static_cast<double>(r.falls),
+                   static_cast<double>(r.placing_falls), r.simulated, r.placing, r.robot_clock,
+                   lo_step, 60 * lo_minutes});
+    if (r.trials > 0) placing_per_trial.push_back(r.placing / r.trials);
     m.add("steps_to_converge_seed_" + std::to_string(i), t.steps_to_converge[i], "steps");
     if (level.steps > 0) {
       m.add("steps_to_level_off_seed_" + std::to_string(i), lo_step, "steps");
@@ -52,13 +57,17 @@ void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
     }
   }
   ctx.writer->write_csv("steps_to_converge.csv", steps);
+  m.add("median_placing_seconds_per_trial", median(placing_per_trial), "s").note =
+      "simulated time the placing controller (thesis 5.6) takes to walk the robot to the chosen "
+      "section rate before each trial (each seed's mean; the median over seeds)";
   auto& med = m.add("median_steps_to_converge", t.median_steps_to_converge, "steps");
   med.note =
       "first of confirm_checks consecutive evaluations (every check_every steps) whose fixed "
       "point is within tolerance of x_d, still walking; not the thesis's measure (its 960 steps "
       "are robot time to the level-off: median_steps_to_level_off)";
   m.add("median_robot_minutes_to_converge", t.median_minutes_to_converge, "min").note =
-      "robot time (learning, falls, evaluation walks, reset_time per trial) to the step above";
+      "robot time (learning, placing, falls and their pick-ups, evaluation walks) to the step "
+      "above";
   m.add("seeds_converged", t.converged).reference = p.seeds;
   m.add("seeds", p.seeds);
   if (level.steps == 0) return;
@@ -75,8 +84,8 @@ void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
   auto& lm = m.add("median_robot_minutes_to_level_off", minutes, "min");
   lm.thesis = 20;
   lm.note =
-      "robot time (learning with D(t), falls, evaluation walks, reset_time per trial) to "
-      "the level-off; thesis: within 20 minutes on the robot";
+      "robot time (learning with D(t), placing, falls and their pick-ups, evaluation walks) "
+      "to the level-off; thesis: within 20 minutes on the robot";
   auto& ratio = m.add("level_off_time_log2_ratio", std::log2(minutes / 20));
   ratio.thesis = 0;
   ratio.tolerance = 1;

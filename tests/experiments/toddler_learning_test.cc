@@ -137,25 +137,33 @@ double first_row_value(const fs::path& file, const std::string& name) {
   return 0;
 }
 
-TEST(Fig54, RobotTimeIsLearningPlusAPlacingTimePerTrialPlusEvaluationWalks) {
+TEST(Fig54, RobotTimeIsSimulatedLearningAndPlacingPlusPickUpsPlusEvaluationWalks) {
   testing_support::TempDir tmp;
-  // No evaluation runs in 60 steps (check_every 100): the robot time is the learning trials'
-  // time and reset_time for every trial.
-  io::Config config = quick_config("fig5-4.toml", small_learning_run());
+  // No evaluation runs in 60 steps (check_every 100): the robot time is the simulated time of
+  // the trials and of the placing before each, and pickup_time for every fall.
+  auto small = small_learning_run();
+  small.emplace_back("placing.pickup_time", "7.0");
+  io::Config config = quick_config("fig5-4.toml", small);
   run_into(tmp.path() / "run", config);
   const fs::path steps = tmp.path() / "run" / "steps_to_converge.csv";
   const double trials = first_row_value(steps, "trials");
   const double simulated = first_row_value(steps, "simulated_s");
+  const double placing = first_row_value(steps, "placing_s");
+  const double falls = first_row_value(steps, "falls") + first_row_value(steps, "placing_falls");
   ASSERT_GT(trials, 1);
-  EXPECT_NEAR(first_row_value(steps, "robot_s"), simulated + 3.0 * trials, 1e-9);
+  // Placing runs in simulated time, a part of the trials' time: at least a crossing per trial.
+  EXPECT_GT(placing, 0.5 * (trials - 1));
+  EXPECT_LT(placing, simulated);
+  EXPECT_NEAR(first_row_value(steps, "robot_s"), simulated + 7.0 * falls, 1e-9);
   // With evaluations every 10 steps, each adds the length of its walks (up to 12 s each).
-  auto checked = small_learning_run();
+  auto checked = small;
   checked.emplace_back("run.check_every", "10");
   io::Config with_checks = quick_config("fig5-4.toml", checked);
   run_into(tmp.path() / "checked", with_checks);
   const fs::path steps2 = tmp.path() / "checked" / "steps_to_converge.csv";
-  const double extra = first_row_value(steps2, "robot_s") - first_row_value(steps2, "simulated_s") -
-                       3.0 * first_row_value(steps2, "trials");
+  const double extra =
+      first_row_value(steps2, "robot_s") - first_row_value(steps2, "simulated_s") -
+      7.0 * (first_row_value(steps2, "falls") + first_row_value(steps2, "placing_falls"));
   EXPECT_GT(extra, 1.0);
   EXPECT_LE(extra, 6 * 12.0 + 1e-9);  // at most 6 evaluations of one 12 s push
 }
@@ -225,6 +233,19 @@ TEST(Fig54, BadValueNamesTheKey) {
     FAIL() << "no error";
   } catch (const io::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("learner.discount"), std::string::npos) << e.what();
+  }
+  // The placing controller's keys: a range of its own, and one against another key.
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"placing.max_thrust", "0.7"},
+                                                         {"placing.start_thrust", "0.3"}}) {
+    io::Config bad = quick_config("fig5-4.toml", {{key, value}});
+    try {
+      run_into(tmp.path() / "bad", bad);
+      FAIL() << key << " = " << value << " accepted";
+    } catch (const io::ConfigError& e) {
+      const std::string field = key.substr(key.find('.') + 1);
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -175,7 +175,26 @@ void read_run(io::Config& r, LearningParams& p) {
       count(r, "interrupt_after_trials", p.interrupt_after_trials, 0, 100000000);
   p.learning_disturbance =
       r.number("learning_disturbance", p.learning_disturbance, io::Range::at_least(0));
-  p.reset_time = r.number("reset_time", p.reset_time, io::Range::at_least(0));
+}
+
+// The [placing] table: the placing controller of thesis 5.6 (placing_controller.h).
+void read_placing(io::Config& c, io::Config& t, PlacingParams& p) {
+  p.gain = t.number("gain", p.gain, io::Range::greater_than(0));
+  p.max_thrust = t.number("max_thrust", p.max_thrust, io::Range{0, 0.5, false, true});
+  p.start_thrust = t.number("start_thrust", p.start_thrust, io::Range::closed(-0.5, 0.5));
+  p.roll_threshold = t.number("roll_threshold", p.roll_threshold, io::Range::closed(0, 0.3));
+  p.tolerance = t.number("tolerance", p.tolerance, io::Range::greater_than(0));
+  p.max_rate = t.number("max_rate", p.max_rate, io::Range::greater_than(0));
+  p.timeout = t.number("timeout", p.timeout, io::Range::greater_than(0));
+  p.kick_amplitude = t.number("kick_amplitude", p.kick_amplitude, io::Range::closed(0, 0.5));
+  p.kick_frequency = t.number("kick_frequency", p.kick_frequency, io::Range::greater_than(0));
+  p.kick_wait = t.number("kick_wait", p.kick_wait, io::Range::at_least(0));
+  p.pickup_time = t.number("pickup_time", p.pickup_time, io::Range::at_least(0));
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::ConfigError(c.source() + ": [placing] " + e.what());
+  }
 }
 
 }  // namespace
@@ -213,6 +232,7 @@ LearningParams read_learning(io::Config& c) {
   p.loop.rate_noise = loop.number("rate_noise", p.loop.rate_noise, io::Range::at_least(0));
 
   read_run(c.table("run"), p);
+  read_placing(c, c.table("placing"), p.placing);
 
   io::Config& sg = c.table("sagittal");
   control::VelocityController::Params v;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "gaitlab/models/require_parameter.h"
 
 namespace gaitlab::models::walker3d {
@@ -50,6 +52,32 @@ void Environment::reset(double roll, double roll_rate, double yaw) {
   previous_ = walker_.coordinates();
   last_roll_sign_ = roll > kRollHysteresis ? 1 : (roll < -kRollHysteresis ? -1 : 0);
   section_armed_ = roll < -kRollHysteresis;
+}
+
+nlohmann::json Environment::state_to_json() const {
+  return {{"walker", walker_.state_to_json()},
+          {"next_control", next_control_},
+          {"next_disturbance", next_disturbance_},
+          {"disturbance", disturbance_},
+          {"fallen", fallen_},
+          {"controller_needs_reset", controller_needs_reset_},
+          {"footfalls", footfalls_},
+          {"last_roll_sign", last_roll_sign_},
+          {"section_armed", section_armed_}};
+}
+
+void Environment::state_from_json(const nlohmann::json& j) {
+  walker_.state_from_json(j.at("walker"));
+  next_control_ = j.at("next_control").get<double>();
+  next_disturbance_ = j.at("next_disturbance").get<double>();
+  disturbance_ = j.at("disturbance").get<std::array<double, 3>>();
+  fallen_ = j.at("fallen").get<bool>();
+  controller_needs_reset_ = j.at("controller_needs_reset").get<bool>();
+  footfalls_ = j.at("footfalls").get<int>();
+  last_roll_sign_ = j.at("last_roll_sign").get<double>();
+  section_armed_ = j.at("section_armed").get<bool>();
+  crossings_.clear();
+  previous_ = walker_.coordinates();
 }
 
 double Environment::draw_interval() {

@@ -45,6 +45,26 @@ void HobbyServo::reset(double setpoint, double shaft) {
   gear_ = shaft;
 }
 
+std::array<double, HobbyServo::kStateSize> HobbyServo::state() const {
+  return {requested_,
+          pending_,
+          active_,
+          pending_at_,
+          static_cast<double>(frame_),
+          has_pending_ ? 1.0 : 0.0,
+          gear_};
+}
+
+void HobbyServo::set_state(const std::array<double, kStateSize>& s) {
+  requested_ = s[0];
+  pending_ = s[1];
+  active_ = s[2];
+  pending_at_ = s[3];
+  frame_ = static_cast<long>(s[4]);
+  has_pending_ = s[5] != 0;
+  gear_ = s[6];
+}
+
 void HobbyServo::advance_command(double t) {
   if (p_.frame_period <= 0) {
     active_ = requested_;

@@ -17,7 +17,7 @@ using control::ToddlerLearner;
 using control::ToddlerLearnerParams;
 
 /// The format of learn_seed's checkpoints (a file of another is refused on resume).
-constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-2";
+constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-3";
 
 EnvironmentOptions plain_options(const Params& robot) {
   EnvironmentOptions o;
@@ -38,11 +38,35 @@ double LearnerLoop::begin_trial(std::uint64_t trial, double rate) {
   return rate + rng_.normal(0, loop_.rate_noise);
 }
 
+void LearnerLoop::begin_placing(std::uint64_t trial, double t, double target) {
+  rng_ = Rng(seed_, kLoopStream + trial);
+  next_ = t;
+  held_ = {};
+  reset_rate_.reset();
+  placing_.begin(t, target);
+  placing_active_ = true;
+  placing_began_ = t;
+}
+
+std::optional<double> LearnerLoop::take_placed() {
+  std::optional<double> out;
+  out.swap(placed_for_);
+  return out;
+}
+
 AnkleCommand LearnerLoop::command(const Estimate& x, double t) {
   if (t + 1e-9 < next_) return held_;
   next_ = t + rng_.uniform(loop_.interval - loop_.spread, loop_.interval + loop_.spread);
   const double roll = x.roll + rng_.normal(0, loop_.angle_noise);
   const double rate = x.roll_rate + rng_.normal(0, loop_.rate_noise);
+  if (placing_active_) {
+    held_ = placing_.command(t, roll, rate);
+    if (!placing_.placed()) return held_;
+    // Handed over at this crossing: the learner's trial starts here, on this tick.
+    placing_active_ = false;
+    placed_for_ = t - placing_began_;
+    learner_.start_trial(t, placing_.placed()->rate);
+  }
   const auto tick = learner_.tick(t, roll, rate);
   if (tick.update) updates_.push_back(*tick.update);
   if (tick.crossing) crossings_.push_back(*tick.crossing);
@@ -149,6 +173,8 @@ nlohmann::json seed_run_to_json(const SeedRun& r) {
   j["streak_start"] = r.streak_start;
   j["trials"] = r.trials;
   j["falls"] = r.falls;
+  j["placing_falls"] = r.placing_falls;
+  j["placing"] = r.placing;
   j["simulated"] = r.simulated;
   j["robot_clock"] = r.robot_clock;
   return j;
@@ -173,6 +199,8 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
   r.streak_start = io::json_integer<int>(j.at("streak_start"), "streak_start");
   r.trials = io::json_integer<int>(j.at("trials"), "trials");
   r.falls = io::json_integer<int>(j.at("falls"), "falls");
+  r.placing_falls = io::json_integer<int>(j.at("placing_falls"), "placing_falls");
+  r.placing = j.at("placing").get<double>();
   r.simulated = j.at("simulated").get<double>();
   r.robot_clock = j.at("robot_clock").get<double>();
   if (r.robot_time.size() != r.cost.size() || r.sim_time.size() != r.cost.size()) {
@@ -205,6 +233,7 @@ LearningResume read_learning_checkpoint(std::string_view text, const LearningChe
     seed_run_from_json(j.at("record"), run);
     r.next_rate = j.at("next_rate").get<double>();
     r.next_check = io::json_integer<int>(j.at("next_check"), "next_check");
+    r.robot = j.at("robot");
   } catch (const std::exception& e) {
     throw refuse(std::string("its contents are damaged (") + e.what() + ")");
   }
@@ -218,7 +247,7 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   learning.disturbance_torque = p.learning_disturbance;
   Environment env(p.robot, learning, seed, 0);
   Environment eval_env(p.robot, plain_options(p.robot), seed, 1);
-  LearnerLoop loop(learner, p.loop, seed);
+  LearnerLoop loop(learner, p.loop, seed, p.placing, p.learner.detector);
   std::optional<control::VelocityController> sagittal;
   Controller* controller = with_sagittal(p, loop, sagittal);
   SeedRun run;
@@ -233,19 +262,32 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
     const LearningResume resume = read_learning_checkpoint(s.str(), checkpoint, learner, run);
     first_rate = resume.next_rate;
     next_check = resume.next_check;
+    try {
+      env.state_from_json(resume.robot);
+    } catch (const std::exception& e) {
+      throw io::InputError("cannot resume from " + checkpoint.path +
+                           ": its robot state is damaged (" + e.what() + ")");
+    }
     if (progress) progress->advance(run.cost.size());
   }
+  // A trial begins with the placing controller taking the robot (from where it is; a fallen
+  // robot is first stood up at rest by a person, charged pickup_time) towards the learner's
+  // chosen rate. D(t) and the loop's noise restart on the trial's own streams.
+  double placing_target = 0;  // [rad/s]
   const auto start_trial = [&](double rate) {
     const auto trial = static_cast<std::uint64_t>(run.trials);
-    const double estimate = loop.begin_trial(trial, rate);
-    env.reseed(seed, kDisturbanceStream + trial);  // D(t) of this trial, whatever came before
-    env.reset(0, rate);
-    learner.start_trial(0, estimate);
-    run.robot_clock += p.reset_time;  // the robot placed for the trial
+    env.reseed(seed, kDisturbanceStream + trial);
+    if (env.fallen()) {
+      env.reset(0, 0);
+      run.robot_clock += p.placing.pickup_time;
+    }
+    env.reset_controller_next_run();
+    loop.begin_placing(trial, env.coordinates().time, rate);
+    placing_target = rate;
     ++run.trials;
   };
-  // Saved at a trial boundary, with the initial rate of the trial about to start: the robot's
-  // state is then the reset itself, so learner + record + that rate are the whole state.
+  // Saved at a trial boundary, with the initial rate of the trial about to start: learner +
+  // record + the robot's state + that rate are the whole state (the trial's streams restart).
   const auto save = [&](double next_rate) {
     if (checkpoint.path.empty()) return;
     nlohmann::json j;
@@ -253,6 +295,7 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
     j["settings_digest"] = digest;
     j["next_rate"] = next_rate;
     j["next_check"] = next_check;
+    j["robot"] = env.state_to_json();
     j["learner"] = learner.to_json();
     j["record"] = seed_run_to_json(run);
     io::write_file_atomically(checkpoint.path, j.dump());
@@ -262,10 +305,25 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   const double chunk = 0.1;  // [s] of simulation between looks at the learner
 
   while (static_cast<int>(run.cost.size()) < max_steps) {
+    const double before = env.coordinates().time;
     const bool up = env.run(chunk, controller);
-    run.simulated += chunk;
-    run.robot_clock += chunk;
-    since_checkpoint += chunk;
+    const double ran = env.coordinates().time - before;  // < chunk after a fall
+    run.simulated += ran;
+    run.robot_clock += ran;
+    since_checkpoint += ran;
+    if (const auto placed = loop.take_placed()) run.placing += *placed;
+    if (!up && loop.placing()) {
+      // The placing controller fell: stood up again, and placing starts over, aiming 20%
+      // lower (every fall lowers it, so placing ends).
+      ++run.placing_falls;
+      run.placing += env.coordinates().time - loop.placing_began();
+      env.reset(0, 0);
+      run.robot_clock += p.placing.pickup_time;
+      env.reset_controller_next_run();
+      placing_target *= 0.8;
+      loop.begin_placing(static_cast<std::uint64_t>(run.trials - 1), 0, placing_target);
+      continue;
+    }
     if (!up && !learner.waiting_for_reset()) {
       const auto tick = learner.fallen(env.coordinates().time);
       if (tick.update) loop.updates().push_back(*tick.update);

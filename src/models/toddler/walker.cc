@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "gaitlab/models/require_parameter.h"
 #include "gaitlab/models/toddler/mjcf.h"
@@ -157,6 +162,62 @@ void Walker::drive_servos() {
     d->ctrl[actuator_[k]] =
         servo_[k].torque(d->time, d->qpos[ankle_[k].qpos], d->qvel[ankle_[k].dof], dt);
   }
+}
+
+namespace {
+
+// The MuJoCo arrays of a run's state, by name, with their lengths in this model.
+struct StateArray {
+  const char* name;
+  mjtNum* data;
+  int size;
+};
+
+std::array<StateArray, 6> state_arrays(const mjModel* m, mjData* d) {
+  return {{{"qpos", d->qpos, m->nq},
+           {"qvel", d->qvel, m->nv},
+           {"act", d->act, m->na},
+           {"qacc_warmstart", d->qacc_warmstart, m->nv},
+           {"ctrl", d->ctrl, m->nu},
+           {"xfrc_applied", d->xfrc_applied, 6 * m->nbody}}};
+}
+
+}  // namespace
+
+nlohmann::json Walker::state_to_json() const {
+  nlohmann::json j;
+  j["time"] = data_->time;
+  // Read only: state_arrays serves the restore as well, so it hands out mutable pointers.
+  for (const StateArray& a : state_arrays(model_.get(), const_cast<mjData*>(data_.get()))) {
+    j[a.name] = std::vector<double>(a.data, a.data + a.size);
+  }
+  nlohmann::json servos = nlohmann::json::array();
+  for (const HobbyServo& s : servo_) servos.push_back(s.state());
+  j["servos"] = servos;
+  return j;
+}
+
+void Walker::state_from_json(const nlohmann::json& j) {
+  mjData* d = data_.get();
+  for (const StateArray& a : state_arrays(model_.get(), d)) {
+    const auto v = j.at(a.name).get<std::vector<double>>();
+    if (static_cast<int>(v.size()) != a.size) {
+      throw std::runtime_error(std::string("walker state: '") + a.name + "' has " +
+                               std::to_string(v.size()) + " values; this model has " +
+                               std::to_string(a.size));
+    }
+    std::copy(v.begin(), v.end(), a.data);
+  }
+  d->time = j.at("time").get<double>();
+  const auto& servos = j.at("servos");
+  if (!servos.is_array() || servos.size() != servo_.size()) {
+    throw std::runtime_error("walker state: 'servos' must hold 4 servo states");
+  }
+  for (std::size_t k = 0; k < servo_.size(); ++k) {
+    servo_[k].set_state(servos[k].get<std::array<double, HobbyServo::kStateSize>>());
+  }
+  // No mj_forward: the next mj_step computes everything from these inputs, as it would have in
+  // the uninterrupted run (whose derived quantities are those of the step before).
 }
 
 }  // namespace gaitlab::models::walker3d

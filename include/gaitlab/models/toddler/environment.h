@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
 #include "gaitlab/models/toddler/walker.h"
 #include "gaitlab/util/random.h"
@@ -103,6 +104,14 @@ class Environment {
   const EnvironmentOptions& options() const { return options_; }
   /// Set the controller to be reset at the start of the next run() call.
   void reset_controller_next_run() { controller_needs_reset_ = true; }
+
+  /// The state of a run in progress, for a checkpoint: the walker's (Walker::state_to_json),
+  /// the loop's clocks, the held disturbance and the step and crossing detectors; not the random
+  /// stream (reseed() it after restoring) nor the record of crossings (empty after restoring).
+  nlohmann::json state_to_json() const;
+  /// Restores state_to_json()'s output into an environment of the same Params and options.
+  /// Throws std::runtime_error or nlohmann::json::exception on a damaged state.
+  void state_from_json(const nlohmann::json& j);
 
   /// The return map's state at a crossing (SectionCrossing::state's order and size).
   static Eigen::VectorXd section_state(const Coordinates& c, bool actuated);

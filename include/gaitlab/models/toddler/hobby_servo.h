@@ -20,6 +20,8 @@
 /// With frame_period, latency, deadband and backlash at 0 and |e| < proportional_band this is
 /// exactly the PD servo τ = kp·e − kd·ω with kp = stall_torque/proportional_band and
 /// kd = stall_torque/no_load_speed: the ideal PD is this servo's linear limit.
+#include <array>
+
 namespace gaitlab::models::walker3d {
 
 /// A hobby servo's parameters (SI units). validate() checks them.
@@ -56,6 +58,13 @@ class HobbyServo {
   /// [rad] and rate qdot [rad/s] at t; advances the command path to t and the gear to t + dt.
   /// Calls must come with non-decreasing t.
   double torque(double t, double q, double qdot, double dt);
+
+  /// The state between physics steps as numbers (a checkpoint of a run in progress):
+  /// requested, pending, active set-points, pending_at, the next frame, has_pending, the gear.
+  static constexpr int kStateSize = 7;
+  std::array<double, kStateSize> state() const;
+  /// Restores what state() returned: the servo continues bit for bit.
+  void set_state(const std::array<double, kStateSize>& s);
 
  private:
   void advance_command(double t);

@@ -1,8 +1,9 @@
 #pragma once
 /// An online learning session on Toddler (thesis 5.4–5.8): the actor–critic learner
 /// (actor_critic.h) fed through the robot's noisy, irregular control loop, learning trial after
-/// trial with resets onto the return-map section, evaluated now and then by walking the frozen
-/// policy, and checkpointed at trial boundaries. What fig5-4 and toddler-adaptation compose.
+/// trial, each begun by the placing controller of 5.6 (placing_controller.h) in simulated time,
+/// evaluated now and then by walking the frozen policy, and checkpointed at trial boundaries. What
+/// fig5-4 and toddler-adaptation compose.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -22,6 +23,7 @@
 #include "gaitlab/models/toddler/actor_critic.h"
 #include "gaitlab/models/toddler/controllers.h"
 #include "gaitlab/models/toddler/environment.h"
+#include "gaitlab/models/toddler/placing_controller.h"
 #include "gaitlab/util/random.h"
 
 namespace gaitlab::models::walker3d {
@@ -55,12 +57,11 @@ struct LearningParams {
   int seeds = 10;
   int max_steps = 1500;     // learning steps (return-map updates) allowed per seed (level_steps 0)
   int figure_steps = 1000;  // steps the figure seed learns (Fig. 5-7 "after 1000 steps")
-  // Learning as on the robot (issue 13): D(t) acts while it learns, and SeedRun keeps robot
-  // time (learning trials, falls, evaluation walks and a placing time per trial). The placing
-  // itself is a reset onto the section, charged `reset_time`: no placing controller runs in
-  // the simulation.
+  // Learning as on the robot (issue 13): D(t) acts while it learns, every trial begins with
+  // the placing controller walking the robot to the chosen section rate in simulated time, and
+  // SeedRun keeps robot time (learning, placing, falls with their pick-ups, evaluation walks).
   double learning_disturbance = 0.01;  // std of each component of D(t) (eq. 5.1) [N m], >= 0
-  double reset_time = 3.0;             // robot time charged to placing the robot per trial [s]
+  PlacingParams placing;               // the [placing] table
   int check_every = 10;                // steps between evaluations of the deterministic policy
   double eval_time = 15;               // [s] of each evaluation
   std::vector<double> eval_fractions{0.5, 1.5};  // its initial roll rates, in units of x_d
@@ -88,12 +89,30 @@ EnvironmentOptions plain_options(const Params& robot);
 /// learner's updates, its crossings and its reset requests.
 class LearnerLoop : public Controller {
  public:
-  LearnerLoop(control::ToddlerLearner& learner, const LoopParams& loop, std::uint64_t seed)
-      : learner_(learner), loop_(loop), seed_(seed), rng_(seed, kLoopStream) {}
+  /// `placing` and `detector` configure the placing controller (begin_placing).
+  LearnerLoop(control::ToddlerLearner& learner, const LoopParams& loop, std::uint64_t seed,
+              const PlacingParams& placing = {},
+              const control::ReturnMapDetectorParams& detector = {})
+      : learner_(learner),
+        loop_(loop),
+        seed_(seed),
+        rng_(seed, kLoopStream),
+        placing_(placing, detector) {}
 
-  /// A new trial's streams (call before the environment's reset); returns the noisy estimate of
-  /// the initial roll rate the learner starts from.
+  /// A new trial's streams (call before the environment's reset onto the section); returns the
+  /// noisy estimate of the initial roll rate the learner starts from.
   double begin_trial(std::uint64_t trial, double rate);
+  /// A new trial placed by the robot itself (thesis 5.6), from wherever it is at time t [s]:
+  /// the trial's streams restart, the placing controller drives the ankles towards section rate
+  /// `target` [rad/s], and at its hand-over crossing the learner's trial starts there (on the
+  /// same tick). The learner must be waiting for a reset.
+  void begin_placing(std::uint64_t trial, double t, double target);
+  /// True while the placing controller has the robot.
+  bool placing() const { return placing_active_; }
+  /// When the current (or last) placing began [s].
+  double placing_began() const { return placing_began_; }
+  /// The duration [s] of the placing that ended since the last call, if one did.
+  std::optional<double> take_placed();
   AnkleCommand command(const Estimate& x, double t) override;
 
   std::vector<control::ToddlerUpdate>& updates() { return updates_; }
@@ -111,6 +130,10 @@ class LearnerLoop : public Controller {
   std::vector<control::ToddlerUpdate> updates_;
   std::vector<control::Crossing> crossings_;
   std::optional<double> reset_rate_;
+  PlacingController placing_;
+  bool placing_active_ = false;
+  double placing_began_ = 0;          // [s]
+  std::optional<double> placed_for_;  // duration of the placing just ended [s]
 };
 
 /// The controller the robot runs around a roll controller: the roll controller alone, or 5.3.3's
@@ -157,13 +180,17 @@ double passive_desired_rate(const LearningParams& p, std::uint64_t seed);
 struct SeedRun {
   std::vector<double> cost;        // g of each update (the fall cost for a fall)
   std::vector<double> sim_time;    // simulated learning time at each update [s]
-  std::vector<double> robot_time;  // robot time at each update [s]: learning, evaluations, resets
+  std::vector<double> robot_time;  // robot time at each update [s]: learning, placing, pick-ups,
+                                   // evaluations
   std::vector<std::array<double, 3>> checks;  // (step, fixed point or NaN, converged)
   int converged_at = -1;  // first step of the first run of confirm_checks passing evaluations
   int streak = 0, streak_start = -1;  // the current run of passing evaluations
   int trials = 0, falls = 0;
-  double simulated = 0;    // learning trials [s]
-  double robot_clock = 0;  // robot time so far [s] (LearningParams, "Learning as on the robot")
+  int placing_falls = 0;   // falls while the placing controller had the robot
+  double simulated = 0;    // simulated on the learning robot (trials and placing) [s]
+  double placing = 0;      // of which the placing controller's [s]
+  double robot_clock = 0;  // robot time so far [s] (LearningParams, "Learning as on the robot"):
+                           // simulated + pick-ups + evaluation walks
   std::vector<double> w, v;
   std::vector<std::int64_t> visits;
 };
@@ -181,14 +208,15 @@ struct LearningCheckpoint {
   std::string settings;  // compared by its FNV-1a digest
 };
 
-/// Where a resumed learn_seed picks up: the initial rate of the trial about to start and the
-/// step count of its next evaluation.
+/// Where a resumed learn_seed picks up: the initial rate of the trial about to start, the
+/// step count of its next evaluation and the robot's state (Environment::state_to_json).
 struct LearningResume {
   double next_rate = 0;
   int next_check = 0;
+  nlohmann::json robot;
 };
 
-/// Reads the text of a learn_seed checkpoint (format "gaitlab-toddler-learning-1") into
+/// Reads the text of a learn_seed checkpoint (format "gaitlab-toddler-learning-3") into
 /// `learner` and `run`. Throws io::InputError naming checkpoint.path when the text is not such a
 /// checkpoint, was written under other settings than checkpoint.settings, or its contents are
 /// damaged (then `learner` and `run` may be partly overwritten). learn_seed resumes through it.

@@ -3,6 +3,8 @@
 /// read from the simulation, and resets to a chosen initial roll and roll rate.
 #include <array>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "gaitlab/models/toddler/hobby_servo.h"
 #include "gaitlab/models/toddler/params.h"
 #include "gaitlab/mujoco/data.h"
@@ -73,6 +75,15 @@ class Walker {
 
   /// The simulated time [s].
   double time() const { return data_->time; }
+
+  /// The state of a run in progress (MuJoCo's time, qpos, qvel, act, qacc_warmstart, ctrl and
+  /// xfrc_applied, and the hobby servos'), for a checkpoint: restoring it into a walker of the
+  /// same Params continues the run bit for bit. Not the ramp slope (set_ramp_slope).
+  nlohmann::json state_to_json() const;
+  /// Restores state_to_json()'s output; throws std::runtime_error naming the field whose size
+  /// does not match this model. Quantities derived by MuJoCo (positions of bodies, contacts)
+  /// are stale until the next step(); coordinates() reads only qpos and qvel.
+  void state_from_json(const nlohmann::json& j);
 
  private:
   Params params_;
