@@ -248,11 +248,53 @@ void write_learned(RunContext& ctx, const w3::LearningParams& p, const w3::SeedR
   ctx.writer->write_json("learned_value.json", value);
 }
 
+// Issue 13, item 4: the same learning with the cost of eq. 5.6 over the whole section state
+// (LoopParams::section_cost) on `seeds` seeds, reported beside the main run's.
+void report_section_cost(RunContext& ctx, w3::LearningParams p, const LevelOffSpec& level,
+                         int seeds, const LearningTimes& main) {
+  p.loop.section_cost = true;
+  p.seeds = seeds;
+  const auto runs = learn_seeds(p, level, ctx, "section-cost-", "fig5-4 section-state cost");
+  const LearningTimes t = learning_times(runs, level);
+  io::Metrics& m = *ctx.metrics;
+  m.add("section_cost_seeds", seeds);
+  m.add("section_cost_seeds_converged", t.converged).reference = seeds;
+  const auto beside_main = [&](const std::string& name, double value, const char* unit,
+                               double main_value) -> io::Metric& {
+    io::Metric& x = m.add(name, value, unit);
+    x.reference = main_value;
+    x.reference_source = "the roll-rate cost (the main run)";
+    return x;
+  };
+  beside_main("section_cost_median_steps_to_converge", t.median_steps_to_converge, "steps",
+              main.median_steps_to_converge);
+  beside_main("section_cost_median_robot_minutes_to_converge", t.median_minutes_to_converge, "min",
+              main.median_minutes_to_converge);
+  beside_main("section_cost_median_robot_minutes_to_level_off", t.median_minutes_to_level_off,
+              "min", main.median_minutes_to_level_off)
+      .note =
+      "learning with the cost of eq. 5.6 over the whole section state (yaw left out), timed to "
+      "its own curve's level-off";
+  std::vector<double> final_rate;
+  for (const auto& r : runs) {
+    for (auto it = r.checks.rbegin(); it != r.checks.rend(); ++it) {
+      if (std::isfinite((*it)[1])) {
+        final_rate.push_back((*it)[1]);
+        break;
+      }
+    }
+  }
+  m.add("section_cost_median_last_fixed_point", median(final_rate), "rad/s").reference =
+      p.learner.learner.desired_rate;
+}
+
 }  // namespace
 
 void run_fig5_4(io::Config& config, RunContext& ctx) {
   w3::LearningParams p = w3::read_learning(config);
   const LevelOffSpec level = read_level_off(config.table("run"));
+  const int section_cost_seeds =
+      static_cast<int>(config.table("run").integer("section_cost_seeds", 0, 0, 1000));
   p.resume = ctx.resume;  // `gaitlab run --resume`
   ctx.parameters_read();
   if (p.measure_desired) p.learner.learner.desired_rate = w3::passive_desired_rate(p, ctx.seed);
@@ -263,6 +305,9 @@ void run_fig5_4(io::Config& config, RunContext& ctx) {
   const std::vector<w3::SeedRun> runs = learn_seeds(p, level, ctx, "", "fig5-4 learning steps");
   report_steps_to_converge(ctx, p, level, runs);
   write_learning_curves(ctx, runs);
+  if (section_cost_seeds > 0) {
+    report_section_cost(ctx, p, level, section_cost_seeds, learning_times(runs, level));
+  }
 
   const w3::SeedRun& fig = runs[0];
   w3::Environment env(p.robot, w3::plain_options(p.robot), ctx.seed, 7);

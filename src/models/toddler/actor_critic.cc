@@ -170,8 +170,8 @@ ToddlerUpdate ToddlerActorCritic::update(double next_cost, double next_value_dis
   return r;
 }
 
-ToddlerUpdate ToddlerActorCritic::finish_step(double next_rate, bool terminal) {
-  const ToddlerUpdate r = update(cost(next_rate), p_.discount * value(next_rate));
+ToddlerUpdate ToddlerActorCritic::finish_step(double next_rate, bool terminal, double other_cost) {
+  const ToddlerUpdate r = update(cost(next_rate) + other_cost, p_.discount * value(next_rate));
   if (terminal) {
     end_episode();
   } else {
@@ -346,7 +346,8 @@ void ToddlerLearner::start_trial(double t, double rate) {
   if (p_.learn) core_.start_step(rate);
 }
 
-ToddlerLearner::Tick ToddlerLearner::tick(double t, double roll, double roll_rate) {
+ToddlerLearner::Tick ToddlerLearner::tick(double t, double roll, double roll_rate,
+                                          double other_cost) {
   Tick out;
   if (waiting_) return out;
   out.command = core_.act(roll, roll_rate);
@@ -355,7 +356,9 @@ ToddlerLearner::Tick ToddlerLearner::tick(double t, double roll, double roll_rat
   if (out.crossing) {
     ++crossings_;
     resets_.record(out.crossing->rate);
-    if (core_.in_step()) out.update = core_.finish_step(out.crossing->rate, period_over);
+    if (core_.in_step()) {
+      out.update = core_.finish_step(out.crossing->rate, period_over, other_cost);
+    }
     if (period_over) {
       waiting_ = true;
       out.reset_rate = reset_rate();

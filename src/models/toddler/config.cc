@@ -210,6 +210,8 @@ LearningParams read_learning(io::Config& c) {
   io::Config& l = c.table("learner");
   read_actor_critic(c, l, p.learner.learner);
   p.measure_desired = l.boolean("measure_desired", p.measure_desired);
+  p.loop.section_cost = l.string("cost", p.loop.section_cost ? "section_state" : "roll_rate",
+                                 {"roll_rate", "section_state"}) == "section_state";
   p.passive_slope = l.number("passive_slope", p.passive_slope, io::Range::open(0, 0.2));
 
   io::Config& e = c.table("exploration");

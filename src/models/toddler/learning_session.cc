@@ -67,7 +67,19 @@ AnkleCommand LearnerLoop::command(const Estimate& x, double t) {
     placed_for_ = t - placing_began_;
     learner_.start_trial(t, placing_.placed()->rate);
   }
-  const auto tick = learner_.tick(t, roll, rate);
+  double other_cost = 0;
+  if (loop_.section_cost) {
+    const double sa = loop_.angle_noise, sr = loop_.rate_noise;
+    for (double a : {x.left_pitch, x.right_pitch, x.body_pitch}) {
+      const double e = a + rng_.normal(0, sa);
+      other_cost += 0.5 * e * e;
+    }
+    for (double r : {x.yaw_rate, x.left_pitch_rate, x.right_pitch_rate, x.body_pitch_rate}) {
+      const double e = r + rng_.normal(0, sr);
+      other_cost += 0.5 * e * e;
+    }
+  }
+  const auto tick = learner_.tick(t, roll, rate, other_cost);
   if (tick.update) updates_.push_back(*tick.update);
   if (tick.crossing) crossings_.push_back(*tick.crossing);
   if (tick.reset_rate) reset_rate_ = tick.reset_rate;

@@ -102,8 +102,10 @@ class ToddlerActorCritic {
   Command act(double roll, double roll_rate);
 
   /// Ends the current step at x̂_{n+1} (eqs. 5.10–5.13) and, unless `terminal`, starts the next
-  /// step there. Throws std::logic_error outside a step.
-  ToddlerUpdate finish_step(double next_rate, bool terminal = false);
+  /// step there. The step's cost is g(x̂_{n+1}) + `other_cost`: the part of eq. 5.6 over the
+  /// section state's other components when the loop measures them (LoopParams::section_cost).
+  /// Throws std::logic_error outside a step.
+  ToddlerUpdate finish_step(double next_rate, bool terminal = false, double other_cost = 0);
   /// Ends a step with a terminal cost instead of a return-map state (a fall): d = cost − Ĵ(x̂_n).
   ToddlerUpdate finish_step_with_cost(double terminal_cost);
   /// Drops the step in progress without an update and clears e (new trial after a reset).
@@ -233,8 +235,9 @@ class ToddlerLearner {
   /// Starts a trial after the robot was put at θ = 0 with estimated roll rate `rate` at time t.
   void start_trial(double t, double rate);
   /// One control tick with the current estimate. After a reset request, ticks return zero
-  /// commands until start_trial.
-  Tick tick(double t, double roll, double roll_rate);
+  /// commands until start_trial. `other_cost` is added to the cost of a step this tick ends
+  /// (see ToddlerActorCritic::finish_step).
+  Tick tick(double t, double roll, double roll_rate, double other_cost = 0);
   /// The robot fell (the environment's fall detector): a terminal update and a reset request.
   Tick fallen(double t);
   /// The reset the learner would ask for now (used for the very first trial): a draw of the

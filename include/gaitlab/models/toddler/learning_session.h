@@ -44,6 +44,12 @@ struct LoopParams {
   double spread = 0.004;       // [s], < interval
   double angle_noise = 0.002;  // [rad]
   double rate_noise = 0.02;    // [rad/s]
+  // The cost of eq. 5.6 over the whole section state (5.3's 9-D x; [learner] cost =
+  // "section_state"), not the roll rate alone: the loop adds ½ Σ x̂_i² over the leg and body
+  // pitches, the yaw rate and the pitch rates (x^d = 0 there: walking in place, not turning),
+  // each estimate with angle_noise or rate_noise, taken at the tick that detects the crossing.
+  // Yaw itself is left out: flat ground is symmetric in heading.
+  bool section_cost = false;
 };
 
 /// Everything a learning session is configured by (the [robot], [learner], [exploration],
