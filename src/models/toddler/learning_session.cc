@@ -295,7 +295,7 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
     }
     env.reset_controller_next_run();
     loop.begin_placing(trial, env.coordinates().time, rate);
-    placing_target = rate;
+    placing_target = std::min(rate, p.placing.max_rate);
     ++run.trials;
   };
   // Saved at a trial boundary, with the initial rate of the trial about to start: learner +
@@ -325,8 +325,8 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
     since_checkpoint += ran;
     if (const auto placed = loop.take_placed()) run.placing += *placed;
     if (!up && loop.placing()) {
-      // The placing controller fell: stood up again, and placing starts over, aiming 20%
-      // lower (every fall lowers it, so placing ends).
+      // The placing controller fell: stood up again, and placing starts over, aiming 20% lower
+      // than it did (every fall lowers the target, so placing ends).
       ++run.placing_falls;
       run.placing += env.coordinates().time - loop.placing_began();
       env.reset(0, 0);
