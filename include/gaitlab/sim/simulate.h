@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -20,6 +22,7 @@
 #include "gaitlab/sim/rk4.h"
 #include "gaitlab/sim/root_find.h"
 #include "gaitlab/sim/step_control.h"
+#include "gaitlab/sim/taylor.h"
 
 namespace gaitlab::sim {
 
@@ -28,6 +31,8 @@ enum class Method {
   kDormandPrince45,   // adaptive (or fixed-step) 5th order with 4th-order dense output
   kRungeKutta4,       // fixed-step 4th order with cubic Hermite dense output
   kDormandPrince853,  // adaptive (or fixed-step) 8th order (Hairer's DOP853), 7th-order dense
+  kTaylor,            // Taylor series of order p from the model's jet (sim/taylor.h; models with
+                      // taylor_jet only), its own step each step, dense output of full order
 };
 
 /// How a run ended.
@@ -57,10 +62,11 @@ struct IntegratorOptions {
   bool adaptive = true;     // kRungeKutta4 cannot adapt (it has no error estimate)
   double rtol = 1e-10;      // relative tolerance, > 0
   double atol = 1e-10;      // absolute tolerance, > 0
-  double initial_step = 0;  // first step [time]; 0 picks one from the dynamics
+  double initial_step = 0;  // first step [time]; 0 picks one from the dynamics (not kTaylor's)
   double max_step = std::numeric_limits<double>::infinity();  // [time]
   double min_step = 1e-14;   // adaptive steps below max(min_step, 16·eps·|t|) underflow
   double fixed_step = 1e-3;  // step of the fixed-step mode [time]
+  int taylor_order = 0;      // kTaylor's order, in [2, 32]; 0 picks it from min(rtol, atol)
 };
 
 /// Event location and chatter detection.
@@ -175,6 +181,26 @@ struct StepControl {
   static constexpr double kMaxFactor = kEighth ? 1.0 / 0.333 : 5.0;  // h / h_new
 };
 
+/// Stepper traits, false unless the stepper declares them (sim/taylor.h does): it gives each
+/// step itself, from next_step(), instead of the PI controller below; its dense output is of
+/// full order, so the state at an event is read from it rather than from a re-step.
+template <class Stepper>
+consteval bool selects_own_step() {
+  if constexpr (requires { Stepper::kSelectsOwnStep; }) {
+    return Stepper::kSelectsOwnStep;
+  } else {
+    return false;
+  }
+}
+template <class Stepper>
+consteval bool dense_is_full_order() {
+  if constexpr (requires { Stepper::kDenseIsFullOrder; }) {
+    return Stepper::kDenseIsFullOrder;
+  } else {
+    return false;
+  }
+}
+
 template <ContinuousModel M, class Stepper, class Stop>
 SimulationResult<typename M::State> run(const M& model, const typename M::State& x0, double t0,
                                         const SimulationOptions& opt, const Stop& stop) {
@@ -183,11 +209,13 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
   constexpr bool kSurface = IsSurfaceStop<Stop>::value;
   constexpr bool kGuardStop = std::is_same_v<Stop, GuardStop>;
   constexpr double kEps = std::numeric_limits<double>::epsilon();
+  constexpr bool kSelfStepping = selects_own_step<Stepper>();
 
   SimulationResult<State> r;
   const IntegratorOptions& io = opt.integrator;
   const bool adaptive = Stepper::kHasErrorEstimate && io.adaptive;
   Stepper stepper;
+  if constexpr (kSelfStepping) stepper.set_order(io.taylor_order);
 
   double t = t0;
   State x = x0;
@@ -248,6 +276,8 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
   double h;
   if (!adaptive) {
     h = io.fixed_step;
+  } else if constexpr (kSelfStepping) {
+    h = 0;  // every step comes from next_step(), at the top of the loop
   } else if (io.initial_step > 0) {
     h = io.initial_step;
   } else {
@@ -275,6 +305,13 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     if (remaining <= 16 * kEps * std::max(1.0, std::abs(t)))
       return finish(Status::kReachedFinalTime);
     if (r.steps >= opt.max_steps) return finish(Status::kStepBudgetExhausted);
+    if constexpr (kSelfStepping) {
+      // The step from the jet at (t, x); after a non-finite trial the shrunk step below stays.
+      if (adaptive && nonfinite_attempts == 0) {
+        h = stepper.next_step(model, t, x, io.rtol, io.atol);
+        if (!std::isfinite(h)) return finish(Status::kNonFiniteState);
+      }
+    }
     bool clipped = false;
     double h_try = std::min(h, io.max_step);
     if (h_try >= remaining) {
@@ -298,7 +335,8 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
       continue;
     }
     nonfinite_attempts = 0;
-    if (adaptive) {
+    // A self-stepping stepper's step has err <= 1 by its construction: nothing to control.
+    if (!kSelfStepping && adaptive) {
       // PI step-size control (Hairer's DOPRI5: beta = 0.04, safety 0.9, factors [0.2, 10];
       // DOP853: see StepControl) with a dead band: a step accepted with 0.3 <= err <= 1 keeps
       // h, like Boost.Odeint's controller does, so the common case puts no arithmetic between
@@ -393,10 +431,14 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
     sample_dense(std::nextafter(t_event, t));
     State x_event = x1;
     if (t_event < t1) {
-      Stepper exact;
-      exact.attempt(model, t, x, f, t_event - t, io.rtol, io.atol);
-      r.derivative_evaluations += Stepper::kStepEvaluations;
-      x_event = exact.state();
+      if constexpr (dense_is_full_order<Stepper>()) {
+        x_event = stepper.dense(t_event);  // what a re-step to t_event would compute
+      } else {
+        Stepper exact;
+        exact.attempt(model, t, x, f, t_event - t, io.rtol, io.atol);
+        r.derivative_evaluations += Stepper::kStepEvaluations;
+        x_event = exact.state();
+      }
     }
     ++r.event_count;
     recent[ring_pos % zeno_n] = t_event;
@@ -451,6 +493,8 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
 
 /// Simulates `model` from state x0 at time t0 under `options`, until the final time, the stop
 /// condition (NoStop, SurfaceStop or GuardStop), a terminating reset, or a failure; see Status.
+/// Throws std::invalid_argument for Method::kTaylor on a model without a Taylor jet
+/// (TaylorModel) or with integrator.taylor_order outside {0} ∪ [2, 32].
 template <ContinuousModel M, class Stop = NoStop>
 SimulationResult<typename M::State> simulate(const M& model, const typename M::State& x0, double t0,
                                              const SimulationOptions& options,
@@ -460,6 +504,22 @@ SimulationResult<typename M::State> simulate(const M& model, const typename M::S
   }
   if (options.integrator.method == Method::kDormandPrince853) {
     return detail::run<M, Dop853<M>, Stop>(model, x0, t0, options, stop);
+  }
+  if (options.integrator.method == Method::kTaylor) {
+    if constexpr (TaylorModel<M>) {
+      const int p = options.integrator.taylor_order;
+      if (p != 0 && (p < kMinTaylorOrder || p > kMaxTaylorOrder)) {
+        throw std::invalid_argument("simulate: integrator.taylor_order = " + std::to_string(p) +
+                                    " is out of range; allowed 0 (from the tolerance) or [" +
+                                    std::to_string(kMinTaylorOrder) + ", " +
+                                    std::to_string(kMaxTaylorOrder) + "]");
+      }
+      return detail::run<M, Taylor<M>, Stop>(model, x0, t0, options, stop);
+    } else {
+      throw std::invalid_argument(
+          "simulate: integrator.method = kTaylor needs a model with a Taylor jet (taylor_jet, "
+          "sim/taylor.h); this model has none");
+    }
   }
   return detail::run<M, Dopri5<M>, Stop>(model, x0, t0, options, stop);
 }
