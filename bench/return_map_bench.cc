@@ -21,8 +21,9 @@ using State = VanDerPol::State;
 using Section = analysis::HyperplaneSection<State>;
 using Coords = Section::Coords;
 
-sim::SimulationOptions vdp_options() {
+sim::SimulationOptions vdp_options(sim::Method method = sim::Method::kDormandPrince45) {
   sim::SimulationOptions o;
+  o.integrator.method = method;
   o.t_final = kMaxReturnTime;
   o.integrator.rtol = kTolerance;
   o.integrator.atol = kTolerance;
@@ -33,9 +34,9 @@ sim::SimulationOptions vdp_options() {
 const Section kSection{0, 0.0, sim::Crossing::kRising};
 
 // r(v0) through analysis::ReturnMap (no event log, no samples): what fixed points, basins and
-// learners call.
-void BM_GaitlabVdpReturnMap(benchmark::State& state) {
-  const analysis::ReturnMap map(VanDerPol({kMu}), kSection, vdp_options());
+// learners call; with the given integration method.
+void vdp_return_map(benchmark::State& state, sim::Method method) {
+  const analysis::ReturnMap map(VanDerPol({kMu}), kSection, vdp_options(method));
 
   // Outside the timed loop: the same starts through the peer, so the comparison is of equal
   // answers. The counters carry both values at the fixed point and the largest difference.
@@ -69,7 +70,19 @@ void BM_GaitlabVdpReturnMap(benchmark::State& state) {
   state.counters["steps_per_return"] = steps / n;  // attempted: accepted + rejected
   state.counters["rhs_evals_per_return"] = evals / n;
 }
+
+// DP5, the default method.
+void BM_GaitlabVdpReturnMap(benchmark::State& state) {
+  vdp_return_map(state, sim::Method::kDormandPrince45);
+}
 BENCHMARK(BM_GaitlabVdpReturnMap)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// The Taylor method (sim/taylor.h) from the model's jet: rhs_evals_per_return counts each jet
+// and each step's end-point derivative as one evaluation.
+void BM_GaitlabVdpReturnMapTaylor(benchmark::State& state) {
+  vdp_return_map(state, sim::Method::kTaylor);
+}
+BENCHMARK(BM_GaitlabVdpReturnMapTaylor)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // The same return through sim::simulate with a SurfaceStop and the event log kept
 // (record_events = true): the crossing is located to 1e-10 and logged with its state.
