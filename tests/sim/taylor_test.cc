@@ -15,6 +15,7 @@
 
 #include "gaitlab/models/van_der_pol/van_der_pol.h"
 #include "gaitlab/sim/simulate.h"
+#include "test_problems.h"
 #include "vdp_setup.h"
 
 namespace gaitlab::sim {
@@ -50,14 +51,8 @@ struct Riccati {
   }
 };
 
-/// The Hopf normal form ẋ = −y + x(1 − r²), ẏ = x + y(1 − r²), with the closed form
-/// r(t) = 1 / sqrt(1 + (1/r0² − 1)·e^(−2t)), θ(t) = θ0 + t (as in dop853_test.cc).
-struct Hopf {
-  using State = Eigen::Vector2d;
-  State derivative(double, const State& x) const {
-    const double g = 1 - x.squaredNorm();
-    return {-x[1] + x[0] * g, x[0] + x[1] * g};
-  }
+/// The Hopf normal form (test_problems.h) with its jet.
+struct Hopf : test_problems::Hopf {
   /// g = 1 − x² − y², then x·g and y·g, by Cauchy products.
   template <int P>
   void taylor_jet(double, const State& x, std::span<State, P + 1> c) const {
@@ -75,26 +70,15 @@ struct Hopf {
       c[k + 1] = State(-c[k][1] + xg, c[k][0] + yg) / double(k + 1);
     }
   }
-  /// The solution from (r0, 0) at t = 0.
-  static State exact(double r0, double t) {
-    const double r = 1 / std::sqrt(1 + (1 / (r0 * r0) - 1) * std::exp(-2 * t));
-    return {r * std::cos(t), r * std::sin(t)};
-  }
 };
 
-/// x'' = −x reflected at the wall x = 0 (guard x falling, reset ẋ ← −ẋ): from (1, 0) it is
-/// x = |cos t|, with impacts at π/2 + kπ at speed 1 (as in dop853_test.cc), here with its jet.
-struct ReflectedOscillator {
-  using State = Eigen::Vector2d;
-  static constexpr std::array<Crossing, 1> kGuardDirections{Crossing::kFalling};
-  State derivative(double, const State& x) const { return {x[1], -x[0]}; }
+/// The reflected oscillator (test_problems.h) with its jet.
+struct ReflectedOscillator : test_problems::ReflectedOscillator {
   template <int P>
   void taylor_jet(double, const State& x, std::span<State, P + 1> c) const {
     c[0] = x;
     for (int k = 0; k < P; ++k) c[k + 1] = State(c[k][1], -c[k][0]) / double(k + 1);
   }
-  std::array<double, 1> guards(double, const State& x) const { return {x[0]}; }
-  Reset<State> reset(int, double, const State& x) const { return {State(x[0], -x[1])}; }
 };
 
 /// A ball bouncing with restitution e: the solution is a parabola, which the jet represents
