@@ -31,8 +31,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // steps_to_converge.csv and the metrics of learning time over the seeds: today's convergence
 // criterion in steps, and the thesis's measure, robot time until the learning curve levels off.
-void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
-                              const LevelOffSpec& level, const std::vector<w3::SeedRun>& runs) {
+// Returns the learning times it reported.
+LearningTimes report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
+                                       const LevelOffSpec& level,
+                                       const std::vector<w3::SeedRun>& runs) {
   io::Metrics& m = *ctx.metrics;
   const LearningTimes t = learning_times(runs, level);
   io::CsvTable steps{
@@ -70,7 +72,7 @@ void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
       "above";
   m.add("seeds_converged", t.converged).reference = p.seeds;
   m.add("seeds", p.seeds);
-  if (level.steps == 0) return;
+  if (level.steps == 0) return t;
   const std::string rule = "the trailing " + std::to_string(level.rule.window) +
                            "-step average of the per-step cost first comes within " +
                            short_number(100 * level.rule.tolerance) +
@@ -93,6 +95,7 @@ void report_steps_to_converge(RunContext& ctx, const w3::LearningParams& p,
       "log2(median robot minutes to level off / the thesis's 20): issue 13's target is "
       "within a factor of 2";
   m.add("seeds_levelled_off", t.levelled_off).reference = p.seeds;
+  return t;
 }
 
 // Fig. 5-4: the learning curve of every seed (cost and its running average per step), and the
@@ -303,11 +306,9 @@ void run_fig5_4(io::Config& config, RunContext& ctx) {
                         : "x_d from the config";
 
   const std::vector<w3::SeedRun> runs = learn_seeds(p, level, ctx, "", "fig5-4 learning steps");
-  report_steps_to_converge(ctx, p, level, runs);
+  const LearningTimes times = report_steps_to_converge(ctx, p, level, runs);
   write_learning_curves(ctx, runs);
-  if (section_cost_seeds > 0) {
-    report_section_cost(ctx, p, level, section_cost_seeds, learning_times(runs, level));
-  }
+  if (section_cost_seeds > 0) report_section_cost(ctx, p, level, section_cost_seeds, times);
 
   const w3::SeedRun& fig = runs[0];
   w3::Environment env(p.robot, w3::plain_options(p.robot), ctx.seed, 7);

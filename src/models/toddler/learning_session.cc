@@ -286,16 +286,20 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
   // robot is first stood up at rest by a person, charged pickup_time) towards the learner's
   // chosen rate. D(t) and the loop's noise restart on the trial's own streams.
   double placing_target = 0;  // [rad/s]
+  const auto pick_up = [&] {
+    env.reset(0, 0);
+    run.robot_clock += p.placing.pickup_time;
+  };
+  const auto place = [&](std::uint64_t trial, double target) {
+    env.reset_controller_next_run();
+    loop.begin_placing(trial, env.coordinates().time, target);
+    placing_target = std::min(target, p.placing.max_rate);
+  };
   const auto start_trial = [&](double rate) {
     const auto trial = static_cast<std::uint64_t>(run.trials);
     env.reseed(seed, kDisturbanceStream + trial);
-    if (env.fallen()) {
-      env.reset(0, 0);
-      run.robot_clock += p.placing.pickup_time;
-    }
-    env.reset_controller_next_run();
-    loop.begin_placing(trial, env.coordinates().time, rate);
-    placing_target = std::min(rate, p.placing.max_rate);
+    if (env.fallen()) pick_up();
+    place(trial, rate);
     ++run.trials;
   };
   // Saved at a trial boundary, with the initial rate of the trial about to start: learner +
@@ -329,11 +333,8 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
       // than it did (every fall lowers the target, so placing ends).
       ++run.placing_falls;
       run.placing += env.coordinates().time - loop.placing_began();
-      env.reset(0, 0);
-      run.robot_clock += p.placing.pickup_time;
-      env.reset_controller_next_run();
-      placing_target *= 0.8;
-      loop.begin_placing(static_cast<std::uint64_t>(run.trials - 1), 0, placing_target);
+      pick_up();
+      place(static_cast<std::uint64_t>(run.trials - 1), 0.8 * placing_target);
       continue;
     }
     if (!up && !learner.waiting_for_reset()) {
