@@ -138,6 +138,7 @@ class ToddlerEnvCore {
     d["forward_speed"] = c.forward_speed;
     d["height"] = c.height;
     d["footfalls"] = env_.footfalls();
+    d["clear_steps"] = env_.clear_steps();  // steps with foot clearance
     return d;
   }
 

@@ -14,14 +14,15 @@ namespace {
 
 // basin.csv and the basin_* metrics: where the robot started at rest stands, walks and falls.
 void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingStart>& starts,
-                                 const w3::Params& p) {
+                                 const w3::Params& p, const w3::EnvironmentOptions& env,
+                                 const w3::DomainOfAttractionSpec& spec) {
   const double phi = p.inner_edge_angle;
   using Outcome = w3::RestingStart::Outcome;
-  io::CsvTable csv{{"initial_roll", "outcome", "footfalls", "distance"}, {}};
+  io::CsvTable csv{{"initial_roll", "outcome", "footfalls", "clear_steps", "distance"}, {}};
   double stand_max = -1, walk_min = -1, walk_max = -1, fall_min = -1;
   for (const auto& s : starts) {
     csv.add_row({s.initial_roll, static_cast<double>(s.outcome), static_cast<double>(s.footfalls),
-                 s.distance});
+                 static_cast<double>(s.clear_steps), s.distance});
     const double r = s.initial_roll;
     if (s.outcome == Outcome::kStands && walk_min < 0) stand_max = r;
     if (s.outcome == Outcome::kWalks) {
@@ -43,6 +44,25 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   wmax.note = "largest sampled initial roll that walked (thesis: up to ψ = 0.49 rad)";
   m.add("basin_falls_from", fall_min, "rad").note =
       "smallest sampled initial roll that fell (-1: none fell)";
+  // The outcome's changes located between the samples, by bisection.
+  const auto boundary = [&](Outcome from, std::uint64_t stream) {
+    const int i = w3::first_change(starts, from);
+    return i < 0 ? -1.0
+                 : w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll,
+                                        starts[i].initial_roll, from, ctx.seed, stream);
+  };
+  auto& stand = m.add("basin_stand_boundary", boundary(Outcome::kStands, 4000000), "rad");
+  stand.thesis = 1.25 * phi;
+  stand.tolerance = 0.01;  // issue 13's agreement for the stand threshold
+  stand.note = "the release roll above which the robot no longer comes to a stand, bisected to " +
+               std::to_string(spec.boundary_tolerance) +
+               " rad (thesis: stands below about 1.25φ, walks from 2φ; -1: never stood)";
+  auto& fall = m.add("basin_fall_boundary", boundary(Outcome::kWalks, 5000000), "rad");
+  fall.thesis = 0.49;
+  fall.tolerance = 0.01;  // issue 13's agreement for the walking range
+  fall.note =
+      "the release roll above which the robot no longer walks, bisected (thesis: walks "
+      "up to ψ = 0.49 rad; -1: no change from walking)";
   m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
   auto& psi = m.add("psi", p.tipping_roll(), "rad");
   psi.thesis = 0.49;
@@ -87,7 +107,8 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
   report_domain_of_attraction(
-      ctx, w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads), walker);
+      ctx, w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads), walker,
+      env, basin);
 }
 
 }  // namespace gaitlab::experiments

@@ -30,6 +30,10 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   EXPECT_GE(m.find("trajectory_footfalls")->value, 6);
   EXPECT_EQ(m.find("basin_stands_below")->value, 0);  // at rest upright, it stays
   EXPECT_EQ(m.find("basin_stands_below")->thesis, std::optional<double>(1.25 * 0.03));
+  // Stands at 0, walks at 0.15: the boundary is bisected between them.
+  ASSERT_NE(m.find("basin_stand_boundary"), nullptr);
+  EXPECT_GT(m.find("basin_stand_boundary")->value, 0.0);
+  EXPECT_LT(m.find("basin_stand_boundary")->value, 0.15);
   EXPECT_NE(m.find("slope_0_027_largest_eigenvalue"), nullptr);
 }
 

@@ -32,6 +32,7 @@ Params read_walker(io::Config& t, Params p) {
       t.number("sole_time_constant", p.sole_time_constant, io::Range{0, 0.1, false, true});
   p.sole_damping_ratio =
       t.number("sole_damping_ratio", p.sole_damping_ratio, io::Range{0, 10, false, true});
+  p.sole_impedance = t.number("sole_impedance", p.sole_impedance, io::Range::open(0, 1));
   p.hip_damping = t.number("hip_damping", p.hip_damping, io::Range::closed(0, 10));
   p.hip_friction = t.number("hip_friction", p.hip_friction, io::Range::closed(0, 10));
   p.computer_pivot_damping =
@@ -108,6 +109,8 @@ DomainOfAttractionSpec read_domain_of_attraction(io::Config& t) {
   s.roll_max = t.number("roll_max", s.roll_max, io::Range::open(0, 1.2));
   s.points = static_cast<int>(t.integer("points", s.points, 2, 10000));
   s.duration = t.number("duration", s.duration, io::Range::open(5, 1e4));
+  s.boundary_tolerance =
+      t.number("boundary_tolerance", s.boundary_tolerance, io::Range::open(0, 0.1));
   return s;
 }
 

@@ -44,6 +44,8 @@ void Environment::reset(double roll, double roll_rate, double yaw) {
   walker_.reset(roll, roll_rate, yaw);
   fallen_ = false;
   footfalls_ = 0;
+  clear_steps_ = 0;
+  swing_cleared_ = false;
   crossings_.clear();
   next_control_ = 0;
   next_disturbance_ = 0;
@@ -62,6 +64,8 @@ nlohmann::json Environment::state_to_json() const {
           {"fallen", fallen_},
           {"controller_needs_reset", controller_needs_reset_},
           {"footfalls", footfalls_},
+          {"clear_steps", clear_steps_},
+          {"swing_cleared", swing_cleared_},
           {"last_roll_sign", last_roll_sign_},
           {"section_armed", section_armed_}};
 }
@@ -74,6 +78,8 @@ void Environment::state_from_json(const nlohmann::json& j) {
   fallen_ = j.at("fallen").get<bool>();
   controller_needs_reset_ = j.at("controller_needs_reset").get<bool>();
   footfalls_ = j.at("footfalls").get<int>();
+  clear_steps_ = j.at("clear_steps").get<int>();
+  swing_cleared_ = j.at("swing_cleared").get<bool>();
   last_roll_sign_ = j.at("last_roll_sign").get<double>();
   section_armed_ = j.at("section_armed").get<bool>();
   crossings_.clear();
@@ -163,14 +169,23 @@ bool Environment::physics_step(const std::function<void(const Coordinates&)>& ob
   walker_.step();
   const bool actuated = walker_.params().actuated;
   const Coordinates c = walker_.coordinates();
-  // Transfers of support (roll changing side, with hysteresis) and return-map crossings
-  // (upward through roll = 0 after the roll went below −hysteresis).
+  // Transfers of support (roll changing side, with hysteresis), whether the swing sole cleared
+  // the ground before each, and return-map crossings (upward through roll = 0 after the roll
+  // went below −hysteresis).
+  const std::array<bool, 2> on = walker_.soles_on_ground();
+  if (on[0] != on[1]) swing_cleared_ = true;
+  const auto footfall = [this] {
+    ++footfalls_;
+    if (swing_cleared_) ++clear_steps_;
+  };
   if (c.roll > kRollHysteresis && last_roll_sign_ <= 0) {
-    if (last_roll_sign_ < 0) ++footfalls_;
+    if (last_roll_sign_ < 0) footfall();
     last_roll_sign_ = 1;
+    swing_cleared_ = false;
   } else if (c.roll < -kRollHysteresis && last_roll_sign_ >= 0) {
-    if (last_roll_sign_ > 0) ++footfalls_;
+    if (last_roll_sign_ > 0) footfall();
     last_roll_sign_ = -1;
+    swing_cleared_ = false;
     section_armed_ = true;
   }
   if (section_armed_ && previous_.roll <= 0 && c.roll > 0 && c.roll_rate > 0) {

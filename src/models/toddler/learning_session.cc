@@ -17,7 +17,7 @@ using control::ToddlerLearner;
 using control::ToddlerLearnerParams;
 
 /// The format of learn_seed's checkpoints (a file of another is refused on resume).
-constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-3";
+constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-4";
 
 EnvironmentOptions plain_options(const Params& robot) {
   EnvironmentOptions o;

@@ -117,7 +117,8 @@ std::string make_mjcf(const Params& p) {
     << "  <size nconmax=\"50\" njmax=\"200\"/>\n"
     << "  <default>\n"
     << "    <geom contype=\"0\" conaffinity=\"0\" solref=\"" << p.sole_time_constant << ' '
-    << p.sole_damping_ratio << "\" solimp=\"0.99 0.999 0.001\" density=\"1000\"/>\n"
+    << p.sole_damping_ratio << "\" solimp=\"" << std::min(0.99, p.sole_impedance) << ' '
+    << p.sole_impedance << " 0.001\" density=\"1000\"/>\n"
     << "    <joint armature=\"0.0001\"/>\n"
     << "  </default>\n"
     << "  <asset>\n";

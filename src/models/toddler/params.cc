@@ -60,6 +60,8 @@ void Params::validate() const {
                            "sole_time_constant", sole_time_constant, "(0, 0.1] s");
   require_finite_parameter(sole_damping_ratio > 0 && sole_damping_ratio <= 10, kModel,
                            "sole_damping_ratio", sole_damping_ratio, "(0, 10]");
+  require_finite_parameter(sole_impedance > 0 && sole_impedance < 1, kModel, "sole_impedance",
+                           sole_impedance, "(0, 1)");
   non_negative(hip_damping, "hip_damping", "N m s/rad");
   non_negative(hip_friction, "hip_friction", "N m");
   non_negative(computer_pivot_damping, "computer_pivot_damping", "N m s/rad");
@@ -147,6 +149,13 @@ Params passive_walker() {
   p.frontal_radius = 0.36;
   p.sagittal_radius = 0.60;
   p.ramp_slope = 0.027;
+  // Rubber soles that give: standing, they are pressed ~0.2 mm into the floor, the scale of the
+  // swing sole's lift at small rolls (2 Rf sin φ sin θ, 0.8 mm at 1.25φ), so released at rest
+  // from a small roll the swing sole scuffs instead of clearing, and the robot comes to a
+  // stand (4.5). On quasi-rigid soles (impedance 0.999, 5 ms) it walks from any release of
+  // 0.0125 rad or more. Chosen by a scan of fig4-10 (issue 13's closing note), not fitted.
+  p.sole_impedance = 0.5;
+  p.sole_time_constant = 0.008;
   return p;
 }
 

@@ -41,13 +41,14 @@ RestingStart release_at_rest(const Params& p, const EnvironmentOptions& o, doubl
   e.reset(roll, 0);
   int at_window = -1;
   const bool up = e.run(duration, nullptr, [&](const Coordinates& c) {
-    if (at_window < 0 && c.time >= duration - 5) at_window = e.footfalls();
+    if (at_window < 0 && c.time >= duration - 5) at_window = e.clear_steps();
   });
-  const int late_footfalls = at_window >= 0 ? e.footfalls() - at_window : 0;
-  r.outcome = !up                   ? RestingStart::Outcome::kFalls
-              : late_footfalls >= 4 ? RestingStart::Outcome::kWalks
-                                    : RestingStart::Outcome::kStands;
+  const int late_steps = at_window >= 0 ? e.clear_steps() - at_window : 0;
+  r.outcome = !up               ? RestingStart::Outcome::kFalls
+              : late_steps >= 4 ? RestingStart::Outcome::kWalks
+                                : RestingStart::Outcome::kStands;
   r.footfalls = e.footfalls();
+  r.clear_steps = e.clear_steps();
   r.distance = e.coordinates().forward;
   return r;
 }
@@ -62,6 +63,28 @@ std::vector<RestingStart> domain_of_attraction(const Params& p, const Environmen
     progress.advance();
     return r;
   });
+}
+
+int first_change(const std::vector<RestingStart>& starts, RestingStart::Outcome from) {
+  for (std::size_t i = 1; i < starts.size(); ++i) {
+    if (starts[i - 1].outcome == from && starts[i].outcome != from) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+double outcome_boundary(const Params& p, const EnvironmentOptions& o,
+                        const DomainOfAttractionSpec& s, double below, double above,
+                        RestingStart::Outcome below_outcome, std::uint64_t seed,
+                        std::uint64_t stream) {
+  for (std::uint64_t k = 0; above - below > s.boundary_tolerance; ++k) {
+    const double mid = 0.5 * (below + above);
+    if (release_at_rest(p, o, mid, s.duration, seed, stream + k).outcome == below_outcome) {
+      below = mid;
+    } else {
+      above = mid;
+    }
+  }
+  return 0.5 * (below + above);
 }
 
 std::vector<analysis::Trial> fittable_trials(const std::vector<TrialResult>& results, int skip,

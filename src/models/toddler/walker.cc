@@ -19,6 +19,8 @@ Walker::Walker(const Params& p)
   const mjModel* m = model_.get();
   root_ = mujoco::joint(m, "root");
   hip_ = mujoco::joint(m, "hip");
+  sole_geom_ = {mujoco::require_id(m, mjOBJ_GEOM, "left_sole"),
+                mujoco::require_id(m, mjOBJ_GEOM, "right_sole")};
   if (p.actuated) {
     const char* names[4] = {"left_ankle_roll", "right_ankle_roll", "left_ankle_pitch",
                             "right_ankle_pitch"};
@@ -145,6 +147,20 @@ void Walker::command(const AnkleCommand& u) {
       d->ctrl[actuator_[k]] = setpoint;
     }
   }
+}
+
+std::array<bool, 2> Walker::soles_on_ground() const {
+  const mjData* d = data_.get();
+  std::array<bool, 2> on{false, false};
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    for (int side = 0; side < 2; ++side) {
+      if (c.dist <= 0 && (c.geom1 == sole_geom_[side] || c.geom2 == sole_geom_[side])) {
+        on[side] = true;
+      }
+    }
+  }
+  return on;
 }
 
 void Walker::set_ramp_slope(double slope) {

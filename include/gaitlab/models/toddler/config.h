@@ -16,11 +16,12 @@ namespace gaitlab::models::walker3d {
 /// timestep; the masses and geometry that toddler-calibrate fits (foot_outer_lateral,
 /// leg_mass, computer_mass, leg_com_below_hip, computer_com_below_hip, leg_inertia_roll,
 /// leg_inertia_pitch, leg_inertia_yaw); the losses (torsional_friction, contact_condim,
-/// rolling_friction, sole_time_constant, sole_damping_ratio, hip_damping, hip_friction,
-/// computer_pivot_damping, computer_pivot_friction, arm_damping); the servos (servo_model = "pd" |
-/// "hobby"; the PD's servo_kp, servo_kd, servo_torque_limit; the hobby servo's servo_frame_period,
-/// servo_latency, servo_deadband, servo_backlash, servo_proportional_band, servo_no_load_speed,
-/// servo_stall_torque). The model's own validation becomes a ConfigError.
+/// rolling_friction, sole_time_constant, sole_damping_ratio, sole_impedance, hip_damping,
+/// hip_friction, computer_pivot_damping, computer_pivot_friction, arm_damping); the servos
+/// (servo_model = "pd" | "hobby"; the PD's servo_kp, servo_kd, servo_torque_limit; the hobby
+/// servo's servo_frame_period, servo_latency, servo_deadband, servo_backlash,
+/// servo_proportional_band, servo_no_load_speed, servo_stall_torque). The model's own validation
+/// becomes a ConfigError.
 Params read_walker(io::Config& table, Params base);
 
 /// The [environment] keys: sensor noise, D(t) and the irregular control loop (control_interval
@@ -35,7 +36,8 @@ RecordingSpec read_recording(io::Config& table, RecordingSpec base);
 /// filter_cutoff, vibration_frequency and vibration_rms.
 TrialSpec read_trials(io::Config& table, TrialSpec base);
 
-/// The [basin] keys (roll_max, points, duration) over DomainOfAttractionSpec's defaults.
+/// The [basin] keys (roll_max, points, duration, boundary_tolerance) over DomainOfAttractionSpec's
+/// defaults.
 DomainOfAttractionSpec read_domain_of_attraction(io::Config& table);
 
 /// 5.3.1's oscillator (alpha, omega).

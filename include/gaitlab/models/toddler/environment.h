@@ -100,6 +100,10 @@ class Environment {
   const std::vector<SectionCrossing>& crossings() const { return crossings_; }
   /// Footfalls so far: sign changes of the roll (each transfer of support).
   int footfalls() const { return footfalls_; }
+  /// Footfalls after a half cycle in which the swing sole left the ground (one sole touching,
+  /// the other not): steps with foot clearance, "the minimal definition of walking" (5.7).
+  /// A rocking whose feet never leave the ground (a standing robot jostled by D(t)) adds none.
+  int clear_steps() const { return clear_steps_; }
   Walker& walker() { return walker_; }
   const EnvironmentOptions& options() const { return options_; }
   /// Set the controller to be reset at the start of the next run() call.
@@ -132,6 +136,8 @@ class Environment {
   bool fallen_ = false;
   bool controller_needs_reset_ = true;
   int footfalls_ = 0;
+  int clear_steps_ = 0;
+  bool swing_cleared_ = false;  // a sole has left the ground since the last footfall
   double last_roll_sign_ = 0;
   bool section_armed_ = false;
   std::vector<SectionCrossing> crossings_;

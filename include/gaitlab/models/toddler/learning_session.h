@@ -222,7 +222,7 @@ struct LearningResume {
   nlohmann::json robot;
 };
 
-/// Reads the text of a learn_seed checkpoint (format "gaitlab-toddler-learning-3") into
+/// Reads the text of a learn_seed checkpoint (format "gaitlab-toddler-learning-4") into
 /// `learner` and `run`. Throws io::InputError naming checkpoint.path when the text is not such a
 /// checkpoint, was written under other settings than checkpoint.settings, or its contents are
 /// damaged (then `learner` and `run` may be partly overwritten). learn_seed resumes through it.

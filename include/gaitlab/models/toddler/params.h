@@ -75,6 +75,8 @@ struct Params {
                                           // solref time constant [s], in (0, 0.1]; MuJoCo
                                           // takes at least 2·timestep
   double sole_damping_ratio = 1.0;        // the contact's damping ratio (solref), in (0, 10]
+  double sole_impedance = 0.999;          // MuJoCo solimp d of the soles' contact, in (0, 1):
+                                          // lower lets the rubber compress under load
   double hip_damping = 0.0243846;         // fit: viscous friction at the hip [N m s/rad], >= 0
   double hip_friction = 0;                // dry (Coulomb) friction at the hip [N m], >= 0
   double computer_pivot_damping = 0;      // at the computer's pivot (Toddler) [N m s/rad], >= 0

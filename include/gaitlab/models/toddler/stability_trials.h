@@ -68,18 +68,21 @@ std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o
 /// The domain of attraction in initial roll (4.5, Fig. 4-10): the robot started at rest from
 /// `points` rolls evenly in [0, roll_max], each run for `duration`.
 struct DomainOfAttractionSpec {
-  double roll_max = 0.6;  // [rad], in (0, 1.2)
-  int points = 25;        // >= 2
-  double duration = 20;   // [s], > 5 (the outcome looks at the last 5 s)
+  double roll_max = 0.6;              // [rad], in (0, 1.2)
+  int points = 25;                    // >= 2
+  double duration = 20;               // [s], > 5 (the outcome looks at the last 5 s)
+  double boundary_tolerance = 0.001;  // outcome_boundary's bracket width [rad], in (0, 0.1)
 };
 
-/// What became of one start: it stood (no steps in the last 5 s), walked (>= 4 footfalls in
-/// them) or fell.
+/// What became of one start: it walked (>= 4 steps with foot clearance, Environment::
+/// clear_steps, in the last 5 s), stood (fewer: at most a rocking with both feet on the
+/// ground) or fell.
 struct RestingStart {
   enum class Outcome { kStands = 0, kWalks = 1, kFalls = 2 };
   double initial_roll = 0;  // [rad]
   Outcome outcome = Outcome::kStands;
-  int footfalls = 0;
+  int footfalls = 0;    // transfers of support over the whole run
+  int clear_steps = 0;  // of them, steps with foot clearance
   double distance = 0;  // forward [m]
 };
 
@@ -92,5 +95,20 @@ RestingStart release_at_rest(const Params& p, const EnvironmentOptions& o, doubl
 std::vector<RestingStart> domain_of_attraction(const Params& p, const EnvironmentOptions& o,
                                                const DomainOfAttractionSpec& s, std::uint64_t seed,
                                                std::uint64_t stream, int threads);
+
+/// The first change of outcome along `starts` (sorted by initial roll) away from `from`: the
+/// first start whose outcome is not `from`, after one that is. Returns its index, or -1 when
+/// there is none.
+int first_change(const std::vector<RestingStart>& starts, RestingStart::Outcome from);
+
+/// The roll at which the outcome of a release at rest changes, between `below` (whose outcome
+/// is `below_outcome`) and `above` [rad] (a different one): bisection until the bracket is at
+/// most `s.boundary_tolerance` wide, its midpoint returned. The k-th release runs in stream
+/// + k. With D(t) on, the outcome near the boundary is random: this is one boundary point of
+/// that random process, reproducible from the seed.
+double outcome_boundary(const Params& p, const EnvironmentOptions& o,
+                        const DomainOfAttractionSpec& s, double below, double above,
+                        RestingStart::Outcome below_outcome, std::uint64_t seed,
+                        std::uint64_t stream);
 
 }  // namespace gaitlab::models::walker3d

@@ -76,6 +76,10 @@ class Walker {
   /// The simulated time [s].
   double time() const { return data_->time; }
 
+  /// Whether each sole (left, right) touches the ground: has a contact in MuJoCo's list of the
+  /// last step (geometric distance at most 0; a sole pressed into the floor counts).
+  std::array<bool, 2> soles_on_ground() const;
+
   /// The state of a run in progress (MuJoCo's time, qpos, qvel, act, qacc_warmstart, ctrl and
   /// xfrc_applied, and the hobby servos'), for a checkpoint: restoring it into a walker of the
   /// same Params continues the run bit for bit. Not the ramp slope (set_ramp_slope).
@@ -92,6 +96,7 @@ class Walker {
   mujoco::JointRef root_, hip_, body_pitch_;
   std::array<mujoco::JointRef, 4> ankle_{};  // left roll, right roll, left pitch, right pitch
   std::array<int, 4> actuator_{-1, -1, -1, -1};
+  std::array<int, 2> sole_geom_{-1, -1};  // left, right
   std::array<HobbyServo, 4> servo_;
   bool has_computer_ = false;
   bool hobby_ = false;  // servo_model = hobby on an actuated walker
