@@ -45,19 +45,21 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   m.add("basin_falls_from", fall_min, "rad").note =
       "smallest sampled initial roll that fell (-1: none fell)";
   // The outcome's changes located between the samples, by bisection.
-  const auto boundary = [&](Outcome from, std::uint64_t stream) {
-    const int i = w3::first_change(starts, from);
+  const auto boundary = [&](Outcome from, Outcome to, std::uint64_t stream) {
+    const int i = w3::first_change(starts, from, to);
     return i < 0 ? -1.0
                  : w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll,
                                         starts[i].initial_roll, from, ctx.seed, stream);
   };
-  auto& stand = m.add("basin_stand_boundary", boundary(Outcome::kStands, 4000000), "rad");
+  auto& stand =
+      m.add("basin_stand_boundary", boundary(Outcome::kStands, Outcome::kWalks, 4000000), "rad");
   stand.thesis = 1.25 * phi;
   stand.tolerance = 0.01;  // issue 13's agreement for the stand threshold
-  stand.note = "the release roll above which the robot no longer comes to a stand, bisected to " +
+  stand.note = "the first sampled change from standing to walking, bisected to " +
                std::to_string(spec.boundary_tolerance) +
-               " rad (thesis: stands below about 1.25φ, walks from 2φ; -1: never stood)";
-  auto& fall = m.add("basin_fall_boundary", boundary(Outcome::kWalks, 5000000), "rad");
+               " rad (thesis: stands below about 1.25φ, walks from 2φ; -1: no such change)";
+  auto& fall =
+      m.add("basin_fall_boundary", boundary(Outcome::kWalks, Outcome::kFalls, 5000000), "rad");
   fall.thesis = 0.49;
   fall.tolerance = 0.01;  // issue 13's agreement for the walking range
   fall.note =

@@ -65,9 +65,10 @@ std::vector<RestingStart> domain_of_attraction(const Params& p, const Environmen
   });
 }
 
-int first_change(const std::vector<RestingStart>& starts, RestingStart::Outcome from) {
+int first_change(const std::vector<RestingStart>& starts, RestingStart::Outcome from,
+                 RestingStart::Outcome to) {
   for (std::size_t i = 1; i < starts.size(); ++i) {
-    if (starts[i - 1].outcome == from && starts[i].outcome != from) return static_cast<int>(i);
+    if (starts[i - 1].outcome == from && starts[i].outcome == to) return static_cast<int>(i);
   }
   return -1;
 }

@@ -133,15 +133,18 @@ TEST(Walker3dSoles, AnImpedanceOutsideZeroToOneNamesTheField) {
   }
 }
 
-TEST(Walker3dSoles, FirstChangeFindsTheFirstStartAfterARunOfOneOutcome) {
+TEST(Walker3dSoles, FirstChangeFindsTheFirstAdjacentPairOfTheTwoOutcomes) {
   using Outcome = RestingStart::Outcome;
   std::vector<RestingStart> s(5);
   const Outcome outcomes[5] = {Outcome::kStands, Outcome::kStands, Outcome::kWalks, Outcome::kWalks,
                                Outcome::kFalls};
   for (int i = 0; i < 5; ++i) s[i].outcome = outcomes[i];
-  EXPECT_EQ(first_change(s, Outcome::kStands), 2);
-  EXPECT_EQ(first_change(s, Outcome::kWalks), 4);
-  EXPECT_EQ(first_change(s, Outcome::kFalls), -1);
+  EXPECT_EQ(first_change(s, Outcome::kStands, Outcome::kWalks), 2);
+  EXPECT_EQ(first_change(s, Outcome::kWalks, Outcome::kFalls), 4);
+  EXPECT_EQ(first_change(s, Outcome::kStands, Outcome::kFalls), -1);  // not adjacent
+  EXPECT_EQ(first_change(s, Outcome::kFalls, Outcome::kWalks), -1);
+  s[3].outcome = Outcome::kStands;  // a stand between walks is not a fall
+  EXPECT_EQ(first_change(s, Outcome::kWalks, Outcome::kFalls), -1);
 }
 
 }  // namespace

@@ -96,10 +96,10 @@ std::vector<RestingStart> domain_of_attraction(const Params& p, const Environmen
                                                const DomainOfAttractionSpec& s, std::uint64_t seed,
                                                std::uint64_t stream, int threads);
 
-/// The first change of outcome along `starts` (sorted by initial roll) away from `from`: the
-/// first start whose outcome is not `from`, after one that is. Returns its index, or -1 when
-/// there is none.
-int first_change(const std::vector<RestingStart>& starts, RestingStart::Outcome from);
+/// The first change of outcome along `starts` (sorted by initial roll) from `from` to `to`:
+/// the index of the first start of outcome `to` right after one of outcome `from`, or -1.
+int first_change(const std::vector<RestingStart>& starts, RestingStart::Outcome from,
+                 RestingStart::Outcome to);
 
 /// The roll at which the outcome of a release at rest changes, between `below` (whose outcome
 /// is `below_outcome`) and `above` [rad] (a different one): bisection until the bracket is at
