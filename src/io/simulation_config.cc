@@ -9,10 +9,11 @@ sim::SimulationOptions read_integrator(Config& c) {
   o.integrator.rtol = o.integrator.atol = tol;
   o.events.time_tolerance = tol;
   o.t_final = i.number("max_return_time", o.t_final, Range::open(0, 1e5));
-  // Adaptive methods only: [integrator] sets a tolerance, not a step.
-  if (i.string("method", "dopri5", {"dopri5", "dop853"}) == "dop853") {
-    o.integrator.method = sim::Method::kDormandPrince853;
-  }
+  // Adaptive methods only: [integrator] sets a tolerance, not a step. "taylor" needs a model
+  // with a Taylor jet; simulate() names integrator.method when the model has none.
+  const std::string method = i.string("method", "dopri5", {"dopri5", "dop853", "taylor"});
+  if (method == "dop853") o.integrator.method = sim::Method::kDormandPrince853;
+  if (method == "taylor") o.integrator.method = sim::Method::kTaylor;
   return o;
 }
 

@@ -20,6 +20,8 @@ TEST(SimulationConfig, ReadsToleranceAndMethod) {
   EXPECT_EQ(read_integrator(d).integrator.method, sim::Method::kDormandPrince853);
   auto p = Config::from_string("[integrator]\ntolerance = 1e-9\nmethod = \"dopri5\"\n", "t.toml");
   EXPECT_EQ(read_integrator(p).integrator.method, sim::Method::kDormandPrince45);
+  auto t = Config::from_string("[integrator]\ntolerance = 1e-9\nmethod = \"taylor\"\n", "t.toml");
+  EXPECT_EQ(read_integrator(t).integrator.method, sim::Method::kTaylor);
 }
 
 TEST(SimulationConfig, RejectsAnUnknownMethodListingTheAllowedOnes) {
@@ -31,7 +33,7 @@ TEST(SimulationConfig, RejectsAnUnknownMethodListingTheAllowedOnes) {
     msg = e.what();
   }
   EXPECT_NE(msg.find("key 'integrator.method' = \"rk45\" is not allowed; allowed 'dopri5', "
-                     "'dop853'"),
+                     "'dop853', 'taylor'"),
             std::string::npos)
       << msg;
 }

@@ -60,6 +60,16 @@ def test_the_python_slow_path_matches_the_compiled_model():
     np.testing.assert_allclose(slow.x_end, fast.x_end, atol=1e-9)
 
 
+def test_taylor_matches_dopri5_at_tight_tolerance_and_needs_a_jet():
+    dp5 = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, rtol=1e-12, atol=1e-12)
+    taylor = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, rtol=1e-12, atol=1e-12,
+                          method="taylor")
+    np.testing.assert_allclose(taylor.x_end, dp5.x_end, atol=1e-9)
+    w = models.CompassGait()
+    with pytest.raises(ValueError, match="integrator.method"):
+        sim.simulate(w, w.section_lift([-0.3, 0.5, 0.5]), 1.0, method="taylor")
+
+
 def test_dop853_matches_dopri5_at_tight_tolerance():
     dp5 = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, rtol=1e-12, atol=1e-12)
     dop853 = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, rtol=1e-12, atol=1e-12,
@@ -68,7 +78,7 @@ def test_dop853_matches_dopri5_at_tight_tolerance():
 
 
 def test_bad_options_are_named():
-    with pytest.raises(ValueError, match="'dopri5', 'dop853' or 'rk4'"):
+    with pytest.raises(ValueError, match="'dopri5', 'dop853', 'taylor' or 'rk4'"):
         sim.simulate(models.VanDerPol(), [1, 0], 1.0, method="euler")
     with pytest.raises(TypeError, match="bogus"):
         sim.simulate(models.VanDerPol(), [1, 0], 1.0, bogus=1)

@@ -8,7 +8,7 @@ namespace gaitlab::io {
 
 /// Reads [integrator] of `config`: tolerance (required; rtol = atol = event time tolerance, in
 /// [1e-14, 1e-4]), max_return_time (over SimulationOptions' t_final; in (0, 1e5)) and method
-/// ("dopri5", the default, or "dop853").
+/// ("dopri5", the default, "dop853", or "taylor" for a model with a Taylor jet).
 sim::SimulationOptions read_integrator(Config& config);
 
 }  // namespace gaitlab::io

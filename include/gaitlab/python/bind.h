@@ -75,8 +75,10 @@ inline sim::SimulationOptions simulation_options(double t_final, const py::kwarg
         o.integrator.method = sim::Method::kRungeKutta4;
       else if (m == "dop853")
         o.integrator.method = sim::Method::kDormandPrince853;
+      else if (m == "taylor")
+        o.integrator.method = sim::Method::kTaylor;
       else if (m != "dopri5")
-        shape_error("method", "expected 'dopri5', 'dop853' or 'rk4', got '" + m + "'");
+        shape_error("method", "expected 'dopri5', 'dop853', 'taylor' or 'rk4', got '" + m + "'");
     } else if (k == "event_tolerance")
       o.events.time_tolerance = py::cast<double>(v);
     else if (k == "max_events")

@@ -149,11 +149,12 @@ Params passive_walker() {
   p.frontal_radius = 0.36;
   p.sagittal_radius = 0.60;
   p.ramp_slope = 0.027;
-  // Rubber soles that give: standing, they are pressed ~0.2 mm into the floor, the scale of the
-  // swing sole's lift at small rolls (2 Rf sin φ sin θ, 0.8 mm at 1.25φ), so released at rest
-  // from a small roll the swing sole scuffs instead of clearing, and the robot comes to a
-  // stand (4.5). On quasi-rigid soles (impedance 0.999, 5 ms) it walks from any release of
-  // 0.0125 rad or more. Chosen by a scan of fig4-10 (issue 13's closing note), not fitted.
+  // Rubber soles that give: standing, they are pressed 0.14 mm into the floor, against the
+  // swing sole's lift of 2 Rf sin φ sin θ (0.8 mm at 1.25φ). Released at rest from a small roll
+  // the swing sole scuffs instead of clearing, and the robot comes to a stand (4.5; fig4-10's
+  // basin_stand_boundary 0.038 rad). On quasi-rigid soles (impedance 0.999, 5 ms) it walks from
+  // any release of 0.0125 rad or more. Chosen by a scan of fig4-10 (issue 13's closing note of
+  // 2026-12-23), not fitted.
   p.sole_impedance = 0.5;
   p.sole_time_constant = 0.008;
   return p;

@@ -60,12 +60,12 @@ TEST(Walker3dSoles, ALowerImpedanceSinksTheStandingRobotDeeper) {
   }
   Walker rigid(rigid_soles(passive_walker()));
   EXPECT_LT(standing_sinkage(rigid, 1.0), 2e-5);  // quasi-rigid: under 0.02 mm
-  // The committed passive walker's rubber: a fraction of a millimetre, the scale of the swing
-  // sole's lift at the stand threshold (2 Rf sin φ sin 1.25φ = 0.8 mm).
+  // The committed passive walker's rubber: 0.14 mm, a fraction of the swing sole's lift at the
+  // stand threshold (2 Rf sin φ sin 1.25φ = 0.8 mm; the stance sole also rolls on it).
   Walker compliant(passive_walker());
   const double sinkage = standing_sinkage(compliant, 1.0);
-  EXPECT_GT(sinkage, 1e-4);
-  EXPECT_LT(sinkage, 1e-3);
+  EXPECT_GT(sinkage, 1.2e-4);
+  EXPECT_LT(sinkage, 1.6e-4);
 }
 
 TEST(Walker3dSoles, AJostledStandingRobotRocksWithoutAStepWithClearance) {
