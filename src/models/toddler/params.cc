@@ -142,19 +142,22 @@ Params passive_walker() {
   // Fig. 4-10 was recorded on Toddler with its ankles locked (4.5), with the feet and (half
   // each) the computer rigid parts of the legs, so one hip pin joint remains. It keeps the
   // design masses and feet of its own: with the calibrated Toddler's (params.h "fit"), locked
-  // ankles fall in 42 of fig4-10's 60 trials down 0.035 rad (15 with these feet), since the
-  // calibration fits the 4.5 targets on Toddler with its servos holding zero. With locked
-  // ankles the design feet (Rf 0.30, Rs 0.40) rock too far; Rf 0.36, Rs 0.60 walk down 0.027
-  // and 0.035 rad under D(t).
-  p.frontal_radius = 0.36;
-  p.sagittal_radius = 0.60;
-  p.ramp_slope = 0.027;
+  // ankles fall in 42 of fig4-10's 60 trials down 0.035 rad, since the calibration fits the
+  // 4.5 targets on Toddler with its servos holding zero. With locked ankles the design feet
+  // (Rf 0.30, Rs 0.40) rock too far.
+  //
   // Rubber soles that give: standing, they are pressed 0.14 mm into the floor, against the
-  // swing sole's lift of 2 Rf sin φ sin θ (0.8 mm at 1.25φ). Released at rest from a small roll
-  // the swing sole scuffs instead of clearing, and the robot comes to a stand (4.5; fig4-10's
-  // basin_stand_boundary 0.038 rad). On quasi-rigid soles (impedance 0.999, 5 ms) it walks from
-  // any release of 0.0125 rad or more. Chosen by a scan of fig4-10 (issue 13's closing note of
-  // 2026-12-23), not fitted.
+  // swing sole's lift of 2 Rf sin φ sin θ (0.7 mm at 1.25φ). Released at rest from a small roll
+  // the swing sole scuffs instead of clearing, and the robot comes to a stand (4.5). On
+  // quasi-rigid soles (impedance 0.999, 5 ms) it walks from any release of 0.0125 rad or more.
+  // The feet's outer edge at 8.15 cm puts ψ at the thesis's 0.49 rad; with these soles and
+  // edges, Rf 0.32 and Rs 0.60 walk down 0.027 and 0.035 rad under D(t), stand below 0.027 rad
+  // and walk up to 0.50 rad (fig4-10's basin_*_boundary). Chosen by a scan of fig4-10's Rf,
+  // Rs and soles (issue 13's closing note of 2026-12-23), not fitted.
+  p.frontal_radius = 0.32;
+  p.sagittal_radius = 0.60;
+  p.foot_outer_lateral = 0.0815;
+  p.ramp_slope = 0.027;
   p.sole_impedance = 0.5;
   p.sole_time_constant = 0.008;
   return p;

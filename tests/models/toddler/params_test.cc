@@ -87,14 +87,16 @@ TEST(ToddlerDefaults, TheCalibrationStartsFromTheDesignRobot) {
 
 TEST(ToddlerDefaults, ThePassiveWalkerIsTheDesignRobotWithItsAnklesLocked) {
   // params.cc: the calibration fits the 4.5 targets on Toddler with its servos at zero, and the
-  // locked-ankle walker keeps the design robot, with feet of its own.
+  // locked-ankle walker keeps the design robot's masses, with feet and soles of its own.
   const Params d = toddler_design(), w = passive_walker();
   EXPECT_FALSE(w.actuated);
   EXPECT_NEAR(w.total_mass(), toddler().total_mass(), 1e-5);
   EXPECT_EQ(w.com_height(), d.com_height());
-  EXPECT_EQ(w.foot_outer_lateral, d.foot_outer_lateral);
-  EXPECT_EQ(w.frontal_radius, 0.36);
+  EXPECT_EQ(w.frontal_radius, 0.32);
   EXPECT_EQ(w.sagittal_radius, 0.60);
+  EXPECT_EQ(w.foot_outer_lateral, 0.0815);
+  EXPECT_NEAR(w.tipping_roll(), 0.49, 0.01);  // ψ, thesis 4.5
+  EXPECT_EQ(w.sole_impedance, 0.5);
   EXPECT_EQ(w.ramp_slope, 0.027);  // Fig. 4-10's ramp
 }
 

@@ -25,8 +25,8 @@ enum class ServoModel {
 /// Every physical and numerical parameter of a 3D walker (SI units). validate() checks them.
 ///
 /// The values marked "fit" are Toddler as calibrated to the thesis's measurements (issue 13):
-/// `gaitlab run experiments/toddler-calibrate.toml` at commit c4f51a6938ff, seed 1, from the
-/// design values in that file; final costs 3.77 (geometry and masses) and 51.1 (losses); each
+/// `gaitlab run experiments/toddler-calibrate.toml` at commit 25d77dfcc063, seed 1, from the
+/// design values in that file; final costs 3.77 (geometry and masses) and 51.4 (losses); each
 /// target's residual is in docs/results.md#toddler-calibrate. The test
 /// `ToddlerDefaults.AreTheStoredCalibration` keeps them equal to the stored run.
 struct Params {
@@ -70,14 +70,14 @@ struct Params {
   // friction, the soles' softness and the hip's damping, and leaves the others at none.
   int contact_condim = 6;                 // MuJoCo contact dimension: 3 sliding, 4 + torsional,
                                           // 6 + rolling friction; in {3, 4, 6}
-  double rolling_friction = 0.000383431;  // fit: acts with condim 6 only [m], >= 0
-  double sole_time_constant = 0.0083773;  // fit: contact softness of the rubber soles, MuJoCo
+  double rolling_friction = 0.000384243;  // fit: acts with condim 6 only [m], >= 0
+  double sole_time_constant = 0.00838095;  // fit: contact softness of the rubber soles, MuJoCo
                                           // solref time constant [s], in (0, 0.1]; MuJoCo
                                           // takes at least 2·timestep
   double sole_damping_ratio = 1.0;        // the contact's damping ratio (solref), in (0, 10]
   double sole_impedance = 0.999;          // MuJoCo solimp d of the soles' contact, in (0, 1):
                                           // lower lets the rubber compress under load
-  double hip_damping = 0.0243846;         // fit: viscous friction at the hip [N m s/rad], >= 0
+  double hip_damping = 0.0232461;         // fit: viscous friction at the hip [N m s/rad], >= 0
   double hip_friction = 0;                // dry (Coulomb) friction at the hip [N m], >= 0
   double computer_pivot_damping = 0;      // at the computer's pivot (Toddler) [N m s/rad], >= 0
   double computer_pivot_friction = 0;     // [N m], >= 0
@@ -87,7 +87,7 @@ struct Params {
   // kp = stall_torque/proportional_band, kd = stall_torque/no_load_speed (hobby_servo.h).
   ServoModel servo_model = ServoModel::ideal_pd;
   double servo_kp = 40;           // ideal PD [N m/rad], > 0
-  double servo_kd = 0.282984;     // fit: ideal PD [N m s/rad], >= 0
+  double servo_kd = 0.274386;     // fit: ideal PD [N m s/rad], >= 0
   double servo_torque_limit = 2;  // ideal PD [N m], > 0
   HobbyServoParams hobby_servo;   // the hobby servo's (servo_model = hobby)
   double ankle_range = 0.5;       // joint limit ± [rad], > 0
