@@ -63,8 +63,8 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   fall.thesis = 0.49;
   fall.tolerance = 0.01;  // issue 13's agreement for the walking range
   fall.note =
-      "the release roll above which the robot no longer walks, bisected (thesis: walks "
-      "up to ψ = 0.49 rad; -1: no change from walking)";
+      "the first sampled change from walking to falling, bisected (thesis: walks up to "
+      "ψ = 0.49 rad; -1: no such change)";
   m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
   auto& psi = m.add("psi", p.tipping_roll(), "rad");
   psi.thesis = 0.49;
