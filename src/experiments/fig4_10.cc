@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "gaitlab/experiments/walker_reports.h"
 #include "gaitlab/models/toddler/config.h"
+#include "gaitlab/parallel/parallel_for.h"
 
 namespace gaitlab::experiments {
 
@@ -44,27 +46,41 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   wmax.note = "largest sampled initial roll that walked (thesis: up to ψ = 0.49 rad)";
   m.add("basin_falls_from", fall_min, "rad").note =
       "smallest sampled initial roll that fell (-1: none fell)";
-  // The outcome's changes located between the samples, by bisection.
-  const auto boundary = [&](Outcome from, Outcome to, std::uint64_t stream) {
+  // The outcome's changes located between the samples: `boundary_repeats` bisections, each in
+  // its own stream (under D(t) the outcome near a boundary is random), their median reported
+  // with their range (-1 throughout when there is no such change).
+  const auto bisections = [&](Outcome from, Outcome to, std::uint64_t stream) {
     const int i = w3::first_change(starts, from, to);
-    return i < 0 ? -1.0
-                 : w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll,
-                                        starts[i].initial_roll, from, ctx.seed, stream);
+    std::vector<double> b(static_cast<std::size_t>(spec.boundary_repeats), -1.0);
+    if (i >= 0) {
+      b = parallel::parallel_map(b.size(), ctx.threads, [&](std::size_t r) {
+        return w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll,
+                                    starts[i].initial_roll, from, ctx.seed, stream + 1000 * r);
+      });
+    }
+    std::sort(b.begin(), b.end());
+    return b;
   };
-  auto& stand =
-      m.add("basin_stand_boundary", boundary(Outcome::kStands, Outcome::kWalks, 4000000), "rad");
-  stand.thesis = 1.25 * phi;
-  stand.tolerance = 0.01;  // issue 13's agreement for the stand threshold
-  stand.note = "the first sampled change from standing to walking, bisected to " +
-               std::to_string(spec.boundary_tolerance) +
-               " rad (thesis: stands below about 1.25φ, walks from 2φ; -1: no such change)";
-  auto& fall =
-      m.add("basin_fall_boundary", boundary(Outcome::kWalks, Outcome::kFalls, 5000000), "rad");
-  fall.thesis = 0.49;
-  fall.tolerance = 0.01;  // issue 13's agreement for the walking range
-  fall.note =
-      "the first sampled change from walking to falling, bisected (thesis: walks up to "
-      "ψ = 0.49 rad; -1: no such change)";
+  const std::string bisected = "the median of " + std::to_string(spec.boundary_repeats) +
+                               " bisections to " + std::to_string(spec.boundary_tolerance) +
+                               " rad (_low, _high: their range)";
+  const auto add_boundary = [&](const std::string& name, const std::vector<double>& b,
+                                double thesis, const std::string& what) {
+    const std::size_t n = b.size();
+    auto& median = m.add(name, 0.5 * (b[(n - 1) / 2] + b[n / 2]), "rad");
+    median.thesis = thesis;
+    median.tolerance = 0.01;  // issue 13's agreement for the stand threshold and walking range
+    median.note = what + ", " + bisected;
+    m.add(name + "_low", b.front(), "rad");
+    m.add(name + "_high", b.back(), "rad");
+  };
+  add_boundary("basin_stand_boundary", bisections(Outcome::kStands, Outcome::kWalks, 4000000),
+               1.25 * phi,
+               "the first sampled change from standing to walking (thesis: stands below about "
+               "1.25φ, walks from 2φ; -1: no such change)");
+  add_boundary("basin_fall_boundary", bisections(Outcome::kWalks, Outcome::kFalls, 5000000), 0.49,
+               "the first sampled change from walking to falling (thesis: walks up to ψ = 0.49 "
+               "rad; -1: no such change)");
   m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
   auto& psi = m.add("psi", p.tipping_roll(), "rad");
   psi.thesis = 0.49;
