@@ -111,8 +111,7 @@ DomainOfAttractionSpec read_domain_of_attraction(io::Config& t) {
   s.duration = t.number("duration", s.duration, io::Range::open(5, 1e4));
   s.boundary_tolerance =
       t.number("boundary_tolerance", s.boundary_tolerance, io::Range::open(0, 0.1));
-  s.boundary_repeats =
-      static_cast<int>(t.integer("boundary_repeats", s.boundary_repeats, 1, 1000));
+  s.boundary_repeats = static_cast<int>(t.integer("boundary_repeats", s.boundary_repeats, 1, 1000));
   return s;
 }
 

@@ -36,8 +36,8 @@ RecordingSpec read_recording(io::Config& table, RecordingSpec base);
 /// filter_cutoff, vibration_frequency and vibration_rms.
 TrialSpec read_trials(io::Config& table, TrialSpec base);
 
-/// The [basin] keys (roll_max, points, duration, boundary_tolerance, boundary_repeats) over DomainOfAttractionSpec's
-/// defaults.
+/// The [basin] keys (roll_max, points, duration, boundary_tolerance, boundary_repeats) over
+/// DomainOfAttractionSpec's defaults.
 DomainOfAttractionSpec read_domain_of_attraction(io::Config& table);
 
 /// 5.3.1's oscillator (alpha, omega).

@@ -72,7 +72,7 @@ struct DomainOfAttractionSpec {
   int points = 25;                    // >= 2
   double duration = 20;               // [s], > 5 (the outcome looks at the last 5 s)
   double boundary_tolerance = 0.001;  // outcome_boundary's bracket width [rad], in (0, 0.1)
-  int boundary_repeats = 5;  // bisections of each boundary, each in its own stream, >= 1
+  int boundary_repeats = 5;           // bisections of each boundary, each in its own stream, >= 1
 };
 
 /// What became of one start: it walked (>= 4 steps with foot clearance, Environment::
