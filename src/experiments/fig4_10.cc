@@ -7,6 +7,7 @@
 #include "gaitlab/experiments/walker_reports.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/util/median.h"
 
 namespace gaitlab::experiments {
 
@@ -58,7 +59,6 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
                                     starts[i].initial_roll, from, ctx.seed, stream + 1000 * r);
       });
     }
-    std::sort(b.begin(), b.end());
     return b;
   };
   const std::string bisected = "the median of " + std::to_string(spec.boundary_repeats) +
@@ -66,13 +66,13 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
                                " rad (_low, _high: their range)";
   const auto add_boundary = [&](const std::string& name, const std::vector<double>& b,
                                 double thesis, const std::string& what) {
-    const std::size_t n = b.size();
-    auto& median = m.add(name, 0.5 * (b[(n - 1) / 2] + b[n / 2]), "rad");
-    median.thesis = thesis;
-    median.tolerance = 0.01;  // issue 13's agreement for the stand threshold and walking range
-    median.note = what + ", " + bisected;
-    m.add(name + "_low", b.front(), "rad");
-    m.add(name + "_high", b.back(), "rad");
+    auto& mid = m.add(name, median(b), "rad");
+    mid.thesis = thesis;
+    mid.tolerance = 0.01;  // issue 13's agreement for the stand threshold and walking range
+    mid.note = what + ", " + bisected;
+    const auto [low, high] = std::minmax_element(b.begin(), b.end());
+    m.add(name + "_low", *low, "rad");
+    m.add(name + "_high", *high, "rad");
   };
   add_boundary("basin_stand_boundary", bisections(Outcome::kStands, Outcome::kWalks, 4000000),
                1.25 * phi,
