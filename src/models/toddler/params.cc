@@ -152,7 +152,7 @@ Params passive_walker() {
   // quasi-rigid soles (impedance 0.999, 5 ms) it walks from any release of 0.0125 rad or more.
   // The feet's outer edge at 8.15 cm puts ψ at the thesis's 0.49 rad; with these soles and
   // edges, Rf 0.32 and Rs 0.60 walk down 0.027 and 0.035 rad under D(t), stand below about
-  // 0.027 rad and walk up to about 0.49 rad (fig4-10's basin_*_boundary). Chosen by a scan of
+  // 0.028 rad and walk up to about 0.49 rad (fig4-10's basin_*_boundary). Chosen by a scan of
   // fig4-10's Rf, Rs and soles (issue 13's closing note of 2026-12-23), not fitted.
   p.frontal_radius = 0.32;
   p.sagittal_radius = 0.60;
