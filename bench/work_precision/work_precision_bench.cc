@@ -4,11 +4,11 @@
 // and tolerances 1e-3 … 1e-12 (rtol = atol = event time tolerance, one per decade), it measures
 // the achieved error of the map against a reference (DOP853 at 1e-14; no map has a closed form)
 // and the CPU time and derivative evaluations per map evaluation, for gaitlab's DP5 and DOP853,
-// its Taylor method where the model has a Taylor jet (the Van der Pol map; "derivative evals"
-// then counts each jet as one), RK4 at fixed steps, and the Boost.Odeint peers: its dense-output
-// runge_kutta_dopri5 and bulirsch_stoer_dense_out (crossing by bisection on the dense output, as
-// bench/peers/ does) and its controlled runge_kutta_fehlberg78 (no dense output: the crossing
-// located by Brent's method, sim::locate_root, on re-steps from the step's start).
+// its Taylor method where the model has a Taylor jet (the Van der Pol and compass-gait maps;
+// "derivative evals" then counts each jet as one), RK4 at fixed steps, and the Boost.Odeint peers:
+// its dense-output runge_kutta_dopri5 and bulirsch_stoer_dense_out (crossing by bisection on the
+// dense output, as bench/peers/ does) and its controlled runge_kutta_fehlberg78 (no dense output:
+// the crossing located by Brent's method, sim::locate_root, on re-steps from the step's start).
 //
 //   gaitlab_work_precision [--quick] [--csv FILE] [--reference FILE]
 //                              prints a Markdown table and a crossover summary

@@ -63,7 +63,8 @@ def simulate(model, x0, t_final: float, *, t0: float = 0.0, u=None, **options) -
         (state, terminate)): the slow path, a Python call per derivative.
     u: the held input of a controlled model (DoubleIntegrator, Pendulum, CartPole, Hopper).
     options: rtol, atol (1e-10), max_step, initial_step, fixed_step (fixed-step mode),
-        method ('dopri5', 'dop853', 'taylor' (a model with a Taylor jet) or 'rk4'),
+        method ('dopri5', 'dop853', 'taylor' (a model with a Taylor jet: VanDerPol,
+        CompassGait) or 'rk4'),
         event_tolerance, max_events, max_steps, sample_interval (samples by dense output;
         default: every accepted step).
     """

@@ -65,9 +65,17 @@ def test_taylor_matches_dopri5_at_tight_tolerance_and_needs_a_jet():
     taylor = sim.simulate(models.VanDerPol(), [2.0, 0.0], 10.0, rtol=1e-12, atol=1e-12,
                           method="taylor")
     np.testing.assert_allclose(taylor.x_end, dp5.x_end, atol=1e-9)
+    # The compass gait has a jet too: its swing and heel strike agree with DOP853's.
     w = models.CompassGait()
+    x0 = w.section_lift([-0.2, 1.05, 0.3])
+    tight = dict(rtol=1e-12, atol=1e-12, event_tolerance=1e-12)
+    walker_taylor = sim.simulate(w, x0, 1.0, method="taylor", **tight)
+    walker_dop853 = sim.simulate(w, x0, 1.0, method="dop853", **tight)
+    assert len(walker_taylor.events.t) == len(walker_dop853.events.t) >= 1
+    np.testing.assert_allclose(walker_taylor.events.t, walker_dop853.events.t, atol=1e-10)
+    np.testing.assert_allclose(walker_taylor.x_end, walker_dop853.x_end, atol=1e-9)
     with pytest.raises(ValueError, match="integrator.method"):
-        sim.simulate(w, w.section_lift([-0.3, 0.5, 0.5]), 1.0, method="taylor")
+        sim.simulate(models.Pendulum(), [0.3, 0.0], 1.0, method="taylor")
 
 
 def test_dop853_matches_dopri5_at_tight_tolerance():

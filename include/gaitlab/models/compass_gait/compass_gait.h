@@ -44,6 +44,7 @@
 #include "gaitlab/models/require_parameter.h"
 #include "gaitlab/sim/hybrid_model.h"
 #include "gaitlab/sim/state.h"
+#include "gaitlab/sim/taylor.h"
 
 namespace gaitlab::models {
 
@@ -134,6 +135,85 @@ struct CompassGait {
     State dx;
     dx << x.stance_rate(), x.swing_rate(), qdd[0], qdd[1], 0.0;
     return dx;
+  }
+
+  /// The Taylor jet of order P for sim::Method::kTaylor (sim/taylor.h): c[k] = x^(k)(t)/k!,
+  /// k = 0..P, by automatic differentiation of the swing dynamics H(q) q̈ = r(q, q̇).
+  ///
+  /// With u = θst − θsw and ω = θ̇: the sines and cosines of θst, θsw and u by their
+  /// recurrences (sin' = cos·θ̇, cos' = −sin·θ̇, and k·θ_k = ω_{k−1}):
+  ///   S_k = (ω·C)_{k−1}/k,   C_k = −(ω·S)_{k−1}/k;
+  /// r = (mlb·s·θ̇sw² + g_st sin θst, −mlb·s·θ̇st² − g_sw sin θsw) through the Cauchy products
+  /// θ̇², s·θ̇²; and, since only H's off-diagonal −mlb·cos u varies, the k-th coefficient of
+  /// H q̈ = r solved with H's constant term H_0 alone:
+  ///   H_0 q̈_k = r_k + mlb·Σ_{j=1..k} c_j·(q̈sw, q̈st)_{k−j}.
+  /// Then θ_{k+1} = ω_k/(k + 1) and ω_{k+1} = q̈_k/(k + 1); the foot's position is constant.
+  /// Eleven Cauchy products per order (the squares at half cost), each with its newest terms
+  /// last; c[0] = x and c[1] = derivative(t, x).
+  template <int P>
+  void taylor_jet(double /*t*/, const State& x, std::span<State, P + 1> c) const {
+    using Seq = sim::TaylorSequence<P>;
+    Seq w_s, w_w, w_u;  // θ̇st, θ̇sw, θ̇st − θ̇sw (k·θ_k = ω_{k−1}: θ's own are not needed)
+    Seq sin_s, cos_s, sin_w, cos_w, sin_u, cos_u;
+    Seq w_s2, w_w2, p1, p2;  // θ̇st², θ̇sw², s·θ̇sw², s·θ̇st²
+    Seq qdd_s, qdd_w;        // q̈
+    w_s.set(0, x.stance_rate());
+    w_w.set(0, x.swing_rate());
+    w_u.set(0, x.stance_rate() - x.swing_rate());
+    sin_s.set(0, std::sin(x.stance()));
+    cos_s.set(0, std::cos(x.stance()));
+    sin_w.set(0, std::sin(x.swing()));
+    cos_w.set(0, std::cos(x.swing()));
+    // cos and sin of u by the angle-difference identities, as in swing_terms().
+    sin_u.set(0, sin_s[0] * cos_w[0] - cos_s[0] * sin_w[0]);
+    cos_u.set(0, cos_s[0] * cos_w[0] + sin_s[0] * sin_w[0]);
+    // H_0⁻¹ = [h22, mlb c_0; mlb c_0, h11] / det H_0.
+    const double mlb_c0 = mlb_ * cos_u[0];
+    const double inv_det = 1.0 / (h11_ * mb2_ - mlb_c0 * mlb_c0);
+    c[0] = x;
+    sim::for_each_order<P>([&]<int k>() {
+      if constexpr (k >= 1) {
+        constexpr double inv_k = sim::kTaylorInverse[k - 1];  // 1/k
+        // S_k = (ω·C)_{k−1}/k: C_j for j < k, ω_{k−1} (the newest) last.
+        auto sine = [&](const Seq& w, const Seq& cs) {
+          return (sim::cauchy<k - 1, 0, k - 2>(w, cs) + w[k - 1] * cs[0]) * inv_k;
+        };
+        sin_s.set(k, sine(w_s, cos_s));
+        cos_s.set(k, -sine(w_s, sin_s));
+        sin_w.set(k, sine(w_w, cos_w));
+        cos_w.set(k, -sine(w_w, sin_w));
+        sin_u.set(k, sine(w_u, cos_u));
+        cos_u.set(k, -sine(w_u, sin_u));
+      }
+      // θ̇²_k: the pairs j < k − j doubled, the middle square when k is even.
+      auto square = [&](const Seq& w) {
+        double middle = 0;
+        if constexpr (k % 2 == 0) middle = w[k / 2] * w[k / 2];
+        if constexpr (k >= 1) {
+          return middle + 2 * (sim::cauchy<k, 1, (k - 1) / 2>(w, w) + w[0] * w[k]);
+        } else {
+          return middle;
+        }
+      };
+      w_s2.set(k, square(w_s));
+      w_w2.set(k, square(w_w));
+      p1.set(k, sim::cauchy<k, 1, k>(sin_u, w_w2) + sin_u[0] * w_w2[k]);
+      p2.set(k, sim::cauchy<k, 1, k>(sin_u, w_s2) + sin_u[0] * w_s2[k]);
+      const double r1 =
+          mlb_ * p1[k] + g_stance_ * sin_s[k] + mlb_ * sim::cauchy<k, 1, k>(cos_u, qdd_w);
+      const double r2 =
+          -mlb_ * p2[k] - g_swing_ * sin_w[k] + mlb_ * sim::cauchy<k, 1, k>(cos_u, qdd_s);
+      const double a_s = (mb2_ * r1 + mlb_c0 * r2) * inv_det;
+      const double a_w = (h11_ * r2 + mlb_c0 * r1) * inv_det;
+      qdd_s.set(k, a_s);
+      qdd_w.set(k, a_w);
+      constexpr double inv = sim::kTaylorInverse[k];  // 1/(k + 1)
+      const double ts = w_s[k] * inv, tw = w_w[k] * inv, ws = a_s * inv, ww = a_w * inv;
+      w_s.set(k + 1, ws);
+      w_w.set(k + 1, ww);
+      w_u.set(k + 1, ws - ww);
+      c[k + 1] = State(ts, tw, ws, ww, 0.0);
+    });
   }
 
   std::array<double, 2> guards(double /*t*/, const State& x) const {
