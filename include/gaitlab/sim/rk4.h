@@ -1,6 +1,7 @@
 #pragma once
 /// The classical fixed-step 4th-order Runge–Kutta method, with cubic Hermite dense output
 /// (3rd order, from the states and derivatives at both ends of a step) for event location.
+#include "gaitlab/sim/flatten.h"
 #include "gaitlab/sim/hybrid_model.h"
 
 namespace gaitlab::sim {
@@ -17,9 +18,12 @@ class Rk4 {
   static constexpr int kStepEvaluations = 4;
 
   /// Takes one step of size h from (t, x) with f0 = f(t, x); always "acceptable" (returns a
-  /// zero error, in the same mean-square units as Dopri5::attempt).
-  double attempt(const M& m, double t, const State& x, const State& f0, double h, double /*rtol*/,
-                 double /*atol*/) {
+  /// zero error, in the same mean-square units as Dopri5::attempt). Flattened as
+  /// Dopri5::attempt is: otherwise whether the model's derivative is inlined here depends on
+  /// what else the translation unit instantiates (the compass gait's RK4 map took 1.4× as long
+  /// once the bench also instantiated its Taylor jet).
+  GAITLAB_FLATTEN double attempt(const M& m, double t, const State& x, const State& f0, double h,
+                                 double /*rtol*/, double /*atol*/) {
     t0_ = t;
     h_ = h;
     x0_ = x;
