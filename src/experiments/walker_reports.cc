@@ -194,17 +194,30 @@ void report_cycle(RunContext& ctx, const std::string& key, const Recording& rec,
   m.add(key + "_footfalls", static_cast<double>(rec.footfalls));
 }
 
+LimitCycleSetup read_limit_cycle_setup(io::Config& config) {
+  LimitCycleSetup s;
+  s.walker = models::walker3d::read_walker(config.table("walker"),
+                                           models::walker3d::toddler_on_flat_ground());
+  s.environment =
+      models::walker3d::read_environment(config.table("environment"), s.walker.timestep);
+  s.run = models::walker3d::read_recording(config.table("trajectory"), {});
+  return s;
+}
+
+void record_limit_cycle(RunContext& ctx, const LimitCycleSetup& s,
+                        models::walker3d::Controller& controller, const std::string& title) {
+  const Recording rec =
+      models::walker3d::record(s.walker, s.environment, &controller, s.run.initial_roll,
+                               s.run.initial_roll_rate, s.run.duration, ctx.seed, 1);
+  write_recording(ctx, s.walker, rec, title, "");
+  report_cycle(ctx, "cycle", rec, std::min(10.0, s.run.duration / 2));
+}
+
 void record_limit_cycle(io::Config& config, RunContext& ctx,
                         models::walker3d::Controller& controller, const std::string& title) {
-  const Params walker = models::walker3d::read_walker(config.table("walker"),
-                                                      models::walker3d::toddler_on_flat_ground());
-  const auto env = models::walker3d::read_environment(config.table("environment"), walker.timestep);
-  const auto run = models::walker3d::read_recording(config.table("trajectory"), {});
+  const LimitCycleSetup setup = read_limit_cycle_setup(config);
   ctx.parameters_read();
-  const Recording rec = models::walker3d::record(walker, env, &controller, run.initial_roll,
-                                                 run.initial_roll_rate, run.duration, ctx.seed, 1);
-  write_recording(ctx, walker, rec, title, "");
-  report_cycle(ctx, "cycle", rec, std::min(10.0, run.duration / 2));
+  record_limit_cycle(ctx, setup, controller, title);
 }
 
 }  // namespace gaitlab::experiments

@@ -54,10 +54,22 @@ TEST(Fig52, FeedForwardCycleAndAnimation) {
   std::filesystem::remove_all(run.dir);
 }
 
-TEST(Fig53, FeedbackTrajectoryIsWritten) {
-  const auto m = run_experiment_quick(&run_fig5_3, "fig5-3", "[trajectory]\nduration = 4.0\n",
-                                      {"trajectory.csv", "roll_filtered.csv", "animation.json"});
+TEST(Fig53, FeedbackTrajectoryAndThrustSweepAreWritten) {
+  const auto m = run_experiment_quick(
+      &run_fig5_3, "fig5-3",
+      "[trajectory]\nduration = 4.0\n[thrust_sweep]\nalphas = [0.0, 0.08]\nduration = 12.0\n",
+      {"trajectory.csv", "roll_filtered.csv", "animation.json", "thrust_sweep.csv"});
   EXPECT_NE(m.find("cycle_roll_amplitude"), nullptr);
+  ASSERT_NE(m.find("thrust_sweep_runs"), nullptr);
+  EXPECT_EQ(m.find("thrust_sweep_runs")->value, 2);
+  EXPECT_EQ(m.find("thrust_0_alpha")->value, 0.0);
+  EXPECT_EQ(m.find("thrust_1_alpha")->value, 0.08);
+  // With no thrust the rocking from 0.15 rad only dies away (in 12 s below ω1): no gait.
+  EXPECT_EQ(m.find("thrust_0_walking")->value, 0);
+  EXPECT_EQ(m.find("thrust_0_fell")->value, 0);
+  EXPECT_LT(m.find("thrust_0_final_section_roll_rate")->value, 0.5);
+  EXPECT_EQ(m.find("thrust_sweep_walking")->thesis, std::optional<double>(2));
+  EXPECT_EQ(m.find("thrust_sweep_rate_rises_with_alpha")->thesis, std::optional<double>(1));
 }
 
 TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {

@@ -32,10 +32,25 @@ void write_recording(RunContext& ctx, const models::walker3d::Params& p,
 void report_cycle(RunContext& ctx, const std::string& key, const models::walker3d::Recording& rec,
                   double window);
 
-/// Fig. 5-2 and 5-3: Toddler on flat ground ([walker] over toddler_on_flat_ground()) recorded
-/// from [trajectory] (initial_roll, initial_roll_rate, duration) under `controller`, written
-/// with write_recording and summarised by report_cycle. Call after reading the controller's
-/// table; this reads the rest and calls ctx.parameters_read().
+/// The setting of Fig. 5-2 and 5-3: Toddler on flat ground ([walker] over
+/// toddler_on_flat_ground()), its [environment], and the start and length of the recording
+/// ([trajectory]: initial_roll, initial_roll_rate, duration).
+struct LimitCycleSetup {
+  models::walker3d::Params walker;
+  models::walker3d::EnvironmentOptions environment;
+  models::walker3d::RecordingSpec run;
+};
+
+/// Reads [walker], [environment] and [trajectory] into a LimitCycleSetup.
+LimitCycleSetup read_limit_cycle_setup(io::Config& config);
+
+/// Records the setup's trajectory under `controller`, written with write_recording and
+/// summarised by report_cycle (the metrics cycle_*).
+void record_limit_cycle(RunContext& ctx, const LimitCycleSetup& setup,
+                        models::walker3d::Controller& controller, const std::string& title);
+
+/// Fig. 5-2's whole run: call after reading the controller's table; this reads the setup,
+/// calls ctx.parameters_read() and records it.
 void record_limit_cycle(io::Config& config, RunContext& ctx,
                         models::walker3d::Controller& controller, const std::string& title);
 
