@@ -5,9 +5,10 @@
 // error is the mean over the drops of |duration − reference duration| [s], the duration being
 // the fall time or the 5 s horizon; also reported are the max and the fraction of drops whose
 // fall / no-fall outcome differs from the reference's. The reference is DOP853 at rtol = atol =
-// event tolerance = 3e-12, checked against DP5 at 3e-12 (the distance is in the heading); not
-// tighter, because at 1e-12 DOP853 ends 11 of the 200 rollouts in step-size underflow (at 1e-13,
-// 167). The methods:
+// event tolerance = 3e-12, checked against DP5 at 3e-12 (the distance is in the heading). Until
+// the simulator stepped across a guard at the event tolerance (simulate.h), 1e-12 ended 11 of
+// the 200 rollouts in step-size underflow (1e-13: 167); they now run (--reference-tolerance).
+// The methods:
 //   gaitlab DP5, gaitlab DOP853  tolerance 1e-3 … 1e-10, event tolerance min(tolerance, 1e-9)
 //                                (the task's default 1e-9 caps it; --event-tolerance-equal:
 //                                event tolerance = tolerance)
@@ -151,8 +152,7 @@ Row measure(const std::string& method, const std::string& setting, double tol, c
 
 int hopper_work_precision_main(int argc, char** argv) {
   bool quick = false, event_equal = false, reference_only = false;
-  // DOP853 at 1e-12 ends 11 of the 200 drops in step-size underflow, at 1e-13 167 of them.
-  double reference_tolerance = 3e-12;
+  double reference_tolerance = 3e-12;  // the stored table's (bench/README.md)
   std::string csv_path;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {

@@ -142,6 +142,46 @@ TEST(Simulate, FiniteTimeBlowUpIsReportedNotHung) {
   EXPECT_GT(r.t, 0.999);
 }
 
+/// A particle falling onto a damped ground: below z = 0 the ground pushes with
+/// max(0, −k z − b ż), so at contact the acceleration jumps by b·|ż| (the hopper's ground, with
+/// a stiffer damper). Guard z (falling), identity reset: the guard only marks the kink.
+struct DampedLanding {
+  using State = Eigen::Vector2d;  // (z [m], ż [m/s])
+  static constexpr std::array<Crossing, 1> kGuardDirections{Crossing::kFalling};
+  double stiffness = 1e4, damping = 3e4;  // [N/m], [N s/m] per kg
+  State derivative(double, const State& x) const {
+    const double push = x[0] < 0 ? std::max(0.0, -stiffness * x[0] - damping * x[1]) : 0.0;
+    return {x[1], -kG + push};
+  }
+  std::array<double, 1> guards(double, const State& x) const { return {x[0]}; }
+  Reset<State> reset(int, double, const State& x) const { return {x}; }
+};
+
+TEST(Simulate, AJumpOfTheFieldAtAGuardIsCrossedAtTightTolerances) {
+  // Every attempt straddling the contact fails its error test, so without the simulator's
+  // step across the guard at the event tolerance the steps crept up to it and underflowed
+  // (DOP853 from 1e-12, DP5 at 1e-13). Contact at sqrt(2 z0 / g), at speed sqrt(2 g z0).
+  for (const Method method : {Method::kDormandPrince45, Method::kDormandPrince853}) {
+    for (const double tol : {1e-10, 1e-12, 1e-13}) {
+      SimulationOptions opt;
+      opt.t_final = 0.8;
+      opt.integrator.method = method;
+      opt.integrator.rtol = opt.integrator.atol = tol;
+      opt.events.time_tolerance = tol;
+      const auto r = simulate(DampedLanding{}, DampedLanding::State(1.0, 0.0), 0.0, opt);
+      ASSERT_EQ(r.status, Status::kReachedFinalTime) << to_string(r.status) << " at " << tol;
+      ASSERT_EQ(r.events.size(), 1u);
+      EXPECT_NEAR(r.events[0].t, std::sqrt(2 / kG), 10 * tol) << tol;
+      // The state at the event overshoots the contact by at most the event tolerance (or, for
+      // the step across the guard, a few min_step = 1e-14 s): its speed is off by at most the
+      // jump b·|ż| times that.
+      const double speed = std::sqrt(2 * kG);
+      EXPECT_NEAR(r.events[0].before[1], -speed, 3e4 * speed * (tol + 3e-14)) << tol;
+      EXPECT_LT(r.x[0], 0.0);  // in the ground, pressed in and still sinking
+    }
+  }
+}
+
 struct NanAfterOne {  // a derivative that turns NaN at t = 1
   using State = Eigen::Matrix<double, 1, 1>;
   State derivative(double t, const State&) const {

@@ -299,6 +299,9 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
   double log_err_old = kLogErrFloor;                    // PI controller memory: log2(facold)
   bool last_rejected = false;
   int nonfinite_attempts = 0;
+  // The size of the last attempt if it was rejected while a model guard crossed over it, by at
+  // most the event time tolerance; else 0. See the underflow check below.
+  double rejected_across_guard = 0;
 
   while (true) {
     const double remaining = opt.t_final - t;
@@ -318,9 +321,21 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
       h_try = remaining;
       clipped = true;
     }
+    // A vector field that jumps across a guard (a damper's force at contact: the hopper's
+    // ground) makes every attempt that straddles the guard fail its error test, however little
+    // it overshoots, so the accepted steps creep up to the guard until the step underflows.
+    // When the last attempt was rejected across a guard by no more than the event tolerance,
+    // that attempt already locates the crossing to the tolerance: it is taken again, accepted
+    // without the error test (its error is the jump times the overshoot, below the event
+    // tolerance in time), and the event fires at its end. A run that does not reach the
+    // underflow takes no such step.
+    bool forced = false;
     if (adaptive && h_try < std::max(io.min_step, 16 * kEps * std::abs(t)) && !clipped) {
-      return finish(Status::kStepSizeUnderflow);
+      if (!(rejected_across_guard > 0)) return finish(Status::kStepSizeUnderflow);
+      h_try = std::min(rejected_across_guard, remaining);
+      forced = true;
     }
+    rejected_across_guard = 0;
 
     const double err_sq = stepper.attempt(model, t, x, f, h_try, io.rtol, io.atol);
     r.derivative_evaluations += Stepper::kStepEvaluations;
@@ -348,9 +363,17 @@ SimulationResult<typename M::State> run(const M& model, const typename M::State&
       // ≈ 0.44 for DP5 and 0.9^8 ≈ 0.43 for DOP853, so that steady stepping mostly stays
       // inside the band.
       constexpr double kDeadBandLowSq = 0.3 * 0.3;
-      if (err_sq > 1) {
+      if (err_sq > 1 && !forced) {
         const double log_err = 0.5 * approx_log2(err_sq);
         ++r.rejected_steps;
+        if constexpr (K > 0) {
+          if (h_try <= opt.events.time_tolerance) {
+            const std::array<double, K> g_end = eval_guards(t + h_try, x1);
+            for (std::size_t i = 0; i < K; ++i) {
+              if (crosses(g[i], g_end[i], M::kGuardDirections[i])) rejected_across_guard = h_try;
+            }
+          }
+        }
         h = h_try / std::min(Control::kMaxFactor, approx_exp2(kExpo * log_err) / kSafe);
         last_rejected = true;
         continue;
