@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gaitlab/experiments/walker_reports.h"
-#include "gaitlab/io/csv.h"
+#include "gaitlab/io/results.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/recording.h"
 
