@@ -14,7 +14,8 @@ namespace gaitlab::experiments {
 
 namespace {
 
-/// [thrust_sweep]: the thrusts α to run and how long each runs.
+/// [thrust_sweep]: the thrusts α to run (in increasing order, whatever the config's) and how
+/// long each runs.
 struct ThrustSweepSpec {
   std::vector<double> alphas{0.02, 0.04, 0.06, 0.08};  // [rad], each in [0, 0.5], 2 to 20
   double duration = 30;                                // [s], in (3, 1e4)
@@ -23,6 +24,7 @@ struct ThrustSweepSpec {
 ThrustSweepSpec read_thrust_sweep(io::Config& t) {
   ThrustSweepSpec s;
   s.alphas = t.numbers("alphas", s.alphas, io::Range::closed(0, 0.5), 2, 20);
+  std::sort(s.alphas.begin(), s.alphas.end());  // run, and numbered, in increasing α
   s.duration = t.number("duration", s.duration, io::Range::open(3, 1e4));
   return s;
 }
