@@ -15,12 +15,32 @@ namespace w3 = models::walker3d;
 
 namespace {
 
-// basin.csv and the basin_* metrics: where the robot started at rest stands, walks and falls.
+using Outcome = w3::RestingStart::Outcome;
+
+/// The outcome's first change from `from` to `to` along the sampled starts, located between
+/// the two samples by `boundary_repeats` bisections, each in its own stream (under D(t) the
+/// outcome near a boundary is random); all -1 when there is no such change.
+std::vector<double> bisect_boundary(const RunContext& ctx,
+                                    const std::vector<w3::RestingStart>& starts,
+                                    const w3::Params& p, const w3::EnvironmentOptions& env,
+                                    const w3::DomainOfAttractionSpec& spec, Outcome from,
+                                    Outcome to, std::uint64_t stream) {
+  const int i = w3::first_change(starts, from, to);
+  std::vector<double> b(static_cast<std::size_t>(spec.boundary_repeats), -1.0);
+  if (i < 0) return b;
+  return parallel::parallel_map(b.size(), ctx.threads, [&](std::size_t r) {
+    return w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll, starts[i].initial_roll,
+                                from, ctx.seed, stream + 1000 * r);
+  });
+}
+
+// basin.csv and the basin_* metrics: where the robot started at rest stands, walks and falls,
+// and the bisected boundaries (bisect_boundary) from standing to walking and walking to falling.
 void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingStart>& starts,
-                                 const w3::Params& p, const w3::EnvironmentOptions& env,
-                                 const w3::DomainOfAttractionSpec& spec) {
+                                 const w3::Params& p, const w3::DomainOfAttractionSpec& spec,
+                                 const std::vector<double>& stand_boundary,
+                                 const std::vector<double>& fall_boundary) {
   const double phi = p.inner_edge_angle;
-  using Outcome = w3::RestingStart::Outcome;
   io::CsvTable csv{{"initial_roll", "outcome", "footfalls", "clear_steps", "distance"}, {}};
   double stand_max = -1, walk_min = -1, walk_max = -1, fall_min = -1;
   for (const auto& s : starts) {
@@ -47,20 +67,7 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   wmax.note = "largest sampled initial roll that walked (thesis: up to ψ = 0.49 rad)";
   m.add("basin_falls_from", fall_min, "rad").note =
       "smallest sampled initial roll that fell (-1: none fell)";
-  // The outcome's changes located between the samples: `boundary_repeats` bisections, each in
-  // its own stream (under D(t) the outcome near a boundary is random), their median reported
-  // with their range (-1 throughout when there is no such change).
-  const auto bisections = [&](Outcome from, Outcome to, std::uint64_t stream) {
-    const int i = w3::first_change(starts, from, to);
-    std::vector<double> b(static_cast<std::size_t>(spec.boundary_repeats), -1.0);
-    if (i >= 0) {
-      b = parallel::parallel_map(b.size(), ctx.threads, [&](std::size_t r) {
-        return w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll,
-                                    starts[i].initial_roll, from, ctx.seed, stream + 1000 * r);
-      });
-    }
-    return b;
-  };
+  // Each bisected boundary: the median of the bisections, with their range.
   const std::string bisected = "the median of " + std::to_string(spec.boundary_repeats) +
                                " bisections to " + std::to_string(spec.boundary_tolerance) +
                                " rad (_low, _high: their range)";
@@ -74,11 +81,10 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
     m.add(name + "_low", *low, "rad");
     m.add(name + "_high", *high, "rad");
   };
-  add_boundary("basin_stand_boundary", bisections(Outcome::kStands, Outcome::kWalks, 4000000),
-               1.25 * phi,
+  add_boundary("basin_stand_boundary", stand_boundary, 1.25 * phi,
                "the first sampled change from standing to walking (thesis: stands below about "
                "1.25φ, walks from 2φ; -1: no such change)");
-  add_boundary("basin_fall_boundary", bisections(Outcome::kWalks, Outcome::kFalls, 5000000), 0.49,
+  add_boundary("basin_fall_boundary", fall_boundary, 0.49,
                "the first sampled change from walking to falling (thesis: walks up to ψ = 0.49 "
                "rad; -1: no such change)");
   m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
@@ -124,9 +130,12 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
                      {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
-  report_domain_of_attraction(
-      ctx, w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads), walker,
-      env, basin);
+  const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads);
+  const auto stand =
+      bisect_boundary(ctx, starts, walker, env, basin, Outcome::kStands, Outcome::kWalks, 4000000);
+  const auto fall =
+      bisect_boundary(ctx, starts, walker, env, basin, Outcome::kWalks, Outcome::kFalls, 5000000);
+  report_domain_of_attraction(ctx, starts, walker, basin, stand, fall);
 }
 
 }  // namespace gaitlab::experiments

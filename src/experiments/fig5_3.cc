@@ -52,20 +52,20 @@ void thrust_sweep(RunContext& ctx, const LimitCycleSetup& setup, const ThrustSwe
     control::FeedbackController::Params p = gains;
     p.alpha = alpha;
     control::FeedbackController controller(p);
-    const auto rec = models::walker3d::record(setup.walker, setup.environment, &controller,
-                                              setup.run.initial_roll, setup.run.initial_roll_rate,
-                                              duration, ctx.seed, 1);
+    auto rec = models::walker3d::record(setup.walker, setup.environment, &controller,
+                                        setup.run.initial_roll, setup.run.initial_roll_rate,
+                                        duration, ctx.seed, 1);
     ThrustRun r;
     r.alpha = alpha;
     r.fell = rec.fell;
-    r.crossings = rec.crossings;
-    const int n = static_cast<int>(rec.crossings.size());
+    r.crossings = std::move(rec.crossings);
+    const int n = static_cast<int>(r.crossings.size());
     for (int k = std::max(0, n - 3); k < n; ++k) {
-      r.final_rate += rec.crossings[k].at.roll_rate / std::min(n, 3);
+      r.final_rate += r.crossings[k].at.roll_rate / std::min(n, 3);
     }
     // Walking: no fall, a crossing in the last 3 s, and a final section rate above ω1. Below
     // ω1 the machine never thrusts again, so the rocking can only die away.
-    r.walking = !rec.fell && n >= 3 && rec.crossings.back().at.time > duration - 3 &&
+    r.walking = !rec.fell && n >= 3 && r.crossings.back().at.time > duration - 3 &&
                 r.final_rate > gains.omega1;
     runs.push_back(std::move(r));
   }

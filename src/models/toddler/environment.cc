@@ -172,8 +172,10 @@ bool Environment::physics_step(const std::function<void(const Coordinates&)>& ob
   // Transfers of support (roll changing side, with hysteresis), whether the swing sole cleared
   // the ground before each, and return-map crossings (upward through roll = 0 after the roll
   // went below −hysteresis).
-  const std::array<bool, 2> on = walker_.soles_on_ground();
-  if (on[0] != on[1]) swing_cleared_ = true;
+  if (!swing_cleared_) {  // the contact list is read only until this half cycle's clearance
+    const std::array<bool, 2> on = walker_.soles_on_ground();
+    swing_cleared_ = on[0] != on[1];
+  }
   const auto footfall = [this] {
     ++footfalls_;
     if (swing_cleared_) ++clear_steps_;
