@@ -73,9 +73,10 @@ struct BasinResult {
 /// threads; on_done(k) is called (from worker threads) after each chunk of k points.
 ///
 /// With a process group of several ranks (parallel/process_group.h; MpiWorld across machines)
-/// each rank classifies its block of the points and every rank receives all the labels; on_done
-/// counts the other ranks' points once, after the gather. The labels do not depend on the
-/// thread or rank count.
+/// each rank classifies its block of the points in SpreadOrder, so each samples the whole grid
+/// and a basin whose cost varies across the grid does not leave one rank waiting on the other,
+/// and every rank receives all the labels; on_done counts the other ranks' points once, after
+/// the gather. The labels do not depend on the thread or rank count.
 template <class Classify, class OnDone = void (*)(std::size_t),
           parallel::ProcessGroup Group = parallel::SingleProcess>
 BasinResult basin_sweep(
@@ -83,16 +84,23 @@ BasinResult basin_sweep(
     const Group& group = {}) {
   constexpr std::size_t kChunk = 64;
   const std::size_t n = grid.size();
+  const bool alone = group.size() == 1;
   const parallel::Block mine = parallel::block_of(n, group.rank(), group.size());
+  const parallel::SpreadOrder order(alone ? 0 : n);
+  const auto item = [&](std::size_t position) { return alone ? position : order[position]; };
   std::vector<int> labels(mine.size());
   const std::size_t chunks = (mine.size() + kChunk - 1) / kChunk;
   parallel::parallel_for(chunks, threads, [&](std::size_t c) {
     const std::size_t end = std::min(mine.size(), (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < end; ++i) labels[i] = classify(grid.point(mine.begin + i));
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      labels[i] = classify(grid.point(item(mine.begin + i)));
+    }
     on_done(end - c * kChunk);
   });
-  if (group.size() == 1) return {grid, std::move(labels)};
-  BasinResult result{grid, group.all_gather(std::span<const int>(labels), n)};
+  if (alone) return {grid, std::move(labels)};
+  const std::vector<int> by_position = group.all_gather(std::span<const int>(labels), n);
+  BasinResult result{grid, std::vector<int>(n)};
+  for (std::size_t j = 0; j < n; ++j) result.labels[order[j]] = by_position[j];
   if (n > mine.size()) on_done(n - mine.size());
   return result;
 }

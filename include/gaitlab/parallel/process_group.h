@@ -10,7 +10,9 @@
 #include <concepts>
 #include <cstddef>
 #include <functional>
+#include <numeric>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace gaitlab::parallel {
@@ -29,6 +31,28 @@ constexpr Block block_of(std::size_t n, int rank, int size) {
   const auto s = static_cast<std::size_t>(size);
   return {n * r / s, n * (r + 1) / s};
 }
+
+/// A bijection of [0, n) that spreads every block of positions evenly over the range:
+/// position j holds item (j · stride) mod n, with the stride the integer coprime to n nearest
+/// above n/φ (φ the golden ratio). Jobs whose cost varies along their index (a basin's far
+/// side falls in one step, its near side takes hundreds) hand the ranks contiguous blocks of
+/// *positions* through it, so each rank's block samples the whole range and the ranks finish
+/// together; the items' results do not depend on it. n must be below 2³² (the product fits).
+class SpreadOrder {
+ public:
+  explicit SpreadOrder(std::size_t n) : n_(n) {
+    if (n >= (std::size_t{1} << 32)) throw std::invalid_argument("SpreadOrder: n >= 2^32");
+    stride_ = n < 2 ? 0 : static_cast<std::size_t>(static_cast<double>(n) * 0.6180339887498949);
+    while (n > 1 && std::gcd(stride_, n) != 1) ++stride_;
+  }
+  std::size_t size() const { return n_; }
+  /// The item at position j (0 <= j < size()).
+  std::size_t operator[](std::size_t j) const { return n_ < 2 ? j : j * stride_ % n_; }
+
+ private:
+  std::size_t n_;
+  std::size_t stride_ = 0;
+};
 
 /// A group of processes evaluating one job: rank() in [0, size()), and all_gather(mine, n),
 /// a collective every rank calls with its block (block_of(n, rank(), size())) of n values,

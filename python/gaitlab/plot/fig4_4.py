@@ -14,13 +14,20 @@ def mark(marks, name):
 
 
 def stripes(ax, xs, labels, y0, y1):
-    """Gray spans where the label is rolling (1), hatched where undecided/undefined (< 0)."""
+    """Gray spans where the label is rolling (1), red where undecided/undefined (< 0): one span
+    per run of equal labels, so a fine grid draws as fast as a coarse one."""
     step = (xs[-1] - xs[0]) / (len(xs) - 1)
-    for x, lab in zip(xs, labels):
-        if lab == 1:
-            ax.axvspan(x - step / 2, x + step / 2, ymin=y0, ymax=y1, color="0.72", lw=0)
-        elif lab < 0:
-            ax.axvspan(x - step / 2, x + step / 2, ymin=y0, ymax=y1, color="tab:red", lw=0)
+    colours = {1: "0.72"}
+    start = 0
+    for i in range(1, len(xs) + 1):
+        if i < len(xs) and (labels[i] < 0) == (labels[start] < 0) and (
+                labels[i] < 0 or labels[i] == labels[start]):
+            continue
+        colour = "tab:red" if labels[start] < 0 else colours.get(labels[start])
+        if colour is not None:
+            ax.axvspan(xs[start] - step / 2, xs[i - 1] + step / 2, ymin=y0, ymax=y1,
+                       color=colour, lw=0)
+        start = i
 
 
 def draw(src):
