@@ -7,6 +7,7 @@
 #include "gaitlab/experiments/walker_reports.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/policy.h"
+#include "gaitlab/parallel/mpi.h"
 
 namespace gaitlab::experiments {
 
@@ -55,17 +56,18 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
 
   const auto passive = w3::run_trials(
       ramp, env, spec, [] { return std::unique_ptr<w3::Controller>(); }, ctx.seed, 1000000,
-      ctx.threads, "table5-7 passive");
+      ctx.threads, "table5-7 passive", parallel::MpiWorld{});
   report_eigenvalues(ctx, "passive", "Toddler, servos at zero, down the ramp", passive, spec,
                      {0.88, 0.88, 0.75, 0.66, 0.66, 0.54, 0.36, 0.32, 0.32}, 21);
   const auto feed_forward =
       w3::run_trials(flat, env, spec, make<control::FeedForwardController>(ff), ctx.seed, 2000000,
-                     ctx.threads, "table5-7 feed-forward");
+                     ctx.threads, "table5-7 feed-forward", parallel::MpiWorld{});
   report_eigenvalues(ctx, "feed_forward", "Toddler, feed-forward oscillator, flat ground",
                      feed_forward, spec, {0.80, 0.60, 0.49, 0.49, 0.36, 0.25, 0.20, 0.20, 0.01},
                      22);
-  const auto feedback = w3::run_trials(flat, env, spec, make<control::FeedbackController>(fb),
-                                       ctx.seed, 3000000, ctx.threads, "table5-7 feedback");
+  const auto feedback =
+      w3::run_trials(flat, env, spec, make<control::FeedbackController>(fb), ctx.seed, 3000000,
+                     ctx.threads, "table5-7 feedback", parallel::MpiWorld{});
   report_eigenvalues(ctx, "feedback", "Toddler, feedback state machine, flat ground", feedback,
                      spec, {0.78, 0.69, 0.69, 0.36, 0.25, 0.20, 0.20, 0.01}, 23);
   // One passive trajectory down the ramp for animation.json.
@@ -76,8 +78,9 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
     m.add("learned_row", 0).note = "omitted: no learned.policy file configured";
     return;
   }
-  const auto results = w3::run_trials(flat, env, spec, make<w3::ToddlerPolicyController>(*policy),
-                                      ctx.seed, 4000000, ctx.threads, "table5-7 learned");
+  const auto results =
+      w3::run_trials(flat, env, spec, make<w3::ToddlerPolicyController>(*policy), ctx.seed, 4000000,
+                     ctx.threads, "table5-7 learned", parallel::MpiWorld{});
   m.add("learned_row", 1).note = "learned policy from " + learned;
   report_eigenvalues(ctx, "learned", "Toddler, learned policy, flat ground", results, spec,
                      {0.74, 0.74, 0.53, 0.53, 0.43, 0.30, 0.30, 0.15, 0.07}, 24);

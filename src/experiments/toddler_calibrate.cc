@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "gaitlab/models/toddler/stability_trials.h"
 #include "gaitlab/optimization/sampled_objective.h"
 #include "gaitlab/optimization/search.h"
+#include "gaitlab/parallel/distributed_map.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/random.h"
 #include "gaitlab/util/short_number.h"
@@ -245,21 +247,68 @@ struct LossMeasures {
   w3::PassiveGait gait;                          // the stage-1 measures on the robot's own slope
 };
 
+// One stage-2 evaluation's simulations as one job (issue 15 item 4): the gait's starts and the
+// two releases at rest (the longest runs, first), then the passive trials down the ramp and the
+// feedback trials on flat ground, shared between the ranks and their threads, each in the
+// stream it had when they ran as separate batches, so the measures do not depend on the split.
 LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOptions& env,
                             const LossSpec& s, const LossTargets& t,
                             const w3::PassiveGaitSpec& gait,
                             const control::FeedbackController::Params& feedback, std::uint64_t seed,
                             int threads) {
-  LossMeasures out;
   w3::TrialSpec trials;
   trials.trials = s.trials;
   trials.duration = s.duration;
   trials.skip = s.skip;
   w3::Params ramp = robot;
   ramp.ramp_slope = s.passive_slope;
-  const auto passive = w3::run_trials(
-      ramp, env, trials, [] { return std::unique_ptr<w3::Controller>(); }, seed, 1000000, threads,
-      "toddler-calibrate passive trials");
+  w3::Params flat = robot;
+  flat.ramp_slope = 0;
+  const w3::ControllerFactory servos_at_zero = [] { return std::unique_ptr<w3::Controller>(); };
+  const w3::ControllerFactory feedback_controller = [&] {
+    return std::unique_ptr<w3::Controller>(new control::FeedbackController(feedback));
+  };
+  const std::size_t starts = gait.initial_rolls.size(), releases = 2;
+  const auto n_trials = static_cast<std::size_t>(s.trials);
+  const std::size_t first_passive = starts + releases, first_feedback = first_passive + n_trials;
+  const auto job = [&](std::size_t k) -> parallel::Row {
+    if (k < starts) {
+      const w3::PassiveGait g = w3::measure_passive_start(robot, gait, gait.initial_rolls[k]);
+      return {double(g.walked), double(g.fell), g.frequency, g.step_length, g.section_roll_rate};
+    }
+    if (k < first_passive) {
+      const double roll = k == starts ? t.stand_roll : t.walk_roll;
+      return {double(w3::release_at_rest(ramp, env, roll, s.rest_duration, seed, 5000001).outcome)};
+    }
+    if (k < first_feedback) {
+      return w3::trial_to_row(
+          w3::run_trial(ramp, env, trials, servos_at_zero, seed, 1000000, k - first_passive));
+    }
+    return w3::trial_to_row(
+        w3::run_trial(flat, env, trials, feedback_controller, seed, 3000000, k - first_feedback));
+  };
+  const auto rows = parallel::distributed_map(
+      first_feedback + n_trials, threads, job, [](std::size_t) {}, parallel::MpiWorld{});
+
+  LossMeasures out;
+  std::vector<w3::PassiveGait> runs(starts);
+  for (std::size_t k = 0; k < starts; ++k) {
+    runs[k] = {.starts = 1,
+               .walked = int(rows[k][0]),
+               .fell = int(rows[k][1]),
+               .frequency = rows[k][2],
+               .step_length = rows[k][3],
+               .section_roll_rate = rows[k][4]};
+  }
+  out.gait = w3::combine_passive_starts(runs);
+  using Outcome = w3::RestingStart::Outcome;
+  out.stands = Outcome(int(rows[starts][0])) == Outcome::kStands;
+  out.walks = Outcome(int(rows[starts + 1][0])) == Outcome::kWalks;
+  std::vector<w3::TrialResult> passive, fb;
+  for (std::size_t i = 0; i < n_trials; ++i) {
+    passive.push_back(w3::trial_from_row(rows[first_passive + i]));
+    fb.push_back(w3::trial_from_row(rows[first_feedback + i]));
+  }
   try {
     out.passive_eigenvalue =
         std::abs(analysis::fit_linear_return_map(
@@ -269,23 +318,10 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
   } catch (const std::invalid_argument&) {
     // Too few crossings to fit: the eigenvalue stays NaN, which loss_cost charges.
   }
-  w3::Params flat = robot;
-  flat.ramp_slope = 0;
-  const auto fb = w3::run_trials(
-      flat, env, trials,
-      [&] { return std::unique_ptr<w3::Controller>(new control::FeedbackController(feedback)); },
-      seed, 3000000, threads, "toddler-calibrate feedback trials");
   out.feedback_trials = static_cast<int>(fb.size());
   // A trial that comes to a stand (too few crossings to fit) is no more stable walking than a
   // fall: a torque-limited servo can stop the robot as surely as tip it over.
   for (const auto& r : fb) out.feedback_failed += r.fell || !w3::fittable(r.sensed, s.skip) ? 1 : 0;
-  using Outcome = w3::RestingStart::Outcome;
-  const auto release = [&](double roll) {
-    return w3::release_at_rest(ramp, env, roll, s.rest_duration, seed, 5000001).outcome;
-  };
-  out.stands = release(t.stand_roll) == Outcome::kStands;
-  out.walks = release(t.walk_roll) == Outcome::kWalks;
-  out.gait = w3::measure_passive_gait(robot, gait, threads);
   return out;
 }
 
@@ -356,7 +392,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   };
   optimization::SampledObjective J(gait.initial_rolls.size(), cost, ctx.threads);
   options.seed = ctx.seed;
-  options.checkpoint = ctx.writer->destination().string() + ".checkpoint/stage1.json";
+  // Each stage's checkpoint, for --resume; a completed fit removes them.
+  const std::filesystem::path checkpoints = ctx.writer->destination().string() + ".checkpoint";
+  options.checkpoint = checkpoints / "stage1.json";
   options.resume = ctx.resume;
   io::Progress progress("toddler-calibrate stage 1", options.max_evaluations);
   options.on_evaluation = [&](std::uint64_t) { progress.advance(); };
@@ -369,7 +407,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   }
 
   // Stage 2 from stage 1's robot: the losses, by CMA-ES on the same trials every evaluation
-  // (common random numbers). Each evaluation runs every trial on this rank's threads.
+  // (common random numbers). Each evaluation's simulations are shared between the ranks and their
+  // threads (measure_losses).
   const w3::Params geometry = robot_at(base, kStage1, r.best_w);
   const Identifiability id = stage1_identifiability(base, r.best_w, gait, targets, ctx.threads);
   std::vector<double> z2;
@@ -381,7 +420,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
         loss_targets);
   };
   options2.seed = splitmix64(ctx.seed ^ 0x57a6e2ULL);
-  options2.checkpoint = ctx.writer->destination().string() + ".checkpoint/stage2.json";
+  options2.checkpoint = checkpoints / "stage2.json";
   options2.resume = ctx.resume;
   options2.stop_after = options.stop_after > r.evaluations ? options.stop_after - r.evaluations : 0;
   io::Progress progress2("toddler-calibrate stage 2", options2.max_evaluations);
@@ -533,6 +572,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
     curve.add_row({2, double(k + 1), r2.costs[k], r2.best_so_far[k]});
   }
   ctx.writer->write_csv("convergence.csv", curve);
+  std::error_code ignored;
+  std::filesystem::remove_all(checkpoints, ignored);
 }
 
 }  // namespace gaitlab::experiments

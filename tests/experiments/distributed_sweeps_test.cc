@@ -1,6 +1,7 @@
 // The sweeps across MPI ranks (issue 15 item 4), through the `gaitlab` program: the basins of
-// fig4-6, fig6-4, compass-gait-atlas and compass-gait-control and fig5-4's learning seeds from 2
-// ranks give the files of one process byte for byte; and across two hosts (scripts/two-host-mpi:
+// fig4-4, fig4-6, fig6-4, compass-gait-atlas and compass-gait-control, fig5-4's learning seeds,
+// table5-7's trials and toddler-calibrate's evaluations from 2 ranks give the files of one
+// process byte for byte; and across two hosts (scripts/two-host-mpi:
 // two network namespaces of this machine joined by a veth pair, the ranks talking over TCP), a
 // hopper-search and fig4-6 do too.
 #include <filesystem>
@@ -81,23 +82,32 @@ int expect_same_results(const fs::path& a, const fs::path& b) {
 
 bool have_mpirun() { return run_command("command -v mpirun").exit_code == 0; }
 
-/// Runs the committed `experiment` with --quick in one process and on 2 ranks; expects the
-/// same results (at least `files` data files), and only rank 0's folder written beside the
-/// single process's. (Rank 1's scratch folder in the temp folder is not checked here: other
-/// MPI tests may be running at the same time.)
-void expect_same_from_two_ranks(const std::string& experiment, int files) {
+/// Runs the committed `experiment` with --quick (or `config_text`, when given, as is) in one
+/// process and on 2 ranks; expects the same results (at least `files` data files), and only
+/// rank 0's folder written beside the single process's. (Rank 1's scratch folder in the temp folder
+/// is not checked here: other MPI tests may be running at the same time.)
+void expect_same_from_two_ranks(const std::string& experiment, int files,
+                                const std::string& config_text = "") {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun is not installed (Debian package openmpi-bin)";
   TempDir dir;
-  const auto one =
-      run_command(single_process(committed(experiment), dir.path() / "one", "--quick"));
+  std::string config = committed(experiment), extra = "--quick";
+  if (!config_text.empty()) {
+    const fs::path file = dir.path() / (experiment + ".toml");
+    std::ofstream(file) << config_text;
+    config = single_quoted(file.string());
+    extra = "";
+  }
+  const auto one = run_command(single_process(config, dir.path() / "one", extra));
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  const auto two = run_command(two_ranks(committed(experiment), dir.path() / "two", "--quick"));
+  const auto two = run_command(two_ranks(config, dir.path() / "two", extra));
   ASSERT_EQ(two.exit_code, 0) << two.output;
   EXPECT_GE(expect_same_results(dir.path() / "one", dir.path() / "two"), files);
   std::set<std::string> left;
   for (const auto& e : fs::directory_iterator(dir.path()))
     left.insert(e.path().filename().string());
-  EXPECT_EQ(left, (std::set<std::string>{"one", "two"}));
+  std::set<std::string> expected{"one", "two"};
+  if (!config_text.empty()) expected.insert(experiment + ".toml");
+  EXPECT_EQ(left, expected);
 }
 
 TEST(DistributedSweeps, Fig46BasinFromTwoRanksIsTheSingleProcessBasin) {
@@ -120,6 +130,35 @@ TEST(DistributedSweeps, Fig54SeedsFromTwoRanksAreTheSingleProcessSeeds) {
   // The learning curves of both seeds (one learned on each rank), the evaluations, the policy
   // surface and the figures drawn from seed 0's weights.
   expect_same_from_two_ranks("fig5-4", 4);
+}
+
+TEST(DistributedSweeps, Fig44BasinFromTwoRanksIsTheSingleProcessBasin) {
+  expect_same_from_two_ranks("fig4-4", 5);
+}
+
+TEST(DistributedSweeps, Table57TrialsFromTwoRanksAreTheSingleProcessTrials) {
+  // The trials of every row, split between the ranks, give the same eigenvalues and intervals.
+  expect_same_from_two_ranks("table5-7", 4);
+}
+
+TEST(DistributedSweeps, CalibrationFromTwoRanksIsTheSingleProcessCalibration) {
+  // Stage 1's starts and each of stage 2's evaluations (its trials, releases and gait starts)
+  // split between the ranks: the same search, parameters and residuals.
+  // A smaller fit than --quick's: 2 gait starts, 6 + 9 evaluations of short runs.
+  expect_same_from_two_ranks("toddler-calibrate", 3, R"(experiment = "toddler-calibrate"
+seed = 2
+[gait]
+duration = 6.0
+window = 3.0
+initial_rolls = [0.1, 0.14]
+[stage1]
+evaluations = 6
+[stage2]
+evaluations = 9
+trials = 3
+duration = 5.0
+rest_duration = 6.0
+)");
 }
 
 /// Runs `config` in one process and across two hosts; skips where two hosts cannot be made.

@@ -92,6 +92,9 @@ TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
   ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage2.json"));
   const auto resumed = run(config, out, "--threads 1 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  // A completed fit leaves no checkpoints behind, resumed or not.
+  EXPECT_FALSE(fs::exists(out.string() + ".checkpoint"));
+  EXPECT_FALSE(fs::exists(dir.path().string() + "/whole.checkpoint"));
   EXPECT_EQ(read_file(out / "calibrated_walker.toml"),
             read_file(dir.path() / "whole" / "calibrated_walker.toml"));
   EXPECT_EQ(read_file(out / "convergence.csv"),

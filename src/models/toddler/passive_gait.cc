@@ -48,6 +48,10 @@ PassiveGait measure_passive_gait(const Params& p, const PassiveGaitSpec& s, int 
   const auto runs = parallel::parallel_map(s.initial_rolls.size(), threads, [&](std::size_t i) {
     return measure_passive_start(p, s, s.initial_rolls[i]);
   });
+  return combine_passive_starts(runs);
+}
+
+PassiveGait combine_passive_starts(std::span<const PassiveGait> runs) {
   PassiveGait g;
   g.starts = static_cast<int>(runs.size());
   for (const PassiveGait& r : runs) {

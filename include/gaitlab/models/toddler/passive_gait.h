@@ -4,6 +4,7 @@
 /// 5.7: the section roll rate x_d ≈ 1.0 rad/s), measured on the noise-free simulated robot with
 /// its servos at zero from a few starts.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "gaitlab/models/toddler/params.h"
@@ -32,8 +33,12 @@ struct PassiveGait {
 /// and measured as `s` says (its initial_rolls unused); deterministic. starts = 1.
 PassiveGait measure_passive_start(const Params& p, const PassiveGaitSpec& s, double initial_roll);
 
-/// Runs every start of `s` on `p`, in parallel on `threads` threads, and averages the measures
-/// over those that walked; deterministic.
+/// The gait of several starts (measure_passive_start each): starts, walked and fell summed,
+/// the measures averaged over the starts that walked (0 when none did).
+PassiveGait combine_passive_starts(std::span<const PassiveGait> runs);
+
+/// Runs every start of `s` on `p`, in parallel on `threads` threads, and combines them
+/// (combine_passive_starts); deterministic.
 PassiveGait measure_passive_gait(const Params& p, const PassiveGaitSpec& s, int threads = 1);
 
 }  // namespace gaitlab::models::walker3d

@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/models/toddler/environment.h"
 #include "gaitlab/models/toddler/sensor_pipeline.h"
+#include "gaitlab/parallel/distributed_map.h"
 
 namespace gaitlab::models::walker3d {
 
@@ -56,14 +58,26 @@ analysis::ReturnMapFitOptions thesis_fit_options(int skip);
 /// Makes a fresh controller for each trial (nullptr: the servos at zero).
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
-/// Runs s.trials trials in parallel on `threads` threads; trial i draws its start from
-/// Rng(seed, stream + 2i), its environment from stream + 2i + 1 and its sensor log from
-/// Rng(splitmix64(seed ^ kSensorLogSeed), stream + 2i), so the results are the same at any
-/// thread count. `label` names the progress line.
-std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o,
-                                    const TrialSpec& s, const ControllerFactory& make,
-                                    std::uint64_t seed, std::uint64_t stream, int threads,
-                                    const std::string& label);
+/// Trial i of s: its start drawn from Rng(seed, stream + 2i), its environment from stream +
+/// 2i + 1 and its sensor log from Rng(splitmix64(seed ^ kSensorLogSeed), stream + 2i), so it
+/// depends on nothing else.
+TrialResult run_trial(const Params& p, const EnvironmentOptions& o, const TrialSpec& s,
+                      const ControllerFactory& make, std::uint64_t seed, std::uint64_t stream,
+                      std::size_t i);
+
+/// A trial as a row of numbers, for gathering across ranks (parallel/distributed_map.h), and
+/// back: trial_from_row(trial_to_row(t)) equals t exactly.
+parallel::Row trial_to_row(const TrialResult& t);
+/// Throws std::invalid_argument on a row that trial_to_row did not write.
+TrialResult trial_from_row(std::span<const double> row);
+
+/// Runs trials 0..s.trials−1 (run_trial), each rank of `group` its share on `threads` threads,
+/// every rank receiving them all; the results are the same at any thread and rank count.
+/// `label` names the progress line.
+std::vector<TrialResult> run_trials(
+    const Params& p, const EnvironmentOptions& o, const TrialSpec& s, const ControllerFactory& make,
+    std::uint64_t seed, std::uint64_t stream, int threads, const std::string& label,
+    const parallel::AnyProcessGroup& group = parallel::SingleProcess{});
 
 /// The domain of attraction in initial roll (4.5, Fig. 4-10): the robot started at rest from
 /// `points` rolls evenly in [0, roll_max], each run for `duration`.

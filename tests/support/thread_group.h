@@ -1,0 +1,83 @@
+#pragma once
+// A process group of `size` ranks played by threads of one test process: each thread is a rank
+// and calls the collectives in the same order, as MPI ranks do, and all_gather meets the others
+// at a barrier. Lets the tests run a job "on several ranks" without mpirun.
+#include <atomic>
+#include <barrier>
+#include <cstddef>
+#include <functional>
+#include <mutex>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "gaitlab/parallel/process_group.h"
+
+namespace gaitlab::testing_support {
+
+/// What the ranks of one ThreadGroup share.
+class ThreadBoard {
+ public:
+  explicit ThreadBoard(int size) : size_(size), barrier_(size) {}
+  int size() const { return size_; }
+
+  template <class T>
+  std::vector<T> gather(int rank, std::span<const T> mine, std::size_t n, std::vector<T>& board) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (board.size() != n) board.assign(n, T{});
+    }
+    barrier_.arrive_and_wait();  // every rank has sized the board
+    const parallel::Block b = parallel::block_of(n, rank, size_);
+    if (mine.size() != b.size()) mismatched = true;
+    for (std::size_t i = 0; i < b.size() && i < mine.size(); ++i) board[b.begin + i] = mine[i];
+    barrier_.arrive_and_wait();  // every block is in
+    std::vector<T> all = board;
+    barrier_.arrive_and_wait();  // every rank has its copy before the board is reused
+    if (rank == 0) board.clear();
+    barrier_.arrive_and_wait();
+    return all;
+  }
+
+  std::vector<int> ints;
+  std::vector<double> doubles;
+  std::atomic<bool> mismatched{false};  // a rank passed a block of the wrong size
+
+ private:
+  int size_;
+  std::barrier<> barrier_;
+  std::mutex mutex_;
+};
+
+/// Rank `rank` of a ThreadBoard's group.
+struct ThreadGroup {
+  ThreadBoard* board = nullptr;
+  int rank_ = 0;
+  int rank() const { return rank_; }
+  int size() const { return board->size(); }
+  std::vector<int> all_gather(std::span<const int> mine, std::size_t n) const {
+    return board->gather(rank_, mine, n, board->ints);
+  }
+  std::vector<double> all_gather(std::span<const double> mine, std::size_t n) const {
+    return board->gather(rank_, mine, n, board->doubles);
+  }
+};
+static_assert(parallel::ProcessGroup<ThreadGroup>);
+
+/// Runs job(group) on `size` ranks (threads), returning each rank's result in rank order.
+template <class Job>
+auto run_on_ranks(int size, Job job) {
+  using R = decltype(job(ThreadGroup{}));
+  ThreadBoard board(size);
+  std::vector<R> results(static_cast<std::size_t>(size));
+  std::vector<std::thread> ranks;
+  for (int r = 0; r < size; ++r) {
+    ranks.emplace_back([&, r] {
+      results[static_cast<std::size_t>(r)] = job(ThreadGroup{&board, r});
+    });
+  }
+  for (auto& t : ranks) t.join();
+  return results;
+}
+
+}  // namespace gaitlab::testing_support
