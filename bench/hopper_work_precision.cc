@@ -5,11 +5,11 @@
 // error is the mean over the drops of |duration − reference duration| [s], the duration being
 // the fall time or the 5 s horizon; also reported are the max and the fraction of drops whose
 // fall / no-fall outcome differs from the reference's. The reference is DOP853 at rtol = atol =
-// event tolerance = 3e-12, checked against DP5 at 3e-12 (the distance is in the heading). Until
-// the simulator stepped across a guard at the event tolerance (simulate.h), 1e-12 ended 11 of
-// the 200 rollouts in step-size underflow (1e-13: 167); they now run (--reference-tolerance).
-// The methods:
-//   gaitlab DP5, gaitlab DOP853  tolerance 1e-3 … 1e-10, event tolerance min(tolerance, 1e-9)
+// event tolerance = 1e-13 (issue 15's), checked against DP5 at 1e-13 (the distance is in the
+// heading). Until the simulator stepped across a guard at the event tolerance (simulate.h),
+// 1e-12 ended 11 of the 200 rollouts in step-size underflow and 1e-13 167, and the reference was
+// 3e-12 (--reference-tolerance sets it). The methods:
+//   gaitlab DP5, gaitlab DOP853  tolerance 1e-3 … 1e-12, event tolerance min(tolerance, 1e-9)
 //                                (the task's default 1e-9 caps it; --event-tolerance-equal:
 //                                event tolerance = tolerance)
 //   gaitlab RK4                  fixed steps 1e-3, 3e-4, 1e-4 s (events located on its dense
@@ -152,7 +152,7 @@ Row measure(const std::string& method, const std::string& setting, double tol, c
 
 int hopper_work_precision_main(int argc, char** argv) {
   bool quick = false, event_equal = false, reference_only = false;
-  double reference_tolerance = 3e-12;  // the stored table's (bench/README.md)
+  double reference_tolerance = 1e-13;
   std::string csv_path;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
@@ -202,7 +202,7 @@ int hopper_work_precision_main(int argc, char** argv) {
   }
 
   std::vector<Row> rows;
-  for (int k = reference_only ? 11 : 3; k <= 10; ++k) {
+  for (int k = reference_only ? 13 : 3; k <= 12; ++k) {
     const double tol = std::pow(10.0, -k);
     const double event_tol = event_equal ? tol : std::min(tol, 1e-9);
     for (const auto& [name, m] : {std::pair{"gaitlab DP5", sim::Method::kDormandPrince45},

@@ -20,6 +20,7 @@
 #include "gaitlab/models/compass_gait/config.h"
 #include "gaitlab/models/compass_gait/families.h"
 #include "gaitlab/models/simplest_walker/scaling.h"
+#include "gaitlab/parallel/distributed_map.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/parallel/parallel_for.h"
 
@@ -330,26 +331,45 @@ struct LyapunovRow {
   double ln_radius = kNaN;  // ln max|λ(DP)| of the period-one gait, NaN when not found
 };
 
-/// λ over [lyapunov.min_deg, lyapunov.max_deg] in parallel, each slope's orbit seeded from
-/// the nearest point of the period-one branch (Newton at the slope itself).
+/// λ over [lyapunov.min_deg, lyapunov.max_deg], each slope's orbit seeded from the nearest
+/// point of the period-one branch (Newton at the slope itself); the slopes are shared between
+/// the MPI ranks and their threads, every rank receiving every row.
 std::vector<LyapunovRow> lyapunov_sweep(const AtlasParams& p, const CompassGaitFamily& family,
                                         const analysis::ArclengthBranch<3>& branch, int threads) {
   const analysis::GridAxis axis{p.lyapunov_min_deg * kDeg, p.lyapunov_max_deg * kDeg,
                                 p.lyapunov_points};
-  return parallel::parallel_map(static_cast<std::size_t>(axis.count), threads, [&](std::size_t k) {
-    LyapunovRow row;
-    row.slope = axis.at(static_cast<int>(k));
-    const auto map = family(row.slope);
-    Coords seed = nearest_on_branch(branch, row.slope);
+  const auto sweep = [&](std::size_t k) -> parallel::Row {
+    const double slope = axis.at(static_cast<int>(k));
+    const auto map = family(slope);
+    Coords seed = nearest_on_branch(branch, slope);
+    double ln_radius = kNaN;
     const auto fp = analysis::find_fixed_point(map, seed, {.tolerance = 1e-11});
     if (fp.converged) {
       seed = fp.x;
-      row.ln_radius = std::log(map.jacobian(fp.x).eigenvalues().cwiseAbs().maxCoeff());
+      ln_radius = std::log(map.jacobian(fp.x).eigenvalues().cwiseAbs().maxCoeff());
     }
-    row.result = analysis::lyapunov_spectrum(map, seed + Coords(0, 1e-3, 0),
-                                             {p.lyapunov_transient, p.lyapunov_steps});
-    return row;
-  });
+    const auto r = analysis::lyapunov_spectrum(map, seed + Coords(0, 1e-3, 0),
+                                               {p.lyapunov_transient, p.lyapunov_steps});
+    return {slope,           ln_radius,      double(r.complete), double(r.failed_step),
+            double(r.steps), r.exponents[0], r.exponents[1],     r.exponents[2],
+            r.mean_period,   r.last[0],      r.last[1],          r.last[2]};
+  };
+  const auto rows = parallel::distributed_map(
+      static_cast<std::size_t>(axis.count), threads, sweep, [](std::size_t) {},
+      parallel::MpiWorld{});
+  std::vector<LyapunovRow> out(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& v = rows[k];
+    out[k].slope = v[0];
+    out[k].ln_radius = v[1];
+    out[k].result.complete = v[2] != 0;
+    out[k].result.failed_step = static_cast<int>(v[3]);
+    out[k].result.steps = static_cast<int>(v[4]);
+    out[k].result.exponents = Coords(v[5], v[6], v[7]);
+    out[k].result.mean_period = v[8];
+    out[k].result.last = Coords(v[9], v[10], v[11]);
+  }
+  return out;
 }
 
 }  // namespace

@@ -206,7 +206,7 @@ Row evaluate(const analysis::ActuatedCompassGaitMap<C>& map, const Coords& seed,
   row.cot = w.cost_of_transport;
   row.net_work = w.net_work;
   row.step_length = w.distance;
-  row.rough = analysis::rough_ground_survival(map, fp.x, p.rough, threads);
+  row.rough = analysis::rough_ground_survival(map, fp.x, p.rough, threads, parallel::MpiWorld{});
   row.push_forward = analysis::largest_push(map, fp.x, 1, p.push);
   row.push_backward = analysis::largest_push(map, fp.x, -1, p.push);
   // Energy balance over the step: the integrated actuator work plus gravity's work equals the
@@ -415,7 +415,7 @@ void run_compass_gait_control(io::Config& config, RunContext& ctx) {
       vi.threads = ctx.threads;
       const auto solved = models::solve_step_value_iteration(
           robot_at(p, slope), controller_at(p, kClock, slope).params(), act, options, design.gait,
-          vi);
+          vi, parallel::MpiWorld{});
       rows[kClockVi] =
           evaluate(sync_map(kClockVi, slope, solved.policy()), g, p, ctx.threads, false);
       m.add("clock_vi_" + tag + "_sweeps", solved.sweeps).note =

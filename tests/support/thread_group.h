@@ -7,8 +7,10 @@
 #include <cstddef>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "gaitlab/parallel/process_group.h"
@@ -69,15 +71,17 @@ template <class Job>
 auto run_on_ranks(int size, Job job) {
   using R = decltype(job(ThreadGroup{}));
   ThreadBoard board(size);
-  std::vector<R> results(static_cast<std::size_t>(size));
+  std::vector<std::optional<R>> results(static_cast<std::size_t>(size));
   std::vector<std::thread> ranks;
   for (int r = 0; r < size; ++r) {
     ranks.emplace_back([&, r] {
-      results[static_cast<std::size_t>(r)] = job(ThreadGroup{&board, r});
+      results[static_cast<std::size_t>(r)].emplace(job(ThreadGroup{&board, r}));
     });
   }
   for (auto& t : ranks) t.join();
-  return results;
+  std::vector<R> out;
+  for (auto& r : results) out.push_back(std::move(*r));
+  return out;
 }
 
 }  // namespace gaitlab::testing_support

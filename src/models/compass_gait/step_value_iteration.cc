@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/parallel/distributed_map.h"
 
 namespace gaitlab::models {
 namespace {
@@ -63,7 +63,8 @@ StepValueIteration solve_step_value_iteration(const CompassGait& robot,
                                               const CompassGaitActuators& actuators,
                                               const sim::SimulationOptions& options,
                                               const Eigen::Vector3d& gait,
-                                              const StepValueIterationOptions& vi) {
+                                              const StepValueIterationOptions& vi,
+                                              const parallel::AnyProcessGroup& group) {
   const auto fail = [](const std::string& field, const std::string& range) {
     throw std::invalid_argument("solve_step_value_iteration: " + field +
                                 " is out of range; allowed " + range);
@@ -90,24 +91,47 @@ StepValueIteration solve_step_value_iteration(const CompassGait& robot,
   }
   const auto& maps = out.maps;
 
-  const auto table = parallel::parallel_map(nodes, vi.threads, [&](std::size_t i) {
+  // One node's successors under every action, as a row for the ranks: per action the cost,
+  // whether it is terminal, and the stencil's 8 indices and 8 weights.
+  constexpr std::size_t kWidth = 2 + 2 * 8;
+  const auto node_row = [&](std::size_t i) {
     const Eigen::Vector3d s = out.grid.template node<Eigen::Vector3d>(static_cast<std::int32_t>(i));
-    std::vector<Backup> row(na);
+    parallel::Row row(na * kWidth, 0.0);
     for (std::size_t a = 0; a < na; ++a) {
+      double* b = row.data() + a * kWidth;
+      b[0] = vi.fall_cost;
+      b[1] = 1;
       const auto r = maps[a](Eigen::Vector4d(s[0], s[1], s[2], 0));
-      Backup& b = row[a];
-      b.cost = vi.fall_cost;
       if (!r.returned) continue;
       const Eigen::Vector3d next = r.next.head<3>();
       const Eigen::Vector3d z = (next - gait).cwiseQuotient(vi.half_width);
       if (z.cwiseAbs().maxCoeff() > 1) continue;  // left the grid: lost, as a fall
       const double du = u_max > 0 ? vi.actions[a] / u_max : 0.0;
-      b.cost = z.squaredNorm() + vi.action_weight * du * du;
-      b.stencil = out.grid.multilinear(next);
-      b.terminal = false;
+      b[0] = z.squaredNorm() + vi.action_weight * du * du;
+      b[1] = 0;
+      const auto stencil = out.grid.multilinear(next);
+      for (int k = 0; k < 8; ++k) {
+        b[2 + k] = stencil.index[k];
+        b[10 + k] = stencil.weight[k];
+      }
     }
     return row;
-  });
+  };
+  const auto rows = parallel::distributed_map(
+      nodes, vi.threads, node_row, [](std::size_t) {}, group);
+  std::vector<std::vector<Backup>> table(nodes, std::vector<Backup>(na));
+  for (std::size_t i = 0; i < nodes; ++i) {
+    for (std::size_t a = 0; a < na; ++a) {
+      const double* b = rows[i].data() + a * kWidth;
+      Backup& backup = table[i][a];
+      backup.cost = b[0];
+      backup.terminal = b[1] != 0;
+      for (int k = 0; k < 8; ++k) {
+        backup.stencil.index[k] = static_cast<std::int32_t>(b[2 + k]);
+        backup.stencil.weight[k] = b[10 + k];
+      }
+    }
+  }
   out.successors = static_cast<long long>(nodes * na);
   for (const auto& row : table) {
     for (const auto& b : row) out.terminal += b.terminal ? 1 : 0;

@@ -1,12 +1,13 @@
 // The figures of merit of a controlled compass gait: the passive gait's basin by
 // actuated_basin agrees with compass_gait_basin's on the same grid (two independent codes); on
 // perfectly even ground every walk survives and rough-ground survival does not depend on the
-// thread count; the largest push is walked through and a push one resolution larger is not;
+// thread or rank count; the largest push is walked through and a push one resolution larger is not;
 // the passive gait's cost of transport is zero and its step length is the model's.
 #include "gaitlab/models/compass_gait/actuated_map.h"
 
 #include <gtest/gtest.h>
 
+#include "../../support/thread_group.h"
 #include "actuated_support.h"
 #include "gaitlab/models/compass_gait/families.h"
 #include "gaitlab/models/compass_gait/swing_controller.h"
@@ -56,6 +57,11 @@ TEST(ActuatedMap, RoughGroundSurvival) {
   const RoughGroundOptions rough{.sigma = 0.002, .steps = 30, .trials = 8, .seed = 5};
   const double one = rough_ground_survival(map, gait, rough, 1);
   EXPECT_EQ(one, rough_ground_survival(map, gait, rough, 2));
+  for (const int size : {2, 3}) {  // each rank walks its block of the trials
+    const auto ranks = testing_support::run_on_ranks(
+        size, [&](auto group) { return rough_ground_survival(map, gait, rough, 1, group); });
+    for (const double r : ranks) EXPECT_EQ(r, one) << size << " ranks";
+  }
   EXPECT_LE(rough_ground_survival(map, gait, {.sigma = 0.02, .steps = 30, .trials = 8}, 2), one)
       << "rougher ground is not easier";
 }

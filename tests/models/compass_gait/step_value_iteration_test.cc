@@ -1,12 +1,15 @@
 // Value iteration on the compass gait's step-to-step map: it converges; values lie between 0
 // and the cost of falling; a node whose every action falls or leaves the grid is worth
 // exactly fall_cost; the greedy look-ahead policy keeps walking from a perturbation that the
-// clock alone, unstable, falls from; bad options are rejected by name.
+// clock alone, unstable, falls from; the table split between ranks gives the same values; bad
+// options are rejected by name.
 #include "gaitlab/models/compass_gait/step_value_iteration.h"
 
 #include <algorithm>
 
 #include <gtest/gtest.h>
+
+#include "../../support/thread_group.h"
 #include "actuated_support.h"
 
 namespace gaitlab::models {
@@ -50,6 +53,24 @@ TEST(StepValueIteration, ConvergesAndKeepsTheUnstableGaitWalking) {
   const Eigen::Vector4d pushed(d.gait[0], d.gait[1] + 0.03, d.gait[2], 0);
   EXPECT_LT(steps_walked({}, pushed, 100), 100) << "the clock alone falls";
   EXPECT_EQ(steps_walked(vi.policy(), pushed, 100), 100);
+}
+
+TEST(StepValueIteration, TheTableSplitBetweenRanksGivesTheSingleProcessResult) {
+  const Eigen::Vector3d gait(-0.16, 0.7, 0.44);
+  StepValueIterationOptions o;
+  o.points = 5;
+  const auto alone = solve_step_value_iteration(level(), clock(), {}, options(), gait, o);
+  for (const int size : {2, 3}) {
+    const auto ranks = gaitlab::testing_support::run_on_ranks(size, [&](auto group) {
+      return solve_step_value_iteration(level(), clock(), {}, options(), gait, o, group);
+    });
+    for (const auto& vi : ranks) {
+      EXPECT_EQ(vi.value, alone.value) << size << " ranks";
+      EXPECT_EQ(vi.greedy, alone.greedy);
+      EXPECT_EQ(vi.sweeps, alone.sweeps);
+      EXPECT_EQ(vi.terminal, alone.terminal);
+    }
+  }
 }
 
 TEST(StepValueIteration, RejectsBadOptions) {

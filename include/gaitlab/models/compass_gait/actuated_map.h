@@ -96,40 +96,45 @@ ActuatedBasin actuated_basin(const ActuatedCompassGaitMap<C>& map, const Eigen::
 /// Walking on rough ground: every step's slope drawn from γ + σ·N(0, 1) (the ground a polyline
 /// with a kink at each foothold; the controller keeps planning for the nominal γ), from the
 /// gait, for `steps` steps. Returns the fraction of `trials` walks that never fell. Trial k
-/// uses the seed's k-th stream, so the result is the same at any thread count.
+/// uses the seed's k-th stream, so the result is the same at any thread count; with a process
+/// group of several ranks each walks its block of the trials, and every rank gets the fraction.
 struct RoughGroundOptions {
   double sigma = 0.01;  // σ [rad], >= 0
   int steps = 50;
   int trials = 20;
   std::uint64_t seed = 1;
 };
-template <models::CompassGaitController C>
+template <models::CompassGaitController C, parallel::ProcessGroup Group = parallel::SingleProcess>
 double rough_ground_survival(const ActuatedCompassGaitMap<C>& map, const Eigen::Vector4d& gait,
-                             const RoughGroundOptions& o, int threads) {
-  const auto survived =
-      parallel::parallel_map(static_cast<std::size_t>(o.trials), threads, [&](std::size_t k) {
-        std::mt19937_64 rng(o.seed + 0x9E3779B97F4A7C15ULL * (k + 1));
-        std::normal_distribution<double> noise(0.0, 1.0);
-        const double nominal = map.model().robot.p.slope;
-        double previous = nominal;  // the slope the last heel strike happened on
-        Eigen::Vector4d c = gait;
-        for (int n = 0; n < o.steps; ++n) {
-          const double slope = std::clamp(nominal + o.sigma * noise(rng), -0.5, 0.5);
-          auto model = map.model();
-          model.robot = models::CompassGait([&] {
-            auto p = model.robot.p;
-            p.slope = slope;
-            return p;
-          }());
-          ActuatedCompassGaitSection<C> section(model);
-          section.slope = previous;
-          const auto r = ActuatedCompassGaitMap<C>(model, section, map.options())(c);
-          if (!r.returned) return 0;
-          c = r.next;
-          previous = slope;
-        }
-        return 1;
-      });
+                             const RoughGroundOptions& o, int threads, const Group& group = {}) {
+  const auto n = static_cast<std::size_t>(o.trials);
+  const parallel::Block mine = parallel::block_of(n, group.rank(), group.size());
+  const auto walked = parallel::parallel_map(mine.size(), threads, [&](std::size_t i) {
+    const std::size_t k = mine.begin + i;
+    std::mt19937_64 rng(o.seed + 0x9E3779B97F4A7C15ULL * (k + 1));
+    std::normal_distribution<double> noise(0.0, 1.0);
+    const double nominal = map.model().robot.p.slope;
+    double previous = nominal;  // the slope the last heel strike happened on
+    Eigen::Vector4d c = gait;
+    for (int n = 0; n < o.steps; ++n) {
+      const double slope = std::clamp(nominal + o.sigma * noise(rng), -0.5, 0.5);
+      auto model = map.model();
+      model.robot = models::CompassGait([&] {
+        auto p = model.robot.p;
+        p.slope = slope;
+        return p;
+      }());
+      ActuatedCompassGaitSection<C> section(model);
+      section.slope = previous;
+      const auto r = ActuatedCompassGaitMap<C>(model, section, map.options())(c);
+      if (!r.returned) return 0;
+      c = r.next;
+      previous = slope;
+    }
+    return 1;
+  });
+  const std::vector<int> survived =
+      group.size() == 1 ? walked : group.all_gather(std::span<const int>(walked), n);
   double total = 0;
   for (int s : survived) total += s;
   return o.trials > 0 ? total / o.trials : 0.0;

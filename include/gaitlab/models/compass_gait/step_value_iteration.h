@@ -16,6 +16,7 @@
 
 #include "gaitlab/control/grid.h"
 #include "gaitlab/models/compass_gait/step_lqr.h"
+#include "gaitlab/parallel/process_group.h"
 
 namespace gaitlab::models {
 
@@ -55,13 +56,14 @@ struct StepValueIteration {
 };
 
 /// Tabulates the successors of every node under every action (closed loop `p` with the phase
-/// restarted at each impact, as in design_step_lqr) about the gait s*, and iterates.
+/// restarted at each impact, as in design_step_lqr) about the gait s*, and iterates. The table's
+/// nodes are shared between the ranks of `group` (parallel/distributed_map.h) and their
+/// vi.threads threads; the result is the same at any thread and rank count.
 /// Throws std::invalid_argument on invalid options.
-StepValueIteration solve_step_value_iteration(const CompassGait& robot,
-                                              const OscillatorSwingController::Params& p,
-                                              const CompassGaitActuators& actuators,
-                                              const sim::SimulationOptions& options,
-                                              const Eigen::Vector3d& gait,
-                                              const StepValueIterationOptions& vi);
+StepValueIteration solve_step_value_iteration(
+    const CompassGait& robot, const OscillatorSwingController::Params& p,
+    const CompassGaitActuators& actuators, const sim::SimulationOptions& options,
+    const Eigen::Vector3d& gait, const StepValueIterationOptions& vi,
+    const parallel::AnyProcessGroup& group = parallel::SingleProcess{});
 
 }  // namespace gaitlab::models
