@@ -160,8 +160,7 @@ struct Identifiability {
 Identifiability stage1_identifiability(const w3::Params& base, std::span<const double> z,
                                        const w3::PassiveGaitSpec& gait, const Targets& t,
                                        int threads, double h = 0.02) {
-  const auto residuals = [&](const w3::Params& p) {
-    const w3::PassiveGait g = w3::measure_passive_gait(p, gait, threads);
+  const auto residuals = [&](const w3::Params& p, const w3::PassiveGait& g) {
     if (g.walked == 0) throw std::runtime_error("toddler-calibrate: a perturbed robot stopped");
     Eigen::Vector4d r;
     r << (g.frequency - t.frequency.value) / t.frequency.tolerance,
@@ -174,13 +173,36 @@ Identifiability stage1_identifiability(const w3::Params& base, std::span<const d
   Identifiability out;
   out.jacobian.resize(4, static_cast<Eigen::Index>(n));
   const w3::Params at = robot_at(base, kStage1, z);
+  std::vector<w3::Params> robots;  // parameter i up, then down
   for (std::size_t i = 0; i < n; ++i) {
     const FreeParameter& f = kStage1[i];
     const double v = f.get(at, base), step = h * (f.hi - f.lo);
-    w3::Params up = at, down = at;
-    f.set(up, v + step, base);
-    f.set(down, v - step, base);
-    out.jacobian.col(static_cast<Eigen::Index>(i)) = (residuals(up) - residuals(down)) / (2 * h);
+    robots.push_back(at);
+    robots.push_back(at);
+    f.set(robots[2 * i], v + step, base);
+    f.set(robots[2 * i + 1], v - step, base);
+  }
+  // Every start of every perturbed robot, one job for the ranks and their threads.
+  const std::size_t starts = gait.initial_rolls.size();
+  const auto rows = parallel::distributed_map(
+      robots.size() * starts, threads,
+      [&](std::size_t k) {
+        return w3::passive_start_to_row(
+            w3::measure_passive_start(robots[k / starts], gait, gait.initial_rolls[k % starts]));
+      },
+      [](std::size_t) {}, parallel::MpiWorld{});
+  const auto gait_of = [&](std::size_t robot) {
+    std::vector<w3::PassiveGait> runs;
+    for (std::size_t s = 0; s < starts; ++s) {
+      runs.push_back(w3::passive_start_from_row(rows[robot * starts + s]));
+    }
+    return w3::combine_passive_starts(runs);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    out.jacobian.col(static_cast<Eigen::Index>(i)) =
+        (residuals(robots[2 * i], gait_of(2 * i)) -
+         residuals(robots[2 * i + 1], gait_of(2 * i + 1))) /
+        (2 * h);
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(out.jacobian, Eigen::ComputeFullV);
   out.singular_values = svd.singularValues();
@@ -273,8 +295,8 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
   const std::size_t first_passive = starts + releases, first_feedback = first_passive + n_trials;
   const auto job = [&](std::size_t k) -> parallel::Row {
     if (k < starts) {
-      const w3::PassiveGait g = w3::measure_passive_start(robot, gait, gait.initial_rolls[k]);
-      return {double(g.walked), double(g.fell), g.frequency, g.step_length, g.section_roll_rate};
+      return w3::passive_start_to_row(
+          w3::measure_passive_start(robot, gait, gait.initial_rolls[k]));
     }
     if (k < first_passive) {
       const double roll = k == starts ? t.stand_roll : t.walk_roll;
@@ -291,15 +313,8 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
       first_feedback + n_trials, threads, job, [](std::size_t) {}, parallel::MpiWorld{});
 
   LossMeasures out;
-  std::vector<w3::PassiveGait> runs(starts);
-  for (std::size_t k = 0; k < starts; ++k) {
-    runs[k] = {.starts = 1,
-               .walked = int(rows[k][0]),
-               .fell = int(rows[k][1]),
-               .frequency = rows[k][2],
-               .step_length = rows[k][3],
-               .section_roll_rate = rows[k][4]};
-  }
+  std::vector<w3::PassiveGait> runs;
+  for (std::size_t k = 0; k < starts; ++k) runs.push_back(w3::passive_start_from_row(rows[k]));
   out.gait = w3::combine_passive_starts(runs);
   using Outcome = w3::RestingStart::Outcome;
   out.stands = Outcome(int(rows[starts][0])) == Outcome::kStands;
@@ -440,7 +455,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   const w3::Params fitted = robot_at(geometry, kStage2, r2.best_w);
   const LossMeasures losses_after =
       measure_losses(fitted, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads);
-  const w3::PassiveGait before = w3::measure_passive_gait(base, gait, ctx.threads);
+  const w3::PassiveGait before =
+      w3::measure_passive_gait(base, gait, ctx.threads, parallel::MpiWorld{});
   const w3::PassiveGait after = losses_after.gait;
   io::Metrics& m = *ctx.metrics;
   m.add("stage1_evaluations", static_cast<double>(r.evaluations)).note =

@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "gaitlab/models/toddler/environment.h"
-#include "gaitlab/parallel/parallel_for.h"
 
 namespace gaitlab::models::walker3d {
 
@@ -43,11 +42,31 @@ PassiveGait measure_passive_start(const Params& p, const PassiveGaitSpec& s, dou
   return r;
 }
 
-PassiveGait measure_passive_gait(const Params& p, const PassiveGaitSpec& s, int threads) {
+parallel::Row passive_start_to_row(const PassiveGait& g) {
+  return {double(g.walked), double(g.fell), g.frequency, g.step_length, g.section_roll_rate};
+}
+
+PassiveGait passive_start_from_row(std::span<const double> row) {
+  if (row.size() != 5) throw std::invalid_argument("passive_start_from_row: not 5 numbers");
+  return {.starts = 1,
+          .walked = static_cast<int>(row[0]),
+          .fell = static_cast<int>(row[1]),
+          .frequency = row[2],
+          .step_length = row[3],
+          .section_roll_rate = row[4]};
+}
+
+PassiveGait measure_passive_gait(const Params& p, const PassiveGaitSpec& s, int threads,
+                                 const parallel::AnyProcessGroup& group) {
   if (s.initial_rolls.empty()) throw std::invalid_argument("measure_passive_gait: no start");
-  const auto runs = parallel::parallel_map(s.initial_rolls.size(), threads, [&](std::size_t i) {
-    return measure_passive_start(p, s, s.initial_rolls[i]);
-  });
+  const auto rows = parallel::distributed_map(
+      s.initial_rolls.size(), threads,
+      [&](std::size_t i) {
+        return passive_start_to_row(measure_passive_start(p, s, s.initial_rolls[i]));
+      },
+      [](std::size_t) {}, group);
+  std::vector<PassiveGait> runs;
+  for (const auto& row : rows) runs.push_back(passive_start_from_row(row));
   return combine_passive_starts(runs);
 }
 

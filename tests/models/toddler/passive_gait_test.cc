@@ -1,10 +1,13 @@
 // The passive gait's measures (passive_gait.h): Toddler's default robot walks from every start
-// at about the thesis's frequency and step, deterministically and at any thread count.
+// at about the thesis's frequency and step, deterministically and at any thread and rank count;
+// a start survives its row for the ranks exactly.
 #include "gaitlab/models/toddler/passive_gait.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+
+#include "../../support/thread_group.h"
 
 namespace gaitlab::models::walker3d {
 namespace {
@@ -29,6 +32,34 @@ TEST(PassiveGait, ToddlerWalksFromEveryStartNearTheThesissGait) {
   double sum = 0;
   for (double roll : s.initial_rolls) sum += measure_passive_start(toddler(), s, roll).frequency;
   EXPECT_NEAR(sum / 3, g.frequency, 1e-12);
+}
+
+TEST(PassiveGait, TheStartsSplitBetweenRanksGiveTheSingleProcessGait) {
+  PassiveGaitSpec s;
+  s.duration = 6;
+  s.window = 3;
+  const PassiveGait alone = measure_passive_gait(toddler(), s, 1);
+  const auto ranks = testing_support::run_on_ranks(
+      2, [&](auto group) { return measure_passive_gait(toddler(), s, 1, group); });
+  for (const PassiveGait& g : ranks) {
+    EXPECT_EQ(g.starts, alone.starts);
+    EXPECT_EQ(g.walked, alone.walked);
+    EXPECT_EQ(g.frequency, alone.frequency);
+    EXPECT_EQ(g.step_length, alone.step_length);
+    EXPECT_EQ(g.section_roll_rate, alone.section_roll_rate);
+  }
+  const PassiveGait start{.starts = 1,
+                          .walked = 1,
+                          .fell = 0,
+                          .frequency = 0.8125,
+                          .step_length = 0.0651,
+                          .section_roll_rate = 1.0 / 3};
+  const PassiveGait back = passive_start_from_row(passive_start_to_row(start));
+  EXPECT_EQ(back.walked, 1);
+  EXPECT_EQ(back.frequency, start.frequency);
+  EXPECT_EQ(back.step_length, start.step_length);
+  EXPECT_EQ(back.section_roll_rate, start.section_roll_rate);
+  EXPECT_THROW(passive_start_from_row(parallel::Row{1, 0, 0.8}), std::invalid_argument);
 }
 
 TEST(PassiveGait, AStartThatFallsIsCountedNotMeasured) {

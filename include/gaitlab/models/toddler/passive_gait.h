@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gaitlab/models/toddler/params.h"
+#include "gaitlab/parallel/distributed_map.h"
 
 namespace gaitlab::models::walker3d {
 
@@ -37,8 +38,17 @@ PassiveGait measure_passive_start(const Params& p, const PassiveGaitSpec& s, dou
 /// the measures averaged over the starts that walked (0 when none did).
 PassiveGait combine_passive_starts(std::span<const PassiveGait> runs);
 
-/// Runs every start of `s` on `p`, in parallel on `threads` threads, and combines them
-/// (combine_passive_starts); deterministic.
-PassiveGait measure_passive_gait(const Params& p, const PassiveGaitSpec& s, int threads = 1);
+/// One start's measures as a row of numbers, for gathering across ranks
+/// (parallel/distributed_map.h), and back: passive_start_from_row(passive_start_to_row(g))
+/// equals g for a start (starts = 1).
+parallel::Row passive_start_to_row(const PassiveGait& g);
+/// Throws std::invalid_argument on a row that passive_start_to_row did not write.
+PassiveGait passive_start_from_row(std::span<const double> row);
+
+/// Runs every start of `s` on `p`, each rank of `group` its share on `threads` threads, and
+/// combines them (combine_passive_starts); deterministic, the same at any thread and rank count.
+PassiveGait measure_passive_gait(
+    const Params& p, const PassiveGaitSpec& s, int threads = 1,
+    const parallel::AnyProcessGroup& group = parallel::SingleProcess{});
 
 }  // namespace gaitlab::models::walker3d
