@@ -269,10 +269,10 @@ struct LossMeasures {
   w3::PassiveGait gait;                          // the stage-1 measures on the robot's own slope
 };
 
-// One stage-2 evaluation's simulations as one job (issue 15 item 4): the gait's starts and the
-// two releases at rest (the longest runs, first), then the passive trials down the ramp and the
-// feedback trials on flat ground, shared between the ranks and their threads, each in the
-// stream it had when they ran as separate batches, so the measures do not depend on the split.
+// One stage-2 evaluation's simulations as one job (issue 15 item 4): the gait's starts, the two
+// releases at rest, the passive trials down the ramp and the feedback trials on flat ground,
+// shared between the ranks and their threads, each in the stream it had when they ran as
+// separate batches, so the measures do not depend on the split.
 LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOptions& env,
                             const LossSpec& s, const LossTargets& t,
                             const w3::PassiveGaitSpec& gait,
