@@ -2,6 +2,7 @@
 points over it), the fixed points, and the basins of attraction along θ̇_n (gray: rolling,
 white: standing). Beyond the thesis: the fixed points against γ and the basins over (γ, θ̇_n)."""
 
+import itertools
 import math
 
 from ._source import plt
@@ -15,19 +16,17 @@ def mark(marks, name):
 
 def stripes(ax, xs, labels, y0, y1):
     """Gray spans where the label is rolling (1), red where undecided/undefined (< 0): one span
-    per run of equal labels, so a fine grid draws as fast as a coarse one."""
+    per run of equal labels (every label < 0 alike), so a fine grid draws as fast as a coarse
+    one."""
     step = (xs[-1] - xs[0]) / (len(xs) - 1)
-    colours = {1: "0.72"}
+    colours = {1: "0.72", -1: "tab:red"}
     start = 0
-    for i in range(1, len(xs) + 1):
-        if i < len(xs) and (labels[i] < 0) == (labels[start] < 0) and (
-                labels[i] < 0 or labels[i] == labels[start]):
-            continue
-        colour = "tab:red" if labels[start] < 0 else colours.get(labels[start])
-        if colour is not None:
-            ax.axvspan(xs[start] - step / 2, xs[i - 1] + step / 2, ymin=y0, ymax=y1,
-                       color=colour, lw=0)
-        start = i
+    for kind, run in itertools.groupby(labels, key=lambda label: -1 if label < 0 else label):
+        end = start + len(list(run))
+        if kind in colours:
+            ax.axvspan(xs[start] - step / 2, xs[end - 1] + step / 2, ymin=y0, ymax=y1,
+                       color=colours[kind], lw=0)
+        start = end
 
 
 def draw(src):

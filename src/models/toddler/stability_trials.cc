@@ -85,16 +85,9 @@ std::vector<TrialResult> run_trials(const Params& p, const EnvironmentOptions& o
                                     const parallel::AnyProcessGroup& group) {
   const auto n = static_cast<std::size_t>(s.trials);
   io::Progress progress(label, n);
-  const auto one = [&](std::size_t i) { return run_trial(p, o, s, make, seed, stream, i); };
-  if (group.size() == 1) {
-    return parallel::parallel_map(n, threads, [&](std::size_t i) {
-      TrialResult t = one(i);
-      progress.advance();
-      return t;
-    });
-  }
   const auto rows = parallel::distributed_map(
-      n, threads, [&](std::size_t i) { return trial_to_row(one(i)); },
+      n, threads,
+      [&](std::size_t i) { return trial_to_row(run_trial(p, o, s, make, seed, stream, i)); },
       [&](std::size_t) { progress.advance(); }, group);
   progress.advance(n - progress.done());
   std::vector<TrialResult> trials;
