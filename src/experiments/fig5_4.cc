@@ -4,7 +4,6 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
-#include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
@@ -252,12 +251,17 @@ void write_learned(RunContext& ctx, const w3::LearningParams& p, const w3::SeedR
 }
 
 // Issue 13, item 4: the same learning with the cost of eq. 5.6 over the whole section state
-// (LoopParams::section_cost) on `seeds` seeds, reported beside the main run's.
-void report_section_cost(RunContext& ctx, w3::LearningParams p, const LevelOffSpec& level,
-                         int seeds, const LearningTimes& main) {
+// (LoopParams::section_cost): p is the main run's with section_cost_params, `runs` its seeds,
+// reported beside the main run's.
+w3::LearningParams section_cost_params(w3::LearningParams p, int seeds) {
   p.loop.section_cost = true;
   p.seeds = seeds;
-  const auto runs = learn_seeds(p, level, ctx, "section-cost-", "fig5-4 section-state cost");
+  return p;
+}
+
+void report_section_cost(RunContext& ctx, const w3::LearningParams& p, const LevelOffSpec& level,
+                         const std::vector<w3::SeedRun>& runs, const LearningTimes& main) {
+  const int seeds = p.seeds;
   const LearningTimes t = learning_times(runs, level);
   io::Metrics& m = *ctx.metrics;
   m.add("section_cost_seeds", seeds);
@@ -305,10 +309,16 @@ void run_fig5_4(io::Config& config, RunContext& ctx) {
       p.measure_desired ? "x_d: mean roll rate at the section, passive gait down passive_slope"
                         : "x_d from the config";
 
-  const std::vector<w3::SeedRun> runs = learn_seeds(p, level, ctx, "", "fig5-4 learning steps");
+  // The main seeds and the section-state cost's, learned as one job.
+  std::vector<SeedSet> sets{{p, ""}};
+  if (section_cost_seeds > 0) {
+    sets.push_back({section_cost_params(p, section_cost_seeds), "section-cost-"});
+  }
+  const auto learned = learn_seed_sets(sets, level, ctx, "fig5-4 learning steps");
+  const std::vector<w3::SeedRun>& runs = learned[0];
   const LearningTimes times = report_steps_to_converge(ctx, p, level, runs);
   write_learning_curves(ctx, runs);
-  if (section_cost_seeds > 0) report_section_cost(ctx, p, level, section_cost_seeds, times);
+  if (section_cost_seeds > 0) report_section_cost(ctx, sets[1].params, level, learned[1], times);
 
   const w3::SeedRun& fig = runs[0];
   w3::Environment env(p.robot, w3::plain_options(p.robot), ctx.seed, 7);
@@ -319,9 +329,7 @@ void run_fig5_4(io::Config& config, RunContext& ctx) {
   write_learned(ctx, p, fig);
 
   // The checkpoints of a completed run are no longer needed.
-  std::error_code ignored;
-  std::filesystem::remove_all(std::filesystem::path(ctx.checkpoint_path("x")).parent_path(),
-                              ignored);
+  ctx.remove_checkpoints();
 }
 
 }  // namespace gaitlab::experiments

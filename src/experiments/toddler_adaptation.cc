@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <optional>
 #include <span>
@@ -292,9 +291,7 @@ void run_toddler_adaptation(io::Config& config, RunContext& ctx) {
       .note = "the policy adapted below (NaN: not converged in run.max_steps; used as learned)";
   compare_warm_start(ctx, p, a, learned, base, progress);
   report_changes(ctx, p, a, learned);
-  std::error_code ignored;
-  std::filesystem::remove_all(std::filesystem::path(ctx.checkpoint_path("x")).parent_path(),
-                              ignored);
+  ctx.remove_checkpoints();
 }
 
 }  // namespace gaitlab::experiments

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -17,27 +18,26 @@ namespace w3 = models::walker3d;
 
 namespace {
 
-// Every rank's SeedRuns of its block shared with every rank (records, w, v and visit counts, as
-// JSON text: doubles round-trip exactly).
-void share_seed_runs(const parallel::MpiWorld& world, int seeds, std::vector<w3::SeedRun>& runs) {
-  const parallel::Block mine = parallel::block_of(seeds, world.rank(), world.size());
+// The runs this rank learned (`mine`, indices into `runs`) shared with every rank (records, w, v
+// and visit counts, as JSON text: doubles round-trip exactly).
+void share_seed_runs(const parallel::MpiWorld& world, const std::vector<std::size_t>& mine,
+                     std::vector<w3::SeedRun*>& runs) {
   nlohmann::json out = nlohmann::json::array();
-  for (std::size_t i = mine.begin; i < mine.end; ++i) {
-    out.push_back({{"record", w3::seed_run_to_json(runs[i])},
-                   {"w", runs[i].w},
-                   {"v", runs[i].v},
-                   {"visits", runs[i].visits}});
+  for (const std::size_t i : mine) {
+    const w3::SeedRun& r = *runs[i];
+    out.push_back({{"job", i},
+                   {"record", w3::seed_run_to_json(r)},
+                   {"w", r.w},
+                   {"v", r.v},
+                   {"visits", r.visits}});
   }
-  const auto texts = world.all_gather_text(out.dump());
-  for (int r = 0; r < world.size(); ++r) {
-    const parallel::Block b = parallel::block_of(seeds, r, world.size());
-    const auto in = nlohmann::json::parse(texts[r]);
-    for (std::size_t i = b.begin; i < b.end; ++i) {
-      const auto& j = in.at(i - b.begin);
-      w3::seed_run_from_json(j.at("record"), runs[i]);
-      runs[i].w = j.at("w").get<std::vector<double>>();
-      runs[i].v = j.at("v").get<std::vector<double>>();
-      runs[i].visits = j.at("visits").get<std::vector<std::int64_t>>();
+  for (const std::string& text : world.all_gather_text(out.dump())) {
+    for (const auto& j : nlohmann::json::parse(text)) {
+      w3::SeedRun& r = *runs.at(j.at("job").get<std::size_t>());
+      w3::seed_run_from_json(j.at("record"), r);
+      r.w = j.at("w").get<std::vector<double>>();
+      r.v = j.at("v").get<std::vector<double>>();
+      r.visits = j.at("visits").get<std::vector<std::int64_t>>();
     }
   }
 }
@@ -62,34 +62,42 @@ LevelOffSpec read_level_off(io::Config& run) {
   return s;
 }
 
-// On --resume the other ranks' seeds learn afresh, to the same result, since each seed's
-// learning depends on its seed alone.
-std::vector<w3::SeedRun> learn_seeds(const w3::LearningParams& p, const LevelOffSpec& level,
-                                     RunContext& ctx, const std::string& checkpoint_prefix,
-                                     const std::string& label) {
+// On --resume the seeds another rank learned learn afresh, to the same result, since each
+// seed's learning depends on its seed alone.
+std::vector<std::vector<w3::SeedRun>> learn_seed_sets(std::span<const SeedSet> sets,
+                                                      const LevelOffSpec& level, RunContext& ctx,
+                                                      const std::string& label) {
   const parallel::MpiWorld world;
-  const parallel::Block mine = parallel::block_of(p.seeds, world.rank(), world.size());
-  std::vector<w3::SeedRun> runs(p.seeds);
+  std::vector<std::vector<w3::SeedRun>> runs(sets.size());
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (set, seed)
+  std::vector<w3::SeedRun*> slots;
   std::size_t total_steps = 0;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(p.seeds); ++i) {
-    total_steps += static_cast<std::size_t>(seed_steps(p, level, i).first);
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    runs[k].resize(static_cast<std::size_t>(sets[k].params.seeds));
+    for (std::size_t i = 0; i < runs[k].size(); ++i) {
+      jobs.emplace_back(k, i);
+      slots.push_back(&runs[k][i]);
+      total_steps += static_cast<std::size_t>(seed_steps(sets[k].params, level, i).first);
+    }
   }
   io::Progress progress(label, total_steps);
   const std::string settings = ctx.settings_text({"run.interrupt_after_trials"});
-  parallel::parallel_for(mine.size(), ctx.threads, [&](std::size_t k) {
-    const std::size_t i = mine.begin + k;
-    control::ToddlerLearnerParams q = p.learner;
-    q.learner.seed = ctx.seed * 1000 + i;
-    control::ToddlerLearner learner(q);
-    const auto [steps, stop_at_convergence] = seed_steps(p, level, i);
-    const std::string checkpoint =
-        world.rank() == 0
-            ? ctx.checkpoint_path(checkpoint_prefix + "seed-" + std::to_string(i) + ".json")
-            : "";
-    runs[i] = w3::learn_seed(p, q.learner.seed, learner, steps, stop_at_convergence,
-                             {checkpoint, settings}, &progress);
-  });
-  if (world.size() > 1) share_seed_runs(world, p.seeds, runs);
+  const std::vector<std::size_t> mine =
+      world.share_items(jobs.size(), ctx.threads, [&](std::size_t j) {
+        const auto [k, i] = jobs[j];
+        const w3::LearningParams& p = sets[k].params;
+        control::ToddlerLearnerParams q = p.learner;
+        q.learner.seed = ctx.seed * 1000 + i;
+        control::ToddlerLearner learner(q);
+        const auto [steps, stop_at_convergence] = seed_steps(p, level, i);
+        const std::string checkpoint =
+            world.rank() == 0 ? ctx.checkpoint_path(sets[k].checkpoint_prefix + "seed-" +
+                                                    std::to_string(i) + ".json")
+                              : "";
+        *slots[j] = w3::learn_seed(p, q.learner.seed, learner, steps, stop_at_convergence,
+                                   {checkpoint, settings}, &progress);
+      });
+  if (world.size() > 1) share_seed_runs(world, mine, slots);
   return runs;
 }
 

@@ -67,34 +67,47 @@ void run_toddler_sensitivity(io::Config& config, RunContext& ctx) {
        "robot_minutes_q75", "median_steps_to_level_off", "seeds_levelled_off",
        "median_steps_to_converge", "median_robot_minutes_to_converge", "seeds_converged"},
       {}};
-  const auto study = [&](int index, double factor, const w3::Params& robot,
-                         const std::string& tag) {
-    w3::LearningParams q = p;
-    q.robot = robot;
-    const auto runs = learn_seeds(q, level, ctx, tag + "-", "toddler-sensitivity " + tag);
-    const LearningTimes t = learning_times(runs, level);
+  // Every variant's seeds, the calibrated robot's first, learned as one job.
+  struct Variant {
+    int index;  // into kParameters; −1: the calibrated robot
+    double factor;
+  };
+  std::vector<Variant> variants{{-1, 1.0}};
+  std::vector<SeedSet> sets{{p, "calibrated-"}};
+  for (std::size_t i = 0; i < kParameters.size(); ++i) {
+    if (!enabled[i]) continue;
+    for (const double f : factors) {
+      variants.push_back({static_cast<int>(i), f});
+      sets.push_back({p, std::string(kParameters[i].name) + "-" + factor_tag(f) + "-"});
+      sets.back().params.robot.*kParameters[i].field *= f;
+    }
+  }
+  const auto learned = learn_seed_sets(sets, level, ctx, "toddler-sensitivity");
+  const auto study = [&](std::size_t v) {
+    const w3::Params& robot = sets[v].params.robot;
+    const LearningTimes t = learning_times(learned[v], level);
+    const int index = variants[v].index;
     const double value = index < 0 ? 0.0 : robot.*kParameters[index].field;
-    table.add_row({double(index), factor, value, t.median_minutes_to_level_off,
+    table.add_row({double(index), variants[v].factor, value, t.median_minutes_to_level_off,
                    t.minutes_to_level_off_q25, t.minutes_to_level_off_q75,
                    t.median_steps_to_level_off, double(t.levelled_off), t.median_steps_to_converge,
                    t.median_minutes_to_converge, double(t.converged)});
     return t;
   };
-  const LearningTimes base = study(-1, 1.0, p.robot, "calibrated");
+  const LearningTimes base = study(0);
   auto& b = m.add("calibrated_robot_minutes_to_level_off", base.median_minutes_to_level_off, "min");
   b.thesis = 20;
   b.note = "median over " + std::to_string(p.seeds) + " seeds of " + std::to_string(level.steps) +
            " steps each; the seeds' quartiles " + short_number(base.minutes_to_level_off_q25) +
            " to " + short_number(base.minutes_to_level_off_q75) + " min";
+  std::size_t v = 1;
   for (std::size_t i = 0; i < kParameters.size(); ++i) {
     if (!enabled[i]) continue;
     const Scaled& k = kParameters[i];
     double lo_f = 0, hi_f = 0, lo_t = 0, hi_t = 0;
     for (const double f : factors) {
-      w3::Params robot = p.robot;
-      robot.*k.field *= f;
-      const std::string tag = std::string(k.name) + "-" + factor_tag(f);
-      const LearningTimes t = study(static_cast<int>(i), f, robot, tag);
+      const w3::Params& robot = sets[v].params.robot;
+      const LearningTimes t = study(v++);
       m.add(std::string(k.name) + "_" + factor_tag(f) + "_robot_minutes_to_level_off",
             t.median_minutes_to_level_off, "min")
           .note = std::string(k.name) + " = " + short_number(robot.*k.field) + " (" +
@@ -112,6 +125,7 @@ void run_toddler_sensitivity(io::Config& config, RunContext& ctx) {
     }
   }
   ctx.writer->write_csv("sensitivity.csv", table);
+  ctx.remove_checkpoints();  // the seeds' checkpoints of a completed run are no longer needed
 }
 
 }  // namespace gaitlab::experiments

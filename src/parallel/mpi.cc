@@ -2,11 +2,20 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdlib>
+#include <deque>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
+
+#include "gaitlab/util/interrupt.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <dlfcn.h>
@@ -193,6 +202,186 @@ std::vector<std::string> MpiWorld::all_gather_text(const std::string& mine) cons
   std::vector<std::string> out(size);
   for (int r = 0; r < size; ++r) out[r] = all.substr(displs[r], counts[r]);
   return out;
+}
+
+namespace {
+
+constexpr int kClaimTag = 30001;  // a rank asking rank 0 for an item (one byte)
+constexpr int kItemTag = 30002;   // rank 0's answer: the item, or n when none is left
+// How long a main thread sleeps between polls of its pending message: short while it waits for
+// rank 0's answer, longer while rank 0 waits for claims (items take seconds, a poll microseconds).
+constexpr auto kAnswerPoll = std::chrono::microseconds(50);
+constexpr auto kClaimPoll = std::chrono::microseconds(500);
+
+// What the worker threads and the main thread of one rank share in share_items, under `mutex`.
+struct SharedItems {
+  std::size_t n = 0;
+  std::mutex mutex;
+  std::condition_variable item_ready;  // an answer is queued, or the hand-out has closed
+  std::condition_variable main_wake;   // a worker waits for an item, or has finished
+  std::deque<std::size_t> answers;     // ranks > 0: items rank 0 gave, not yet taken
+  std::size_t next = 0;                // rank 0: the next item to hand out
+  bool closed = false;                 // no more items for this rank's workers
+  int waiting = 0;                     // ranks > 0: workers waiting for an item
+  int running = 0;                     // workers not yet finished
+  std::exception_ptr error;            // the first failure (a body's exception, an interrupt)
+  std::vector<std::size_t> ran;
+
+  // Closes the hand-out with `e` as the failure, unless there is one already (lock held).
+  void fail(std::exception_ptr e) {
+    if (!error) error = std::move(e);
+    closed = true;
+    item_ready.notify_all();
+  }
+  void check_interrupt() {
+    if (!closed && util::interrupt_requested()) {
+      fail(std::make_exception_ptr(util::Interrupted("interrupted")));
+    }
+  }
+  // The next item for a worker (n: none), rank 0 from its count, the others from the answers.
+  std::size_t take(bool counter) {
+    std::unique_lock lock(mutex);
+    check_interrupt();
+    if (counter) return closed || next >= n ? n : next++;
+    ++waiting;
+    main_wake.notify_one();
+    item_ready.wait(lock, [&] { return !answers.empty() || closed; });
+    --waiting;
+    if (answers.empty()) return n;
+    const std::size_t i = answers.front();
+    answers.pop_front();
+    return i;
+  }
+  void work(bool counter, const std::function<void(std::size_t)>& body) {
+    for (;;) {
+      const std::size_t i = take(counter);
+      if (i >= n) break;
+      try {
+        body(i);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        fail(std::current_exception());
+        break;
+      }
+      std::lock_guard lock(mutex);
+      ran.push_back(i);
+    }
+    std::lock_guard lock(mutex);
+    --running;
+    main_wake.notify_one();
+  }
+};
+
+// Rank 0's main thread: answers every other rank's claims from the count until each has been
+// told that none is left and this rank's workers have finished, or until a failure here.
+void serve_claims(SharedItems& s, int size) {
+  unsigned char claim = 0;
+  MPI_Request request = MPI_REQUEST_NULL;
+  int told = 0;  // ranks answered "none left"
+  check(MPI_Irecv(&claim, 1, MPI_BYTE, MPI_ANY_SOURCE, kClaimTag, MPI_COMM_WORLD, &request),
+        "MPI_Irecv");
+  std::unique_lock lock(s.mutex);
+  while ((s.running > 0 || told < size - 1) && !s.error) {
+    s.check_interrupt();
+    if (request == MPI_REQUEST_NULL) {  // every other rank told: wait for this rank's workers
+      s.main_wake.wait_for(lock, kClaimPoll);
+      continue;
+    }
+    lock.unlock();
+    int arrived = 0;
+    MPI_Status status;
+    check(MPI_Test(&request, &arrived, &status), "MPI_Test");
+    lock.lock();
+    if (!arrived) {
+      s.main_wake.wait_for(lock, kClaimPoll);
+      continue;
+    }
+    const std::uint64_t item = s.closed || s.next >= s.n ? s.n : s.next++;
+    told += item == s.n;
+    lock.unlock();
+    check(MPI_Send(&item, 1, MPI_UINT64_T, status.MPI_SOURCE, kItemTag, MPI_COMM_WORLD),
+          "MPI_Send");
+    if (told < size - 1) {
+      check(MPI_Irecv(&claim, 1, MPI_BYTE, MPI_ANY_SOURCE, kClaimTag, MPI_COMM_WORLD, &request),
+            "MPI_Irecv");
+    }
+    lock.lock();
+  }
+  lock.unlock();
+  if (request != MPI_REQUEST_NULL) {  // left on a failure: the program stops every rank
+    MPI_Cancel(&request);
+    MPI_Wait(&request, MPI_STATUS_IGNORE);
+  }
+}
+
+// A main thread of rank > 0: asks rank 0 for an item whenever a worker waits with none queued,
+// one claim at a time, until rank 0 answers "none left" (or a failure here) and the workers end.
+void ask_for_items(SharedItems& s) {
+  std::uint64_t answer = 0;
+  MPI_Request request = MPI_REQUEST_NULL;
+  std::unique_lock lock(s.mutex);
+  while (s.running > 0) {
+    s.check_interrupt();
+    if (request == MPI_REQUEST_NULL && !s.closed &&
+        static_cast<std::size_t>(s.waiting) > s.answers.size()) {
+      lock.unlock();
+      const unsigned char claim = 0;
+      check(MPI_Send(&claim, 1, MPI_BYTE, 0, kClaimTag, MPI_COMM_WORLD), "MPI_Send");
+      check(MPI_Irecv(&answer, 1, MPI_UINT64_T, 0, kItemTag, MPI_COMM_WORLD, &request),
+            "MPI_Irecv");
+      lock.lock();
+    }
+    if (request != MPI_REQUEST_NULL) {
+      lock.unlock();
+      int arrived = 0;
+      check(MPI_Test(&request, &arrived, MPI_STATUS_IGNORE), "MPI_Test");
+      lock.lock();
+      if (arrived) {
+        if (answer >= s.n) {
+          s.closed = true;
+          s.item_ready.notify_all();
+        } else {
+          s.answers.push_back(answer);
+          s.item_ready.notify_one();
+        }
+        continue;
+      }
+    }
+    s.main_wake.wait_for(lock, request != MPI_REQUEST_NULL ? kAnswerPoll : kClaimPoll);
+  }
+  lock.unlock();
+  if (request != MPI_REQUEST_NULL) {  // left on a failure: the program stops every rank
+    MPI_Cancel(&request);
+    MPI_Wait(&request, MPI_STATUS_IGNORE);
+  }
+}
+
+}  // namespace
+
+std::vector<std::size_t> MpiWorld::share_items(std::size_t n, int threads,
+                                               const std::function<void(std::size_t)>& body) const {
+  const int size = mpi_size();
+  if (size == 1) return SingleProcess{}.share_items(n, threads, body);
+  const bool counter = mpi_rank() == 0;
+  SharedItems s;
+  s.n = n;
+  s.running = std::max(1, threads);
+  std::vector<std::thread> workers;
+  for (int t = 0; t < s.running; ++t) workers.emplace_back([&] { s.work(counter, body); });
+  try {
+    if (counter) {
+      serve_claims(s, size);
+    } else {
+      ask_for_items(s);
+    }
+  } catch (...) {
+    std::lock_guard lock(s.mutex);
+    s.fail(std::current_exception());
+  }
+  for (auto& w : workers) w.join();
+  if (s.error) std::rethrow_exception(s.error);
+  std::sort(s.ran.begin(), s.ran.end());
+  return s.ran;
 }
 
 }  // namespace gaitlab::parallel

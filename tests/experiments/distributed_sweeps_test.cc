@@ -1,9 +1,9 @@
 // The sweeps across MPI ranks (issue 15 item 4), through the `gaitlab` program: the basins of
-// fig4-4, fig4-6, fig6-4, compass-gait-atlas and compass-gait-control, fig5-4's learning seeds,
-// table5-7's trials and toddler-calibrate's evaluations from 2 ranks give the files of one
-// process byte for byte; and across two hosts (scripts/two-host-mpi:
-// two network namespaces of this machine joined by a veth pair, the ranks talking over TCP), a
-// hopper-search and fig4-6 do too.
+// fig4-4, fig4-6, fig6-4, compass-gait-atlas and compass-gait-control, the learning seeds of
+// fig5-4 and toddler-sensitivity (handed out one at a time), table5-7's trials and
+// toddler-calibrate's evaluations from 2 ranks give the files of one process byte for byte; and
+// across two hosts (scripts/two-host-mpi: two network namespaces of this machine joined by a
+// veth pair, the ranks talking over TCP), a hopper-search, fig4-6 and fig5-4 do too.
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -132,6 +132,11 @@ TEST(DistributedSweeps, Fig54SeedsFromTwoRanksAreTheSingleProcessSeeds) {
   expect_same_from_two_ranks("fig5-4", 4);
 }
 
+TEST(DistributedSweeps, SensitivitySeedsFromTwoRanksAreTheSingleProcessSeeds) {
+  // Every variant's seeds as one job shared between the ranks: the same learning times.
+  expect_same_from_two_ranks("toddler-sensitivity", 1);
+}
+
 TEST(DistributedSweeps, Fig44BasinFromTwoRanksIsTheSingleProcessBasin) {
   expect_same_from_two_ranks("fig4-4", 5);
 }
@@ -187,6 +192,11 @@ TEST(DistributedSweeps, HopperSearchAcrossTwoHostsIsTheSingleProcessSearch) {
 
 TEST(DistributedSweeps, Fig46AcrossTwoHostsIsTheSingleProcessRun) {
   expect_same_across_two_hosts(committed("fig4-6"), "--quick");
+}
+
+TEST(DistributedSweeps, Fig54SeedsAcrossTwoHostsAreTheSingleProcessSeeds) {
+  // The seeds handed out one at a time by rank 0 over TCP (MpiWorld::share_items).
+  expect_same_across_two_hosts(committed("fig5-4"), "--quick");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // A process group of `size` ranks played by threads of one test process: each thread is a rank
 // and calls the collectives in the same order, as MPI ranks do, and all_gather meets the others
 // at a barrier. Lets the tests run a job "on several ranks" without mpirun.
+#include <algorithm>
 #include <atomic>
 #include <barrier>
 #include <cstddef>
@@ -41,12 +42,37 @@ class ThreadBoard {
     return all;
   }
 
+  /// The ranks' share_items: each rank's threads take the next item from one count.
+  std::vector<std::size_t> share(int rank, std::size_t n, int threads,
+                                 const std::function<void(std::size_t)>& body) {
+    barrier_.arrive_and_wait();
+    if (rank == 0) next_item_ = 0;
+    barrier_.arrive_and_wait();  // the count is reset before any rank takes from it
+    std::vector<std::size_t> ran;
+    std::mutex ran_mutex;
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) {
+      pool.emplace_back([&] {
+        for (std::size_t i = next_item_++; i < n; i = next_item_++) {
+          body(i);
+          std::lock_guard<std::mutex> lock(ran_mutex);
+          ran.push_back(i);
+        }
+      });
+    }
+    for (auto& t : pool) t.join();
+    barrier_.arrive_and_wait();  // every rank is done before the count is reused
+    std::sort(ran.begin(), ran.end());
+    return ran;
+  }
+
   std::vector<int> ints;
   std::vector<double> doubles;
   std::atomic<bool> mismatched{false};  // a rank passed a block of the wrong size
 
  private:
   int size_;
+  std::atomic<std::size_t> next_item_{0};
   std::barrier<> barrier_;
   std::mutex mutex_;
 };
@@ -63,8 +89,12 @@ struct ThreadGroup {
   std::vector<double> all_gather(std::span<const double> mine, std::size_t n) const {
     return board->gather(rank_, mine, n, board->doubles);
   }
+  std::vector<std::size_t> share_items(std::size_t n, int threads,
+                                       const std::function<void(std::size_t)>& body) const {
+    return board->share(rank_, n, threads, body);
+  }
 };
-static_assert(parallel::ProcessGroup<ThreadGroup>);
+static_assert(parallel::ItemSharingGroup<ThreadGroup>);
 
 /// Runs job(group) on `size` ranks (threads), returning each rank's result in rank order.
 template <class Job>

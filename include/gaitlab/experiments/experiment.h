@@ -51,6 +51,11 @@ struct RunContext {
     const auto base = writer->destination();
     return (base.parent_path() / (base.filename().string() + ".checkpoints") / name).string();
   }
+  /// Removes this run's checkpoint folder, which a completed run no longer needs.
+  void remove_checkpoints() const {
+    std::error_code ignored;
+    std::filesystem::remove_all(std::filesystem::path(checkpoint_path("x")).parent_path(), ignored);
+  }
 };
 
 /// Thrown by RunContext::parameters_read() in a check-only run: every key was read, range

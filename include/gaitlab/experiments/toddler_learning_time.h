@@ -1,9 +1,10 @@
 #pragma once
 /// How long Toddler takes to learn to walk, measured over seeds (issue 13, item 4): every seed
-/// learns from a blank slate (learn_seeds), and the learning time is reported two ways
+/// learns from a blank slate (learn_seed_sets), and the learning time is reported two ways
 /// (learning_times): today's convergence criterion in steps, and the thesis's measure, robot
 /// time until the learning curve levels off (control/learning_curve.h). fig5-4 and
 /// toddler-sensitivity compose them.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,15 +24,23 @@ struct LevelOffSpec {
 /// Reads level_steps, level_window, level_final_fraction and level_tolerance from `run`.
 LevelOffSpec read_level_off(io::Config& run);
 
-/// Learns p.seeds seeds from a blank slate, in parallel on ctx.threads threads and split across
-/// MPI ranks (every rank then holds all of them; only rank 0 checkpoints, to
-/// `<checkpoint_prefix>seed-<i>.json`). Seed i's learner seed is ctx.seed·1000 + i. Seed 0 (the
-/// figure seed) learns max(figure_steps, level.steps) steps; with level.steps > 0 the others
-/// learn level.steps, otherwise they stop at convergence or at p.max_steps.
-std::vector<models::walker3d::SeedRun> learn_seeds(const models::walker3d::LearningParams& p,
-                                                   const LevelOffSpec& level, RunContext& ctx,
-                                                   const std::string& checkpoint_prefix,
-                                                   const std::string& label);
+/// One set of seeds to learn: the robot, learner and seed count, and where its checkpoints go.
+struct SeedSet {
+  models::walker3d::LearningParams params;
+  std::string checkpoint_prefix;  // rank 0 checkpoints seed i to `<prefix>seed-<i>.json`
+};
+
+/// Learns every seed of every set from a blank slate as one job: on ctx.threads threads of each
+/// MPI rank, the ranks taking the next seed whenever a thread is free (MpiWorld::share_items;
+/// seeds' learning times differ, so fixed blocks left ranks waiting); every rank then holds
+/// them all, runs[set][seed], and only rank 0 checkpoints. Seed i of a set has the learner seed
+/// ctx.seed·1000 + i. Seed 0 (the figure seed) learns max(figure_steps, level.steps) steps; with
+/// level.steps > 0 the others learn level.steps, otherwise they stop at convergence or at
+/// max_steps. The runs depend on neither the thread nor the rank count.
+std::vector<std::vector<models::walker3d::SeedRun>> learn_seed_sets(std::span<const SeedSet> sets,
+                                                                    const LevelOffSpec& level,
+                                                                    RunContext& ctx,
+                                                                    const std::string& label);
 
 /// Each seed's learning time and the medians (a seed that never converged or levelled off
 /// counts as infinitely slow in the medians, NaN in its own entry).

@@ -6,6 +6,7 @@
 /// When MPI is not initialised every function here behaves as a world of one rank: rank 0 of
 /// size 1, collectives are copies. All calls are made from the main thread (MPI_THREAD_FUNNELED).
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -57,6 +58,15 @@ struct MpiWorld {
   int size() const { return mpi_size(); }
   std::vector<int> all_gather(std::span<const int> mine, std::size_t n) const;
   std::vector<double> all_gather(std::span<const double> mine, std::size_t n) const;
+  /// Collective (ItemSharingGroup): body(i) exactly once for every i in [0, n) across the ranks,
+  /// each rank's `threads` worker threads taking the next item whenever one is free; returns the
+  /// items this rank ran, ascending. Rank 0 keeps the count of items handed out, and the other
+  /// ranks ask it for the next over point-to-point messages. Every MPI call stays on the calling
+  /// (main) thread, which only passes messages and sleeps between polls. A body's exception, or
+  /// an interrupt (util::request_interrupt), stops this rank's hand-out; the first is rethrown
+  /// here once its workers have joined, and the program then stops the other ranks (mpi_abort).
+  std::vector<std::size_t> share_items(std::size_t n, int threads,
+                                       const std::function<void(std::size_t)>& body) const;
   /// Collective: every rank's `mine`, in rank order, on every rank (for results that are not
   /// arrays of numbers, serialised by the caller).
   std::vector<std::string> all_gather_text(const std::string& mine) const;

@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "gaitlab/parallel/parallel_for.h"
+
 namespace gaitlab::parallel {
 
 /// The half-open block [begin, end) of an index range.
@@ -66,6 +68,17 @@ concept ProcessGroup = requires(const G& g, std::span<const int> ints,
   { g.all_gather(doubles, n) } -> std::same_as<std::vector<double>>;
 };
 
+/// A ProcessGroup whose ranks can also share a job's items one at a time. share_items(n,
+/// threads, body) is a collective: body(i) runs exactly once for every i in [0, n), on whichever
+/// rank has one of its `threads` threads free when i comes up, and each rank gets back the items
+/// it ran, ascending. For jobs of a few items whose costs differ (a learning seed), where fixed
+/// blocks leave one rank waiting for the other; what an item computes must depend on i alone.
+template <class G>
+concept ItemSharingGroup = ProcessGroup<G> &&
+    requires(const G& g, std::size_t n, int threads, const std::function<void(std::size_t)>& body) {
+  { g.share_items(n, threads, body) } -> std::same_as<std::vector<std::size_t>>;
+};
+
 /// This process alone: the group every job uses unless given another.
 struct SingleProcess {
   int rank() const { return 0; }
@@ -74,7 +87,15 @@ struct SingleProcess {
   std::vector<T> all_gather(std::span<const T> mine, std::size_t) const {
     return {mine.begin(), mine.end()};
   }
+  std::vector<std::size_t> share_items(std::size_t n, int threads,
+                                       const std::function<void(std::size_t)>& body) const {
+    parallel_for(n, threads, body);
+    std::vector<std::size_t> all(n);
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    return all;
+  }
 };
+static_assert(ItemSharingGroup<SingleProcess>);
 
 /// Any ProcessGroup behind one type, for jobs compiled in a .cc file of the core layer (which
 /// cannot name MpiWorld). Holds a reference: the group must outlive it (pass it down a call).
