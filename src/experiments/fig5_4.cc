@@ -36,10 +36,10 @@ LearningTimes report_steps_to_converge(RunContext& ctx, const w3::LearningParams
                                        const std::vector<w3::SeedRun>& runs) {
   io::Metrics& m = *ctx.metrics;
   const LearningTimes t = learning_times(runs, level);
-  io::CsvTable steps{
-      {"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls", "placing_falls",
-       "simulated_s", "placing_s", "robot_s", "steps_to_level_off", "robot_s_to_level_off"},
-      {}};
+  io::CsvTable steps{{"seed_index", "seed", "steps_to_converge", "steps_run", "trials", "falls",
+                      "placing_falls", "simulated_s", "placing_s", "robot_s", "evaluation_s",
+                      "evaluation_placing_s", "steps_to_level_off", "robot_s_to_level_off"},
+                     {}};
   std::vector<double> placing_per_trial;
   for (int i = 0; i < p.seeds; ++i) {
     const auto& r = runs[i];
@@ -49,7 +49,7 @@ LearningTimes report_steps_to_converge(RunContext& ctx, const w3::LearningParams
                    t.steps_to_converge[i], static_cast<double>(r.cost.size()),
                    static_cast<double>(r.trials), static_cast<double>(r.falls),
                    static_cast<double>(r.placing_falls), r.simulated, r.placing, r.robot_clock,
-                   lo_step, 60 * lo_minutes});
+                   r.evaluating, r.evaluation_placing, lo_step, 60 * lo_minutes});
     if (r.trials > 0) placing_per_trial.push_back(r.placing / r.trials);
     m.add("steps_to_converge_seed_" + std::to_string(i), t.steps_to_converge[i], "steps");
     if (level.steps > 0) {

@@ -11,9 +11,8 @@ sim::SimulationOptions read_integrator(Config& c) {
   o.t_final = i.number("max_return_time", o.t_final, Range::open(0, 1e5));
   // Adaptive methods only: [integrator] sets a tolerance, not a step. "taylor" needs a model
   // with a Taylor jet; simulate() names integrator.method when the model has none.
-  const std::string method = i.string("method", "dopri5", {"dopri5", "dop853", "taylor"});
-  if (method == "dop853") o.integrator.method = sim::Method::kDormandPrince853;
-  if (method == "taylor") o.integrator.method = sim::Method::kTaylor;
+  o.integrator.method =
+      *sim::method_named(i.string("method", "dopri5", {"dopri5", "dop853", "taylor"}));
   return o;
 }
 

@@ -155,7 +155,9 @@ TEST(Fig54, RobotTimeIsSimulatedLearningAndPlacingPlusPickUpsPlusEvaluationWalks
   EXPECT_GT(placing, 0.5 * (trials - 1));
   EXPECT_LT(placing, simulated);
   EXPECT_NEAR(first_row_value(steps, "robot_s"), simulated + 7.0 * falls, 1e-9);
-  // With evaluations every 10 steps, each adds the length of its walks (up to 12 s each).
+  EXPECT_EQ(first_row_value(steps, "evaluation_s"), 0.0);
+  // With evaluations every 10 steps, each adds its placing from standing (issue 13 item 4: no
+  // teleport onto the section) and the length of its walk (up to 12 s).
   auto checked = small;
   checked.emplace_back("run.check_every", "10");
   io::Config with_checks = quick_config("fig5-4.toml", checked);
@@ -164,8 +166,12 @@ TEST(Fig54, RobotTimeIsSimulatedLearningAndPlacingPlusPickUpsPlusEvaluationWalks
   const double extra =
       first_row_value(steps2, "robot_s") - first_row_value(steps2, "simulated_s") -
       7.0 * (first_row_value(steps2, "falls") + first_row_value(steps2, "placing_falls"));
-  EXPECT_GT(extra, 1.0);
-  EXPECT_LE(extra, 6 * 12.0 + 1e-9);  // at most 6 evaluations of one 12 s push
+  const double evaluating = first_row_value(steps2, "evaluation_s");
+  const double placing2 = first_row_value(steps2, "evaluation_placing_s");
+  EXPECT_NEAR(extra, evaluating, 1e-9);
+  EXPECT_GT(placing2, 1.0);  // the robot was walked to each push, from standing
+  EXPECT_GT(evaluating - placing2, 1.0);
+  EXPECT_LE(evaluating - placing2, 6 * 12.0 + 1e-9);  // at most 6 evaluations of one 12 s push
 }
 
 TEST(Fig54, TheDisturbanceActsWhileItLearns) {

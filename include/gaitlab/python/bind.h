@@ -71,14 +71,15 @@ inline sim::SimulationOptions simulation_options(double t_final, const py::kwarg
       o.integrator.adaptive = false;
     } else if (k == "method") {
       const std::string m = py::cast<std::string>(v);
-      if (m == "rk4")
-        o.integrator.method = sim::Method::kRungeKutta4;
-      else if (m == "dop853")
-        o.integrator.method = sim::Method::kDormandPrince853;
-      else if (m == "taylor")
-        o.integrator.method = sim::Method::kTaylor;
-      else if (m != "dopri5")
-        shape_error("method", "expected 'dopri5', 'dop853', 'taylor' or 'rk4', got '" + m + "'");
+      if (const auto method = sim::method_named(m)) {
+        o.integrator.method = *method;
+      } else {
+        std::string names;
+        for (const auto& [name, _] : sim::kMethodNames) {
+          names += (names.empty() ? "'" : ", '") + std::string(name) + "'";
+        }
+        shape_error("method", "expected one of " + names + ", got '" + m + "'");
+      }
     } else if (k == "event_tolerance")
       o.events.time_tolerance = py::cast<double>(v);
     else if (k == "max_events")

@@ -10,10 +10,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "gaitlab/sim/dop853.h"
@@ -34,6 +36,22 @@ enum class Method {
   kTaylor,            // Taylor series of order p from the model's jet (sim/taylor.h; models with
                       // taylor_jet only), its own step each step, dense output of full order
 };
+
+/// Each method's name, as configs ([integrator] method) and the Python package spell it.
+inline constexpr std::array<std::pair<std::string_view, Method>, 4> kMethodNames{{
+    {"dopri5", Method::kDormandPrince45},
+    {"dop853", Method::kDormandPrince853},
+    {"taylor", Method::kTaylor},
+    {"rk4", Method::kRungeKutta4},
+}};
+
+/// The method called `name` in kMethodNames, or nullopt.
+constexpr std::optional<Method> method_named(std::string_view name) {
+  for (const auto& [n, m] : kMethodNames) {
+    if (n == name) return m;
+  }
+  return std::nullopt;
+}
 
 /// How a run ended.
 enum class Status {

@@ -17,7 +17,7 @@ using control::ToddlerLearner;
 using control::ToddlerLearnerParams;
 
 /// The format of learn_seed's checkpoints (a file of another is refused on resume).
-constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-4";
+constexpr const char* kLearningCheckpointFormat = "gaitlab-toddler-learning-5";
 
 EnvironmentOptions plain_options(const Params& robot) {
   EnvironmentOptions o;
@@ -124,6 +124,49 @@ PolicyRun run_policy(Environment& env, const LearningParams& p, std::span<const 
   return out;
 }
 
+PolicyRun run_placed_policy(Environment& env, const LearningParams& p, std::span<const double> w,
+                            double rate, double duration, std::uint64_t seed, std::uint64_t index) {
+  auto learner = frozen_learner(p, w);
+  LearnerLoop loop(*learner, p.loop, seed, p.placing, p.learner.detector);
+  std::optional<control::VelocityController> sagittal;
+  Controller* controller = with_sagittal(p, loop, sagittal);
+  PolicyRun out;
+  constexpr double kChunk = 0.1;  // [s] of simulation between looks at the placing
+  for (int attempt = 1;; ++attempt) {
+    env.reset(0, 0);
+    env.reset_controller_next_run();
+    loop.begin_placing(kEvalStream + index, env.coordinates().time, rate);
+    // Past its timeout the placing hands over at the next crossing; a robot that makes none
+    // within as long again is not placed.
+    const double give_up = loop.placing_began() + 2 * p.placing.timeout;
+    bool up = true;
+    while (up && loop.placing() && env.coordinates().time < give_up) {
+      up = env.run(kChunk, controller);
+    }
+    if (!loop.placing()) break;  // handed over (the policy may have walked part of a chunk)
+    out.placing += env.coordinates().time - loop.placing_began();
+    if (up) {  // standing, never placed
+      out.fell = true;
+      return out;
+    }
+    out.placing += p.placing.pickup_time;
+    if (attempt == kPlacingAttempts) {
+      out.fell = true;
+      return out;
+    }
+  }
+  const double handed_over = *loop.take_placed() + loop.placing_began();
+  out.placing += handed_over - loop.placing_began();
+  out.start = handed_over;
+  const double end = handed_over + duration;
+  out.fell = env.coordinates().time < end && !env.run(end - env.coordinates().time, controller);
+  for (const SectionCrossing& c : env.crossings()) {
+    if (c.at.time >= handed_over) out.crossings.push_back(c);
+  }
+  out.duration = env.coordinates().time - handed_over;
+  return out;
+}
+
 Evaluation evaluate(Environment& env, const LearningParams& p, std::span<const double> w,
                     std::uint64_t seed, std::uint64_t index) {
   const double xd = p.learner.learner.desired_rate;
@@ -132,12 +175,13 @@ Evaluation evaluate(Environment& env, const LearningParams& p, std::span<const d
   double worst = -1;
   for (std::size_t k = 0; k < p.eval_fractions.size(); ++k) {
     const PolicyRun r =
-        run_policy(env, p, w, p.eval_fractions[k] * xd, p.eval_time, seed, index * 16 + k);
-    e.walked += r.duration;
+        run_placed_policy(env, p, w, p.eval_fractions[k] * xd, p.eval_time, seed, index * 16 + k);
+    e.walked += r.placing + r.duration;
+    e.placing += r.placing;
     const int n = static_cast<int>(r.crossings.size());
     const int tail = 5;
     // Walking to the end: no fall, enough crossings, the last within 3 s of the end.
-    if (r.fell || n < tail + 3 || p.eval_time - r.crossings.back().at.time > 3.0) {
+    if (r.fell || n < tail + 3 || r.start + p.eval_time - r.crossings.back().at.time > 3.0) {
       e.converged = false;
       e.fixed_point = std::numeric_limits<double>::quiet_NaN();
       return e;
@@ -189,6 +233,8 @@ nlohmann::json seed_run_to_json(const SeedRun& r) {
   j["placing"] = r.placing;
   j["simulated"] = r.simulated;
   j["robot_clock"] = r.robot_clock;
+  j["evaluating"] = r.evaluating;
+  j["evaluation_placing"] = r.evaluation_placing;
   return j;
 }
 
@@ -215,6 +261,8 @@ void seed_run_from_json(const nlohmann::json& j, SeedRun& r) {
   r.placing = j.at("placing").get<double>();
   r.simulated = j.at("simulated").get<double>();
   r.robot_clock = j.at("robot_clock").get<double>();
+  r.evaluating = j.at("evaluating").get<double>();
+  r.evaluation_placing = j.at("evaluation_placing").get<double>();
   if (r.robot_time.size() != r.cost.size() || r.sim_time.size() != r.cost.size()) {
     throw std::runtime_error("'cost', 'sim_time' and 'robot_time' must have one entry per step");
   }
@@ -356,6 +404,8 @@ SeedRun learn_seed(const LearningParams& p, std::uint64_t seed, ToddlerLearner& 
       next_check += run.converged_at < 0 ? p.check_every : 4 * p.check_every;
       const Evaluation e = evaluate(eval_env, p, learner.core().w(), seed, run.checks.size());
       run.robot_clock += e.walked;
+      run.evaluating += e.walked;
+      run.evaluation_placing += e.placing;
       const bool ok = e.converged;
       run.checks.push_back({static_cast<double>(run.cost.size()), e.fixed_point, ok ? 1.0 : 0.0});
       if (!ok) {

@@ -1,6 +1,10 @@
 // The learner's control loop (learning_session.h): with LoopParams::section_cost the cost of a
-// step is eq. 5.6 over the whole section state but yaw, as estimated at the crossing's tick.
+// step is eq. 5.6 over the whole section state but yaw, as estimated at the crossing's tick; and
+// an evaluation walk begins with the placing controller walking the robot from standing to its
+// push (run_placed_policy), in simulated time.
 #include "gaitlab/models/toddler/learning_session.h"
+
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -42,6 +46,35 @@ TEST(LearnerLoop, TheCostIsTheRollRatesOrTheWholeSectionStatesButYaw) {
   EXPECT_NEAR(cost_of_a_step(false), rate_only, 1e-15);
   const double others = 0.5 * (0.01 + 0.04 + 0.0025 + 0.09 + 0.16 + 0.25 + 0.36);
   EXPECT_NEAR(cost_of_a_step(true), rate_only + others, 1e-15);
+}
+
+TEST(RunPlacedPolicy, WalksFromStandingToThePushThenHandsTheRobotToThePolicy) {
+  LearningParams p;  // the calibrated Toddler on flat ground
+  const std::vector<double> w(
+      static_cast<std::size_t>(p.learner.learner.roll_tiles * p.learner.learner.rate_tiles),
+      0.0);  // a blank policy
+  Environment env(p.robot, plain_options(p.robot), 1, 1);
+  for (const double rate : {0.5, 1.2}) {
+    const PolicyRun r = run_placed_policy(env, p, w, rate, 6.0, 1, 3);
+    ASSERT_FALSE(r.fell) << rate;
+    // Placing took simulated time before the policy's walk, which lasts the asked 6 s.
+    EXPECT_GT(r.start, 0.5) << rate;
+    EXPECT_DOUBLE_EQ(r.placing, r.start) << rate;  // from time 0, with no fall to pick up
+    EXPECT_NEAR(r.duration, 6.0, 0.1 + 1e-9) << rate;
+    ASSERT_FALSE(r.crossings.empty()) << rate;
+    // Only the walk's crossings, the first near the push (placing's tolerance, on the noisy
+    // estimate, plus a crossing's change).
+    EXPECT_GE(r.crossings.front().at.time, r.start) << rate;
+    EXPECT_NEAR(r.crossings.front().at.roll_rate, rate, 0.25) << rate;
+  }
+  // The same run twice gives the same crossings (its streams are its own).
+  const PolicyRun a = run_placed_policy(env, p, w, 0.8, 3.0, 1, 5);
+  const PolicyRun b = run_placed_policy(env, p, w, 0.8, 3.0, 1, 5);
+  ASSERT_EQ(a.crossings.size(), b.crossings.size());
+  EXPECT_EQ(a.start, b.start);
+  for (std::size_t k = 0; k < a.crossings.size(); ++k) {
+    EXPECT_EQ(a.crossings[k].at.roll_rate, b.crossings[k].at.roll_rate);
+  }
 }
 
 }  // namespace

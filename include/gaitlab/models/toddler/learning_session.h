@@ -154,9 +154,11 @@ std::unique_ptr<control::ToddlerLearner> frozen_learner(const LearningParams& p,
 
 /// The true crossings of one run of a frozen policy, and whether the robot fell.
 struct PolicyRun {
-  std::vector<SectionCrossing> crossings;
+  std::vector<SectionCrossing> crossings;  // from `start` on
   bool fell = false;
+  double start = 0;     // [s] the environment's time when the policy took the robot
   double duration = 0;  // [s] walked: the run's length, or until the fall
+  double placing = 0;   // [s] robot time before `start`: placing, and pick-ups after its falls
 };
 
 /// Runs the frozen policy w from (θ = 0, θ̇ = rate) for `duration` s, its loop noise from stream
@@ -165,13 +167,25 @@ PolicyRun run_policy(Environment& env, const LearningParams& p, std::span<const 
                      double rate, double duration, std::uint64_t seed, std::uint64_t index,
                      const std::function<void(const Coordinates&)>& observer = {});
 
-/// Whether the frozen policy converges, from each evaluation push, to a walking gait whose
-/// return-map fixed point (the mean of the last crossings) is within tolerance of x_d; the
-/// worst fixed point (farthest from x_d) is reported.
+/// Runs the frozen policy w for `duration` s once the placing controller (p.placing, thesis 5.6)
+/// has walked the robot from standing to the section rate `rate`, in simulated time, on loop
+/// stream kEvalStream + index (issue 13 item 4: no teleport onto the section). A fall while
+/// placing costs p.placing.pickup_time and placing starts again from standing, at most
+/// kPlacingAttempts times; after the last such fall, or a placing that has not handed over
+/// within twice its timeout, the run counts as fallen, with duration 0.
+PolicyRun run_placed_policy(Environment& env, const LearningParams& p, std::span<const double> w,
+                            double rate, double duration, std::uint64_t seed, std::uint64_t index);
+inline constexpr int kPlacingAttempts = 3;
+
+/// Whether the frozen policy converges, from each evaluation push (placed by run_placed_policy),
+/// to a walking gait whose return-map fixed point (the mean of the last crossings) is within
+/// tolerance of x_d; the worst fixed point (farthest from x_d) is reported.
 struct Evaluation {
   bool converged = false;
   double fixed_point = std::numeric_limits<double>::quiet_NaN();  // [rad/s], NaN: not walking
-  double walked = 0;  // robot time of the evaluation's walks [s] (it stops at the first failure)
+  double walked = 0;   // robot time of the evaluation's placings and walks [s] (it stops at the
+                       // first failure)
+  double placing = 0;  // of which the placings' and their pick-ups' [s]
 };
 
 /// Evaluates w from each of p.eval_fractions × x_d for p.eval_time s (loop streams from index).
@@ -196,7 +210,9 @@ struct SeedRun {
   double simulated = 0;    // simulated on the learning robot (trials and placing) [s]
   double placing = 0;      // of which the placing controller's [s]
   double robot_clock = 0;  // robot time so far [s] (LearningParams, "Learning as on the robot"):
-                           // simulated + pick-ups + evaluation walks
+                           // simulated + pick-ups + evaluating
+  double evaluating = 0;   // of which the evaluations' (Evaluation::walked) [s]
+  double evaluation_placing = 0;  // of which their placings and pick-ups [s]
   std::vector<double> w, v;
   std::vector<std::int64_t> visits;
 };
@@ -222,7 +238,7 @@ struct LearningResume {
   nlohmann::json robot;
 };
 
-/// Reads the text of a learn_seed checkpoint (format "gaitlab-toddler-learning-4") into
+/// Reads the text of a learn_seed checkpoint (format "gaitlab-toddler-learning-5") into
 /// `learner` and `run`. Throws io::InputError naming checkpoint.path when the text is not such a
 /// checkpoint, was written under other settings than checkpoint.settings, or its contents are
 /// damaged (then `learner` and `run` may be partly overwritten). learn_seed resumes through it.
