@@ -208,10 +208,26 @@ namespace {
 
 constexpr int kClaimTag = 30001;  // a rank asking rank 0 for an item (one byte)
 constexpr int kItemTag = 30002;   // rank 0's answer: the item, or n when none is left
-// How long a main thread sleeps between polls of its pending message: short while it waits for
-// rank 0's answer, longer while rank 0 waits for claims (items take seconds, a poll microseconds).
-constexpr auto kAnswerPoll = std::chrono::microseconds(50);
-constexpr auto kClaimPoll = std::chrono::microseconds(500);
+// How long a main thread sleeps between polls of its pending message. Each wake-up preempts a
+// worker on a busy core, so the sleep doubles from kFirstPoll after each poll that finds nothing,
+// up to kLongestPoll (items take seconds: a claim then waits at most 1% of one), and starts
+// again at kFirstPoll after each message.
+constexpr auto kFirstPoll = std::chrono::microseconds(50);
+constexpr auto kLongestPoll = std::chrono::microseconds(10000);
+
+// The sleep of a main thread's polls, backing off while nothing arrives.
+class PollInterval {
+ public:
+  std::chrono::microseconds next() {
+    const auto now = interval_;
+    interval_ = std::min(2 * interval_, kLongestPoll);
+    return now;
+  }
+  void arrived() { interval_ = kFirstPoll; }
+
+ private:
+  std::chrono::microseconds interval_ = kFirstPoll;
+};
 
 // What the worker threads and the main thread of one rank share in share_items, under `mutex`.
 struct SharedItems {
@@ -278,13 +294,14 @@ void serve_claims(SharedItems& s, int size) {
   unsigned char claim = 0;
   MPI_Request request = MPI_REQUEST_NULL;
   int told = 0;  // ranks answered "none left"
+  PollInterval poll;
   check(MPI_Irecv(&claim, 1, MPI_BYTE, MPI_ANY_SOURCE, kClaimTag, MPI_COMM_WORLD, &request),
         "MPI_Irecv");
   std::unique_lock lock(s.mutex);
   while ((s.running > 0 || told < size - 1) && !s.error) {
     s.check_interrupt();
     if (request == MPI_REQUEST_NULL) {  // every other rank told: wait for this rank's workers
-      s.main_wake.wait_for(lock, kClaimPoll);
+      s.main_wake.wait_for(lock, kLongestPoll);
       continue;
     }
     lock.unlock();
@@ -293,9 +310,10 @@ void serve_claims(SharedItems& s, int size) {
     check(MPI_Test(&request, &arrived, &status), "MPI_Test");
     lock.lock();
     if (!arrived) {
-      s.main_wake.wait_for(lock, kClaimPoll);
+      s.main_wake.wait_for(lock, poll.next());
       continue;
     }
+    poll.arrived();
     const std::uint64_t item = s.closed || s.next >= s.n ? s.n : s.next++;
     told += item == s.n;
     lock.unlock();
@@ -319,6 +337,7 @@ void serve_claims(SharedItems& s, int size) {
 void ask_for_items(SharedItems& s) {
   std::uint64_t answer = 0;
   MPI_Request request = MPI_REQUEST_NULL;
+  PollInterval poll;
   std::unique_lock lock(s.mutex);
   while (s.running > 0) {
     s.check_interrupt();
@@ -329,6 +348,7 @@ void ask_for_items(SharedItems& s) {
       check(MPI_Send(&claim, 1, MPI_BYTE, 0, kClaimTag, MPI_COMM_WORLD), "MPI_Send");
       check(MPI_Irecv(&answer, 1, MPI_UINT64_T, 0, kItemTag, MPI_COMM_WORLD, &request),
             "MPI_Irecv");
+      poll.arrived();  // the answer comes within a poll of rank 0's
       lock.lock();
     }
     if (request != MPI_REQUEST_NULL) {
@@ -347,7 +367,9 @@ void ask_for_items(SharedItems& s) {
         continue;
       }
     }
-    s.main_wake.wait_for(lock, request != MPI_REQUEST_NULL ? kAnswerPoll : kClaimPoll);
+    // Waiting for an answer, poll; otherwise sleep until a worker wants an item (a worker that
+    // waits or finishes wakes this thread), looking for an interrupt now and then.
+    s.main_wake.wait_for(lock, request != MPI_REQUEST_NULL ? poll.next() : kLongestPoll);
   }
   lock.unlock();
   if (request != MPI_REQUEST_NULL) {  // left on a failure: the program stops every rank

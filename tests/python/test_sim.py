@@ -86,7 +86,7 @@ def test_dop853_matches_dopri5_at_tight_tolerance():
 
 
 def test_bad_options_are_named():
-    with pytest.raises(ValueError, match="'dopri5', 'dop853', 'taylor' or 'rk4'"):
+    with pytest.raises(ValueError, match="expected one of 'dopri5', 'dop853', 'taylor', 'rk4', got 'euler'"):
         sim.simulate(models.VanDerPol(), [1, 0], 1.0, method="euler")
     with pytest.raises(TypeError, match="bogus"):
         sim.simulate(models.VanDerPol(), [1, 0], 1.0, bogus=1)
