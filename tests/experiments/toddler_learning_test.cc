@@ -224,7 +224,10 @@ TEST(Fig54, AHostileCheckpointIsRefusedNamingItsFile) {
       ADD_FAILURE() << c.name << ": resumed";
     } catch (const std::runtime_error& e) {
       const std::string msg = e.what();
-      EXPECT_NE(msg.find(checkpoint.string()), std::string::npos) << c.name << ": " << msg;
+      // Under other settings every seed's checkpoint is refused, and the seeds learn as one
+      // job on several threads: whichever is read first is named.
+      const fs::path named = c.name == "other settings" ? checkpoint.parent_path() : checkpoint;
+      EXPECT_NE(msg.find(named.string()), std::string::npos) << c.name << ": " << msg;
       EXPECT_NE(msg.find(c.expected), std::string::npos) << c.name << ": " << msg;
     }
     EXPECT_FALSE(fs::exists(out / "learning_curve.csv")) << c.name;
