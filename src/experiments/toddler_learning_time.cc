@@ -18,13 +18,19 @@ namespace w3 = models::walker3d;
 
 namespace {
 
-// The runs this rank learned (`mine`, indices into `runs`) shared with every rank (records, w, v
+// The job's seeds, (set, seed), each a slot of runs[set][seed].
+using SeedJobs = std::vector<std::pair<std::size_t, std::size_t>>;
+
+// The runs this rank learned (`mine`, indices into `jobs`) shared with every rank (records, w, v
 // and visit counts, as JSON text: doubles round-trip exactly).
 void share_seed_runs(const parallel::MpiWorld& world, const std::vector<std::size_t>& mine,
-                     std::vector<w3::SeedRun*>& runs) {
+                     const SeedJobs& jobs, std::vector<std::vector<w3::SeedRun>>& runs) {
+  const auto slot = [&](std::size_t j) -> w3::SeedRun& {
+    return runs[jobs.at(j).first][jobs.at(j).second];
+  };
   nlohmann::json out = nlohmann::json::array();
   for (const std::size_t i : mine) {
-    const w3::SeedRun& r = *runs[i];
+    const w3::SeedRun& r = slot(i);
     out.push_back({{"job", i},
                    {"record", w3::seed_run_to_json(r)},
                    {"w", r.w},
@@ -33,7 +39,7 @@ void share_seed_runs(const parallel::MpiWorld& world, const std::vector<std::siz
   }
   for (const std::string& text : world.all_gather_text(out.dump())) {
     for (const auto& j : nlohmann::json::parse(text)) {
-      w3::SeedRun& r = *runs.at(j.at("job").get<std::size_t>());
+      w3::SeedRun& r = slot(j.at("job").get<std::size_t>());
       w3::seed_run_from_json(j.at("record"), r);
       r.w = j.at("w").get<std::vector<double>>();
       r.v = j.at("v").get<std::vector<double>>();
@@ -69,14 +75,12 @@ std::vector<std::vector<w3::SeedRun>> learn_seed_sets(std::span<const SeedSet> s
                                                       const std::string& label) {
   const parallel::MpiWorld world;
   std::vector<std::vector<w3::SeedRun>> runs(sets.size());
-  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (set, seed)
-  std::vector<w3::SeedRun*> slots;
+  SeedJobs jobs;
   std::size_t total_steps = 0;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     runs[k].resize(static_cast<std::size_t>(sets[k].params.seeds));
     for (std::size_t i = 0; i < runs[k].size(); ++i) {
       jobs.emplace_back(k, i);
-      slots.push_back(&runs[k][i]);
       total_steps += static_cast<std::size_t>(seed_steps(sets[k].params, level, i).first);
     }
   }
@@ -94,10 +98,10 @@ std::vector<std::vector<w3::SeedRun>> learn_seed_sets(std::span<const SeedSet> s
             world.rank() == 0 ? ctx.checkpoint_path(sets[k].checkpoint_prefix + "seed-" +
                                                     std::to_string(i) + ".json")
                               : "";
-        *slots[j] = w3::learn_seed(p, q.learner.seed, learner, steps, stop_at_convergence,
-                                   {checkpoint, settings}, &progress);
+        runs[k][i] = w3::learn_seed(p, q.learner.seed, learner, steps, stop_at_convergence,
+                                    {checkpoint, settings}, &progress);
       });
-  if (world.size() > 1) share_seed_runs(world, mine, slots);
+  if (world.size() > 1) share_seed_runs(world, mine, jobs, runs);
   return runs;
 }
 

@@ -155,8 +155,9 @@ PolicyRun run_placed_policy(Environment& env, const LearningParams& p, std::span
       return out;
     }
   }
-  const double handed_over = *loop.take_placed() + loop.placing_began();
-  out.placing += handed_over - loop.placing_began();
+  const double placed_for = *loop.take_placed();
+  out.placing += placed_for;
+  const double handed_over = loop.placing_began() + placed_for;
   out.start = handed_over;
   const double end = handed_over + duration;
   out.fell = env.coordinates().time < end && !env.run(end - env.coordinates().time, controller);
