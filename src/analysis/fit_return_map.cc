@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "gaitlab/analysis/fixed_point.h"
-#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/parallel/distributed_map.h"
 #include "gaitlab/util/median.h"
 #include "gaitlab/util/random.h"
 
@@ -120,34 +119,43 @@ ReturnMapFit fit_linear_return_map(const std::vector<Trial>& trials,
 
 BootstrapEigenvalues bootstrap_eigenvalues(const std::vector<Trial>& trials,
                                            const ReturnMapFitOptions& options, int resamples,
-                                           double level, std::uint64_t seed, int threads) {
+                                           double level, std::uint64_t seed, int threads,
+                                           const parallel::AnyProcessGroup& group) {
   if (resamples < 1) throw std::invalid_argument("bootstrap: resamples must be >= 1");
   if (!(level > 0 && level < 1)) throw std::invalid_argument("bootstrap: level in (0, 1)");
   BootstrapEigenvalues out;
   out.fit = fit_linear_return_map(trials, options);
   out.level = level;
   const auto n_eig = out.fit.eigenvalues.size();
-  const auto samples = parallel::parallel_map(
+  // A resample's row: its eigenvalues' real and imaginary parts, or empty if it is degenerate.
+  const auto rows = parallel::distributed_map(
       static_cast<std::size_t>(resamples), threads,
-      [&](std::size_t r) -> std::optional<Eigen::VectorXcd> {
+      [&](std::size_t r) -> parallel::Row {
         Rng rng(seed, r);
         std::vector<Trial> sample;
         sample.reserve(trials.size());
         for (std::size_t k = 0; k < trials.size(); ++k)
           sample.push_back(trials[rng.below(trials.size())]);
+        Eigen::VectorXcd eigenvalues;
         try {
-          return fit_linear_return_map(sample, options).eigenvalues;
+          eigenvalues = fit_linear_return_map(sample, options).eigenvalues;
         } catch (const std::invalid_argument&) {
-          return std::nullopt;  // a degenerate resample (too few distinct trials)
+          return {};  // a degenerate resample (too few distinct trials)
         }
-      });
+        parallel::Row row;
+        for (const auto& e : eigenvalues) row.insert(row.end(), {e.real(), e.imag()});
+        return row;
+      },
+      [](std::size_t) {}, group);
   std::vector<std::vector<double>> moduli(n_eig), reals(n_eig);
-  for (const auto& s : samples) {
-    if (!s) continue;
+  for (const parallel::Row& row : rows) {
+    if (row.empty()) continue;
     ++out.resamples;
     for (Eigen::Index k = 0; k < n_eig; ++k) {
-      moduli[k].push_back(std::abs((*s)[k]));
-      reals[k].push_back((*s)[k].real());
+      const std::complex<double> e(row[2 * static_cast<std::size_t>(k)],
+                                   row[2 * static_cast<std::size_t>(k) + 1]);
+      moduli[k].push_back(std::abs(e));
+      reals[k].push_back(e.real());
     }
   }
   if (out.resamples == 0) throw std::invalid_argument("bootstrap: no resample could be fitted");

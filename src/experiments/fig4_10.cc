@@ -6,7 +6,8 @@
 
 #include "gaitlab/experiments/walker_reports.h"
 #include "gaitlab/models/toddler/config.h"
-#include "gaitlab/parallel/parallel_for.h"
+#include "gaitlab/parallel/distributed_map.h"
+#include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/median.h"
 
 namespace gaitlab::experiments {
@@ -28,10 +29,15 @@ std::vector<double> bisect_boundary(const RunContext& ctx,
   const int i = w3::first_change(starts, from, to);
   std::vector<double> b(static_cast<std::size_t>(spec.boundary_repeats), -1.0);
   if (i < 0) return b;
-  return parallel::parallel_map(b.size(), ctx.threads, [&](std::size_t r) {
-    return w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll, starts[i].initial_roll,
-                                from, ctx.seed, stream + 1000 * r);
-  });
+  const auto rows = parallel::distributed_map(
+      b.size(), ctx.threads,
+      [&](std::size_t r) -> parallel::Row {
+        return {w3::outcome_boundary(p, env, spec, starts[i - 1].initial_roll,
+                                     starts[i].initial_roll, from, ctx.seed, stream + 1000 * r)};
+      },
+      [](std::size_t) {}, parallel::MpiWorld{});
+  for (std::size_t r = 0; r < b.size(); ++r) b[r] = rows[r].front();
+  return b;
 }
 
 // basin.csv and the basin_* metrics: where the robot started at rest stands, walks and falls,
@@ -121,16 +127,17 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   // The experimental eigenvalues on the two slopes.
   const w3::ControllerFactory none = [] { return std::unique_ptr<w3::Controller>(); };
   const auto shallow = w3::run_trials(walker, env, spec, none, ctx.seed, 1000000, ctx.threads,
-                                      "fig4-10 trials, ramp");
+                                      "fig4-10 trials, ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_027", "noisy trials down the first slope", shallow, spec,
                      {0.88, 0.87, 0.75, 0.70, 0.34}, 11);
   const auto steep = w3::run_trials(steep_walker, env, spec, none, ctx.seed, 2000000, ctx.threads,
-                                    "fig4-10 trials, steeper ramp");
+                                    "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_035", "noisy trials down the second slope", steep, spec,
                      {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
-  const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads);
+  const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads,
+                                               parallel::MpiWorld{});
   const auto stand =
       bisect_boundary(ctx, starts, walker, env, basin, Outcome::kStands, Outcome::kWalks, 4000000);
   const auto fall =

@@ -15,6 +15,7 @@
 #include "gaitlab/experiments/toddler_learning_time.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/policy.h"
+#include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/median.h"
 #include "gaitlab/util/random.h"
 #include "gaitlab/util/short_number.h"
@@ -213,8 +214,8 @@ void report_learned_eigenvalues(RunContext& ctx, const w3::LearningParams& p,
   try {
     analysis::ReturnMapFitOptions fo;
     fo.skip = 1;
-    const auto b =
-        analysis::bootstrap_eigenvalues(trials, fo, p.bootstrap, 0.95, ctx.seed, ctx.threads);
+    const auto b = analysis::bootstrap_eigenvalues(trials, fo, p.bootstrap, 0.95, ctx.seed,
+                                                   ctx.threads, parallel::MpiWorld{});
     io::CsvTable eig{{"rank", "real", "imag", "modulus", "modulus_low", "modulus_high"}, {}};
     for (std::size_t k = 0; k < b.intervals.size(); ++k) {
       const auto& iv = b.intervals[k];

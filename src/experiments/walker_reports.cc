@@ -7,6 +7,7 @@
 #include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/mujoco/animation.h"
+#include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/butterworth.h"
 #include "gaitlab/util/random.h"
 #include "gaitlab/util/short_number.h"
@@ -48,8 +49,8 @@ std::optional<analysis::ReturnMapFit> fit_and_report(RunContext& ctx, const std:
   io::CsvTable csv{{"rank", "real", "imag", "modulus", "modulus_low", "modulus_high"}, {}};
   std::optional<analysis::ReturnMapFit> fit;
   try {
-    const auto boot =
-        analysis::bootstrap_eigenvalues(trials, options, s.resamples, 0.95, seed, ctx.threads);
+    const auto boot = analysis::bootstrap_eigenvalues(trials, options, s.resamples, 0.95, seed,
+                                                      ctx.threads, parallel::MpiWorld{});
     for (std::size_t k = 0; k < boot.intervals.size(); ++k) {
       const auto& iv = boot.intervals[k];
       csv.add_row({double(k), iv.estimate.real(), iv.estimate.imag(), std::abs(iv.estimate),

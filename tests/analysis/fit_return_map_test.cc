@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/thread_group.h"
 #include "gaitlab/util/random.h"
 
 namespace gaitlab::analysis {
@@ -95,6 +96,29 @@ TEST(FitReturnMap, BootstrapIntervalsCoverTrueEigenvaluesAndAreThreadIndependent
     EXPECT_EQ(one.intervals[k].modulus_high, two.intervals[k].modulus_high) << k;
   }
   EXPECT_EQ(one.resamples, 200);
+}
+
+TEST(FitReturnMap, BootstrapSplitBetweenRanksIsTheSingleProcessBootstrap) {
+  // 4 short trials: some resamples draw one trial only and cannot be fitted, so the ranks also
+  // agree on which resamples were dropped.
+  for (const auto& trials : {make_trials(60, 15, 0.02, 5), make_trials(4, 4, 0.02, 6)}) {
+    const auto alone = bootstrap_eigenvalues(trials, {}, 120, 0.9, 7, 1);
+    for (const int size : {2, 3}) {
+      const auto results = testing_support::run_on_ranks(size, [&](testing_support::ThreadGroup g) {
+        return bootstrap_eigenvalues(trials, {}, 120, 0.9, 7, 2, g);
+      });
+      for (const auto& r : results) {
+        EXPECT_EQ(r.resamples, alone.resamples) << size;
+        ASSERT_EQ(r.intervals.size(), alone.intervals.size());
+        for (std::size_t k = 0; k < r.intervals.size(); ++k) {
+          EXPECT_EQ(r.intervals[k].modulus_low, alone.intervals[k].modulus_low) << size << k;
+          EXPECT_EQ(r.intervals[k].modulus_high, alone.intervals[k].modulus_high) << size << k;
+          EXPECT_EQ(r.intervals[k].real_low, alone.intervals[k].real_low) << size << k;
+          EXPECT_EQ(r.intervals[k].real_high, alone.intervals[k].real_high) << size << k;
+        }
+      }
+    }
+  }
 }
 
 TEST(FitReturnMap, RejectsTooLittleData) {

@@ -146,6 +146,12 @@ TEST(DistributedSweeps, Table57TrialsFromTwoRanksAreTheSingleProcessTrials) {
   expect_same_from_two_ranks("table5-7", 4);
 }
 
+TEST(DistributedSweeps, Fig410TrialsBasinAndBootstrapFromTwoRanksAreTheSingleProcessRun) {
+  // Both slopes' trials, the bootstrap of every fit, the starts at rest and the boundaries'
+  // bisections, each split between the ranks.
+  expect_same_from_two_ranks("fig4-10", 4);
+}
+
 TEST(DistributedSweeps, CalibrationFromTwoRanksIsTheSingleProcessCalibration) {
   // Stage 1's starts and each of stage 2's evaluations (its trials, releases and gait starts)
   // split between the ranks: the same search, parameters and residuals.

@@ -9,6 +9,8 @@
 
 #include <Eigen/Dense>
 
+#include "gaitlab/parallel/process_group.h"
+
 namespace gaitlab::analysis {
 
 /// One trial: its successive section crossings x^1, x^2, ... (all of one dimension).
@@ -63,11 +65,14 @@ struct BootstrapEigenvalues {
 };
 
 /// Resamples whole trials with replacement `resamples` times (stream i of `seed` for resample
-/// i, so the result is the same at any thread count), refits, and takes the percentile
-/// interval of each eigenvalue rank at confidence `level` in (0, 1).
-BootstrapEigenvalues bootstrap_eigenvalues(const std::vector<Trial>& trials,
-                                           const ReturnMapFitOptions& options, int resamples,
-                                           double level, std::uint64_t seed, int threads = 1);
+/// i), refits, and takes the percentile interval of each eigenvalue rank at confidence `level`
+/// in (0, 1). The resamples are split between the ranks of `group` and the threads of each
+/// (parallel::distributed_map); every rank receives the same result, which depends on neither
+/// the thread nor the rank count.
+BootstrapEigenvalues bootstrap_eigenvalues(
+    const std::vector<Trial>& trials, const ReturnMapFitOptions& options, int resamples,
+    double level, std::uint64_t seed, int threads = 1,
+    const parallel::AnyProcessGroup& group = parallel::SingleProcess{});
 
 /// One eigenmode of a fitted map: its eigenvalue and the share of a chosen set of state
 /// components in its eigenvector.

@@ -118,14 +118,27 @@ RestingStart release_at_rest(const Params& p, const EnvironmentOptions& o, doubl
 
 std::vector<RestingStart> domain_of_attraction(const Params& p, const EnvironmentOptions& o,
                                                const DomainOfAttractionSpec& s, std::uint64_t seed,
-                                               std::uint64_t stream, int threads) {
-  io::Progress progress("domain of attraction", static_cast<std::size_t>(s.points));
-  return parallel::parallel_map(static_cast<std::size_t>(s.points), threads, [&](std::size_t i) {
-    const double roll = s.roll_max * static_cast<double>(i) / (s.points - 1);
-    const RestingStart r = release_at_rest(p, o, roll, s.duration, seed, stream + i);
-    progress.advance();
-    return r;
-  });
+                                               std::uint64_t stream, int threads,
+                                               const parallel::AnyProcessGroup& group) {
+  const auto n = static_cast<std::size_t>(s.points);
+  io::Progress progress("domain of attraction", n);
+  const auto rows = parallel::distributed_map(
+      n, threads,
+      [&](std::size_t i) -> parallel::Row {
+        const double roll = s.roll_max * static_cast<double>(i) / (s.points - 1);
+        const RestingStart r = release_at_rest(p, o, roll, s.duration, seed, stream + i);
+        return {r.initial_roll, static_cast<double>(r.outcome), static_cast<double>(r.footfalls),
+                static_cast<double>(r.clear_steps), r.distance};
+      },
+      [&](std::size_t) { progress.advance(); }, group);
+  progress.advance(n - progress.done());
+  std::vector<RestingStart> starts(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const parallel::Row& row = rows[i];
+    starts[i] = {row[0], static_cast<RestingStart::Outcome>(static_cast<int>(row[1])),
+                 static_cast<int>(row[2]), static_cast<int>(row[3]), row[4]};
+  }
+  return starts;
 }
 
 int first_change(const std::vector<RestingStart>& starts, RestingStart::Outcome from,

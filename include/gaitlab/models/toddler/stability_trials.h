@@ -106,10 +106,13 @@ struct RestingStart {
 RestingStart release_at_rest(const Params& p, const EnvironmentOptions& o, double roll,
                              double duration, std::uint64_t seed, std::uint64_t stream);
 
-/// Runs every start of `s` in parallel; start i is release_at_rest with stream + i.
-std::vector<RestingStart> domain_of_attraction(const Params& p, const EnvironmentOptions& o,
-                                               const DomainOfAttractionSpec& s, std::uint64_t seed,
-                                               std::uint64_t stream, int threads);
+/// Runs every start of `s`, each rank of `group` its share on `threads` threads; start i is
+/// release_at_rest with stream + i. Every rank receives every start, the same at any thread and
+/// rank count.
+std::vector<RestingStart> domain_of_attraction(
+    const Params& p, const EnvironmentOptions& o, const DomainOfAttractionSpec& s,
+    std::uint64_t seed, std::uint64_t stream, int threads,
+    const parallel::AnyProcessGroup& group = parallel::SingleProcess{});
 
 /// The first change of outcome along `starts` (sorted by initial roll) from `from` to `to`:
 /// the index of the first start of outcome `to` right after one of outcome `from`, or -1.
