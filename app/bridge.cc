@@ -55,7 +55,8 @@ Command add_sim_robot_command(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand(
       "sim-robot",
       "Run the simulated Toddler as a robot on LCM: publish its state estimate at every control "
-      "tick, apply the commands that answer it, reset it when the learner asks");
+      "tick, apply the commands that answer it, and when the learner asks for a trial, walk the "
+      "robot to the rate it asks for with the placing controller (thesis 5.6)");
   add_bus_options(*cmd, f->bus);
   cmd->add_option("--seed", f->seed, "Seed of the robot's noise and disturbances")
       ->capture_default_str();
@@ -67,7 +68,7 @@ Command add_sim_robot_command(CLI::App& parent) {
   cmd->add_option("--max-time", f->robot.max_time, "Simulated seconds in all, > 0")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--initial-rate", f->robot.initial_rate,
-                  "Roll rate of the first trial [rad/s], in [0, 5]")
+                  "Section roll rate the first trial is placed at [rad/s], in [0, 5]")
       ->check(CLI::Range(0.0, 5.0))
       ->capture_default_str();
   cmd->add_option("--stats", f->stats, "Write the session's message statistics here (JSON)");
@@ -81,8 +82,12 @@ Command add_sim_robot_command(CLI::App& parent) {
             const auto r = bridge::run_sim_robot(env, remote, f->robot);
             nlohmann::json j = latency_json(remote.stats());
             j["simulated_s"] = r.simulated;
+            j["placing_s"] = r.placing;
+            j["robot_time_s"] = r.robot_time(f->robot);
             j["trials"] = r.trials;
             j["falls"] = r.falls;
+            j["placing_falls"] = r.placing_falls;
+            j["pickups"] = r.pickups;
             j["stopped_by_learner"] = r.stopped_by_learner;
             if (!f->stats.empty()) io::write_file_atomically(f->stats, j.dump(1) + "\n");
             std::cout << j.dump() << "\n";

@@ -1,29 +1,100 @@
 #include "gaitlab/bridge/sim_robot.h"
 
-namespace gaitlab::bridge {
+#include <algorithm>
 
-SimRobotResult run_sim_robot(models::walker3d::Environment& env, RemoteController& remote,
+namespace gaitlab::bridge {
+namespace {
+
+namespace w3 = models::walker3d;
+
+// The robot's controller: the placing controller until it hands over at its crossing, then the
+// learner's commands over the bridge, the trial beginning on that tick.
+class PlacedRemote : public w3::Controller {
+ public:
+  PlacedRemote(RemoteController& remote, const SimRobotOptions& o)
+      : remote_(remote), placer_(o.placing, o.detector) {}
+
+  // Starts placing at time t [s] towards section roll rate `target` [rad/s].
+  void place(double t, double target) {
+    placer_.begin(t, target);
+    placing_ = true;
+    began_ = t;
+    target_ = target;
+  }
+  bool placing() const { return placing_; }
+  double began() const { return began_; }
+  double target() const { return target_; }
+  // Seconds of placing that ended in a hand-over since the last call.
+  double take_placed() {
+    const double s = placed_for_;
+    placed_for_ = 0;
+    return s;
+  }
+  int handed_over() const { return handed_over_; }
+
+  w3::AnkleCommand command(const w3::Estimate& x, double t) override {
+    if (placing_) {
+      const w3::AnkleCommand c = placer_.command(t, x.roll, x.roll_rate);
+      if (!placer_.placed()) return c;
+      placing_ = false;
+      placed_for_ += t - began_;
+      ++handed_over_;
+      remote_.begin_trial();
+    }
+    return remote_.command(x, t);
+  }
+
+ private:
+  RemoteController& remote_;
+  w3::PlacingController placer_;
+  bool placing_ = false;
+  double began_ = 0, target_ = 0, placed_for_ = 0;  // [s], [rad/s], [s]
+  int handed_over_ = 0;
+};
+
+}  // namespace
+
+SimRobotResult run_sim_robot(w3::Environment& env, RemoteController& remote,
                              const SimRobotOptions& o, const std::function<bool()>& stop) {
   SimRobotResult r;
-  env.reset(0, o.initial_rate);
-  const auto start_trial = [&](double rate) {
-    env.reset(0, rate);
-    remote.begin_trial();
-    ++r.trials;
+  PlacedRemote robot(remote, o);
+  const auto pick_up = [&] {
+    env.reset(0, 0);
+    ++r.pickups;
   };
+  const auto place = [&](double rate) {
+    env.reset_controller_next_run();
+    robot.place(env.coordinates().time, std::min(rate, o.placing.max_rate));
+  };
+  env.reset(0, 0);
+  place(o.initial_rate);
   while (!remote.stopped() && r.simulated < o.max_time && !(stop && stop())) {
-    const bool up = env.run(o.chunk, &remote);
-    r.simulated += o.chunk;
+    const double before = env.coordinates().time;
+    const bool up = env.run(o.chunk, &robot);
+    r.simulated += env.coordinates().time - before;
+    r.placing += robot.take_placed();
+    if (!up && robot.placing()) {
+      // Fell while placing: stood up, and placed again 20% lower (so placing ends).
+      ++r.placing_falls;
+      r.placing += env.coordinates().time - robot.began();
+      const double lower = 0.8 * robot.target();
+      pick_up();
+      place(lower);
+      continue;
+    }
     if (!up) {
       ++r.falls;
       remote.publish_fallen(env.coordinates(), env.coordinates().time);
       const auto rate = remote.wait_for_reset(o.reset_timeout_ms);
       if (!rate) break;
-      start_trial(*rate);
+      pick_up();
+      place(*rate);
       continue;
     }
-    if (const auto rate = remote.take_reset()) start_trial(*rate);
+    if (robot.placing()) continue;
+    if (const auto rate = remote.take_reset()) place(*rate);
   }
+  r.trials = robot.handed_over();
   r.stopped_by_learner = remote.stopped();
   return r;
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -18,6 +19,8 @@
 #include "gaitlab/bridge/learner_node.h"
 #include "gaitlab/bridge/sim_robot.h"
 #include "gaitlab_lcm/toddler_command_t.hpp"
+#include "gaitlab_lcm/toddler_reset_t.hpp"
+#include "gaitlab_lcm/toddler_state_t.hpp"
 
 namespace gaitlab::bridge {
 namespace {
@@ -61,8 +64,59 @@ TEST(Bridge, InProcessTheLearnerAnswersEveryEstimate) {
   EXPECT_EQ(s.stats.answered, s.stats.states);
   EXPECT_EQ(s.stats.stale, 0);
   EXPECT_EQ(s.stats.late, 0);
-  EXPECT_GE(s.robot.trials, 2);  // the learner's exploration resets reached the robot
+  EXPECT_GE(s.robot.trials, 2);  // the learner's exploration resets were placed
   EXPECT_EQ(s.stats.round_trip_us.size(), static_cast<std::size_t>(s.stats.answered));
+}
+
+// What the learner's side of the bus saw: every state and every reset request.
+struct BusRecord {
+  std::vector<gaitlab_lcm::toddler_state_t> states;
+  std::vector<double> requested;  // the reset requests' section roll rates [rad/s]
+  void on_state(const lcm::ReceiveBuffer*, const std::string&,
+                const gaitlab_lcm::toddler_state_t* m) {
+    states.push_back(*m);
+  }
+  void on_reset(const lcm::ReceiveBuffer*, const std::string&,
+                const gaitlab_lcm::toddler_reset_t* m) {
+    if (!m->stop) requested.push_back(m->roll_rate);
+  }
+};
+
+TEST(Bridge, EachTrialIsPlacedByTheRobotInSimulatedTimeNotTeleported) {
+  // Issue 13 item 4 on the bridge: the robot's clock runs on through every hand-over that
+  // follows no fall (a reset onto the section would restart it), the learner's first estimate of
+  // a trial is the placing controller's hand-over crossing (θ near 0, rising), and placing took
+  // simulated time.
+  LcmBus bus("memq://");
+  BusRecord record;
+  bus.lcm().subscribe(Channels{}.state(), &BusRecord::on_state, &record);
+  bus.lcm().subscribe(Channels{}.reset(), &BusRecord::on_reset, &record);
+  control::ToddlerLearner learner(learner_params());
+  LearnerNode node(bus, {}, learner);
+  w3::Environment env(w3::toddler_on_flat_ground(), w3::EnvironmentOptions{}, 1);
+  RemoteController remote(bus, {}, 1000);
+  const SimRobotOptions options;
+  const SimRobotResult r = run_sim_robot(
+      env, remote, options, [&] { return static_cast<std::int64_t>(node.costs().size()) >= 25; });
+  ASSERT_GE(r.trials, 3);
+  EXPECT_GT(r.placing, 0.5 * r.trials);  // at least half a second of placing per trial
+  EXPECT_LT(r.placing, r.simulated);
+  EXPECT_EQ(r.robot_time(options), r.simulated + r.pickups * options.placing.pickup_time);
+  EXPECT_EQ(r.pickups, r.falls + r.placing_falls);
+  int handovers = 0;
+  for (std::size_t k = 1; k < record.states.size(); ++k) {
+    const auto& before = record.states[k - 1];
+    const auto& first = record.states[k];
+    if (first.trial == before.trial) continue;
+    EXPECT_EQ(first.trial, before.trial + 1) << k;
+    EXPECT_LT(std::abs(first.roll), 0.05) << "trial " << first.trial;  // at the section
+    EXPECT_GT(first.roll_rate, 0) << "trial " << first.trial;
+    if (before.fallen) continue;  // stood up by a person: the clock restarts
+    EXPECT_GT(first.t, before.t + 0.5) << "trial " << first.trial;  // walked there
+    ++handovers;
+  }
+  EXPECT_GE(handovers, 1);
+  EXPECT_GE(record.requested.size(), static_cast<std::size_t>(r.trials - 1));
 }
 
 TEST(Bridge, InProcessSessionsAreDeterministic) {
