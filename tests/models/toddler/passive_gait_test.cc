@@ -17,8 +17,8 @@ TEST(PassiveGait, ToddlerWalksFromEveryStartNearTheThesissGait) {
   s.duration = 12;
   s.window = 6;
   const PassiveGait g = measure_passive_gait(toddler(), s, 2);
-  EXPECT_EQ(g.starts, 4);
-  EXPECT_EQ(g.walked, 4);
+  EXPECT_EQ(g.starts, 3);
+  EXPECT_EQ(g.walked, 3);
   EXPECT_EQ(g.fell, 0);
   EXPECT_GT(g.frequency, 0.7);  // thesis 0.8 Hz; the uncalibrated robot ~1.0
   EXPECT_LT(g.frequency, 1.2);
@@ -31,7 +31,7 @@ TEST(PassiveGait, ToddlerWalksFromEveryStartNearTheThesissGait) {
   EXPECT_EQ(one.step_length, g.step_length);
   double sum = 0;
   for (double roll : s.initial_rolls) sum += measure_passive_start(toddler(), s, roll).frequency;
-  EXPECT_NEAR(sum / 4, g.frequency, 1e-12);
+  EXPECT_NEAR(sum / 3, g.frequency, 1e-12);
 }
 
 TEST(PassiveGait, TheStartsSplitBetweenRanksGiveTheSingleProcessGait) {

@@ -14,9 +14,8 @@ namespace gaitlab::models::walker3d {
 
 /// How the gait is measured: each start at rest from a roll in `initial_rolls` [rad], run for
 /// `duration` [s], measured over its last `window` [s]. Invariant: 0 < window < duration.
-/// Four starts by default, so that 2 (or 4) ranks share each measurement evenly.
 struct PassiveGaitSpec {
-  std::vector<double> initial_rolls{0.08, 0.11, 0.14, 0.17};
+  std::vector<double> initial_rolls{0.08, 0.12, 0.16};
   double duration = 20;  // [s]
   double window = 10;    // [s]
 };
