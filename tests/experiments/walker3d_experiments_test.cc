@@ -1,5 +1,7 @@
 // fig4-10, fig5-2, fig5-3 and table5-7 end to end at small settings: their files are written,
 // animation.json holds the robot, and the numbers are in the expected places.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -57,8 +59,10 @@ TEST(Fig52, FeedForwardCycleAndAnimation) {
 TEST(Fig53, FeedbackTrajectoryAndThrustSweepAreWritten) {
   const auto m = run_experiment_quick(
       &run_fig5_3, "fig5-3",
-      "[trajectory]\nduration = 4.0\n[thrust_sweep]\nalphas = [0.0, 0.08]\nduration = 12.0\n",
-      {"trajectory.csv", "roll_filtered.csv", "animation.json", "thrust_sweep.csv"});
+      "[trajectory]\nduration = 4.0\n[thrust_sweep]\nalphas = [0.0, 0.08]\nduration = 12.0\n"
+      "[rate_map]\nstarts = 5\ncrossings = 4\nrate_max = 1.5\nbins = 6\n",
+      {"trajectory.csv", "roll_filtered.csv", "animation.json", "thrust_sweep.csv",
+       "rate_map.csv", "rate_map_steps.csv"});
   EXPECT_NE(m.find("cycle_roll_amplitude"), nullptr);
   ASSERT_NE(m.find("thrust_sweep_runs"), nullptr);
   EXPECT_EQ(m.find("thrust_sweep_runs")->value, 2);
@@ -70,6 +74,11 @@ TEST(Fig53, FeedbackTrajectoryAndThrustSweepAreWritten) {
   EXPECT_LT(m.find("thrust_0_final_section_roll_rate")->value, 0.5);
   EXPECT_EQ(m.find("thrust_sweep_walking")->thesis, std::optional<double>(2));
   EXPECT_EQ(m.find("thrust_sweep_rate_rises_with_alpha")->thesis, std::optional<double>(1));
+  // Without thrust, on flat ground, every cycle only loses energy: the section rate falls from
+  // every start, so the sampled map has no fixed point at all.
+  EXPECT_TRUE(std::isnan(m.find("rate_map_0_stable_rate")->value));
+  EXPECT_TRUE(std::isnan(m.find("rate_map_0_unstable_rate")->value));
+  EXPECT_EQ(m.find("rate_map_alphas_with_stable_gait")->thesis, std::optional<double>(2));
 }
 
 TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
