@@ -206,7 +206,10 @@ void rate_map(RunContext& ctx, const LimitCycleSetup& setup, const ThrustSweepSp
           {alpha, map.centres[b], map.mean_step[b], static_cast<double>(map.samples[b])});
     }
     double stable = kNaN, unstable = kNaN;
+    // Only above ω1: below it the machine never thrusts, so no fixed point there is its gait
+    // (sampled near zero, a dying rocking's last crossings can fake one).
     for (const auto& f : map.fixed_points) {
+      if (f.x <= gains.omega1) continue;
       if (f.stable) stable = f.x;  // the largest: the gait, above any threshold's
       if (!f.stable && std::isnan(unstable)) unstable = f.x;
     }
@@ -214,11 +217,11 @@ void rate_map(RunContext& ctx, const LimitCycleSetup& setup, const ThrustSweepSp
     const std::string key = "rate_map_" + std::to_string(a);
     m.add(key + "_stable_rate", stable, "rad/s").note =
         "α = " + short_number(alpha) +
-        ": the largest section roll rate where the sampled map's mean step r_{k+1} − r_k falls "
-        "through zero (NaN: none)";
+        ": the largest section roll rate above ω1 where the sampled map's mean step "
+        "r_{k+1} − r_k falls through zero (NaN: none)";
     m.add(key + "_unstable_rate", unstable, "rad/s").note =
-        "the lowest rate where the mean step rises through zero: the rocking grows above it "
-        "(NaN: none)";
+        "the lowest rate above ω1 where the mean step rises through zero: the rocking grows "
+        "above it (NaN: none)";
   }
   ctx.writer->write_csv("rate_map.csv", csv);
   ctx.writer->write_csv("rate_map_steps.csv", steps);
