@@ -87,6 +87,7 @@ Command add_sim_robot_command(CLI::App& parent) {
             j["trials"] = r.trials;
             j["falls"] = r.falls;
             j["placing_falls"] = r.placing_falls;
+            j["placing_timeouts"] = r.placing_timeouts;
             j["pickups"] = r.pickups;
             j["stopped_by_learner"] = r.stopped_by_learner;
             if (!f->stats.empty()) io::write_file_atomically(f->stats, j.dump(1) + "\n");

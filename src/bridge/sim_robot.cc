@@ -91,7 +91,19 @@ SimRobotResult run_sim_robot(w3::Environment& env, RemoteController& remote,
       place(*rate);
       continue;
     }
-    if (robot.placing()) continue;
+    if (robot.placing()) {
+      // A placing that makes no hand-over (a robot that does not rock) is given up, as in the
+      // learning sessions; the bus is looked at, so a learner's stop or new request is heard.
+      const double placing_for = env.coordinates().time - robot.began();
+      if (placing_for < 2 * o.placing.timeout) continue;
+      ++r.placing_timeouts;
+      r.placing += placing_for;
+      const double lower = 0.8 * robot.target();
+      const auto rate = remote.wait_for_reset(10);
+      pick_up();
+      place(rate ? *rate : lower);
+      continue;
+    }
     if (const auto rate = remote.take_reset()) place(*rate);
   }
   r.trials = robot.handed_over();

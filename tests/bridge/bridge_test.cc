@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <thread>
 
@@ -117,6 +118,39 @@ TEST(Bridge, EachTrialIsPlacedByTheRobotInSimulatedTimeNotTeleported) {
   }
   EXPECT_GE(handovers, 1);
   EXPECT_GE(record.requested.size(), static_cast<std::size_t>(r.trials - 1));
+}
+
+TEST(Bridge, APlacingThatNeverHandsOverIsGivenUpAndALearnersStopIsHeard) {
+  // With no kick the standing robot never rocks, so placing never reaches a crossing: each
+  // placing is given up after twice its timeout, the robot stood up and placed again, and the
+  // session ends at max_time. A learner's stop sent meanwhile ends it at the next give-up.
+  SimRobotOptions o;
+  o.placing.kick_amplitude = 0;
+  o.placing.timeout = 2;
+  o.max_time = 30;
+  {
+    LcmBus bus("memq://");
+    w3::Environment env(w3::toddler_on_flat_ground(), w3::EnvironmentOptions{}, 1);
+    RemoteController remote(bus, {}, 100);
+    const SimRobotResult r = run_sim_robot(env, remote, o);
+    EXPECT_EQ(r.trials, 0);
+    EXPECT_GE(r.placing_timeouts, 6);  // 30 s in placings of 4 s
+    EXPECT_EQ(r.pickups, r.placing_timeouts);
+    EXPECT_NEAR(r.simulated, 30, 0.5);
+    EXPECT_GE(r.placing, 4.0 * r.placing_timeouts);
+    EXPECT_LE(r.placing, 4.2 * r.placing_timeouts);
+    EXPECT_FALSE(r.stopped_by_learner);
+  }
+  LcmBus bus("memq://");
+  w3::Environment env(w3::toddler_on_flat_ground(), w3::EnvironmentOptions{}, 1);
+  RemoteController remote(bus, {}, 100);
+  gaitlab_lcm::toddler_reset_t stop{};
+  stop.stop = true;
+  bus.lcm().publish(Channels{}.reset(), &stop);
+  o.max_time = std::numeric_limits<double>::infinity();
+  const SimRobotResult r = run_sim_robot(env, remote, o);
+  EXPECT_TRUE(r.stopped_by_learner);
+  EXPECT_EQ(r.placing_timeouts, 1);
 }
 
 TEST(Bridge, InProcessSessionsAreDeterministic) {

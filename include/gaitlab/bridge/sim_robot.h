@@ -27,12 +27,14 @@ struct SimRobotOptions {
 
 /// What the session did on the robot's side.
 struct SimRobotResult {
-  double simulated = 0;   // [s], placing included
-  double placing = 0;     // [s] of it under the placing controller
-  int trials = 0;         // handed to the learner
-  int falls = 0;          // under the learner's commands
-  int placing_falls = 0;  // under the placing controller (each stood up and placed again)
-  int pickups = 0;        // a person stood the robot up (after either kind of fall)
+  double simulated = 0;      // [s], placing included
+  double placing = 0;        // [s] of it under the placing controller
+  int trials = 0;            // handed to the learner
+  int falls = 0;             // under the learner's commands
+  int placing_falls = 0;     // under the placing controller (each stood up and placed again)
+  int placing_timeouts = 0;  // placings not handed over within 2 × placing.timeout (each
+                             // stood up and placed again, after a look for the learner's word)
+  int pickups = 0;           // a person stood the robot up (after a fall or a timeout)
   bool stopped_by_learner = false;
   /// Robot time: simulated time plus the pickups' (pickup_time each) [s].
   double robot_time(const SimRobotOptions& o) const {
