@@ -61,8 +61,8 @@ TEST(Fig53, FeedbackTrajectoryAndThrustSweepAreWritten) {
       &run_fig5_3, "fig5-3",
       "[trajectory]\nduration = 4.0\n[thrust_sweep]\nalphas = [0.0, 0.08]\nduration = 12.0\n"
       "[rate_map]\nstarts = 5\ncrossings = 4\nrate_max = 1.5\nbins = 6\n",
-      {"trajectory.csv", "roll_filtered.csv", "animation.json", "thrust_sweep.csv",
-       "rate_map.csv", "rate_map_steps.csv"});
+      {"trajectory.csv", "roll_filtered.csv", "animation.json", "thrust_sweep.csv", "rate_map.csv",
+       "rate_map_steps.csv"});
   EXPECT_NE(m.find("cycle_roll_amplitude"), nullptr);
   ASSERT_NE(m.find("thrust_sweep_runs"), nullptr);
   EXPECT_EQ(m.find("thrust_sweep_runs")->value, 2);
