@@ -1,6 +1,7 @@
 #include "gaitlab/bridge/sim_robot.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace gaitlab::bridge {
 namespace {
@@ -66,6 +67,14 @@ SimRobotResult run_sim_robot(w3::Environment& env, RemoteController& remote,
     env.reset_controller_next_run();
     robot.place(env.coordinates().time, std::min(rate, o.placing.max_rate));
   };
+  // A placing that fell or timed out: its time counted, the robot stood up, and placed again at
+  // `rate`, or 20% lower than it aimed (so placing ends).
+  const auto place_again = [&](std::optional<double> rate) {
+    r.placing += env.coordinates().time - robot.began();
+    const double lower = 0.8 * robot.target();
+    pick_up();
+    place(rate.value_or(lower));
+  };
   env.reset(0, 0);
   place(o.initial_rate);
   while (!remote.stopped() && r.simulated < o.max_time && !(stop && stop())) {
@@ -74,12 +83,8 @@ SimRobotResult run_sim_robot(w3::Environment& env, RemoteController& remote,
     r.simulated += env.coordinates().time - before;
     r.placing += robot.take_placed();
     if (!up && robot.placing()) {
-      // Fell while placing: stood up, and placed again 20% lower (so placing ends).
       ++r.placing_falls;
-      r.placing += env.coordinates().time - robot.began();
-      const double lower = 0.8 * robot.target();
-      pick_up();
-      place(lower);
+      place_again(std::nullopt);
       continue;
     }
     if (!up) {
@@ -94,14 +99,9 @@ SimRobotResult run_sim_robot(w3::Environment& env, RemoteController& remote,
     if (robot.placing()) {
       // A placing that makes no hand-over (a robot that does not rock) is given up, as in the
       // learning sessions; the bus is looked at, so a learner's stop or new request is heard.
-      const double placing_for = env.coordinates().time - robot.began();
-      if (placing_for < 2 * o.placing.timeout) continue;
+      if (env.coordinates().time - robot.began() < 2 * o.placing.timeout) continue;
       ++r.placing_timeouts;
-      r.placing += placing_for;
-      const double lower = 0.8 * robot.target();
-      const auto rate = remote.wait_for_reset(10);
-      pick_up();
-      place(rate ? *rate : lower);
+      place_again(remote.wait_for_reset(10));
       continue;
     }
     if (const auto rate = remote.take_reset()) place(*rate);

@@ -63,8 +63,8 @@ struct MpiWorld {
   /// items this rank ran, ascending. Rank 0 keeps the count of items handed out, and the other
   /// ranks ask it for the next over point-to-point messages. Every MPI call stays on the calling
   /// (main) thread, which only passes messages and sleeps between polls (backing off from 50 µs
-  /// to 10 ms while nothing arrives); body runs on worker
-  /// threads and must not call MPI itself (MPI_THREAD_FUNNELED). A body's exception, or
+  /// to 10 ms while nothing arrives); body runs on worker threads and must not call MPI itself
+  /// (MPI_THREAD_FUNNELED). A body's exception, or
   /// an interrupt (util::request_interrupt), stops this rank's hand-out; the first is rethrown
   /// here once its workers have joined, and the program then stops the other ranks (mpi_abort).
   std::vector<std::size_t> share_items(std::size_t n, int threads,
