@@ -57,8 +57,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 # MuJoCo 2.2.2 for the 3D walkers: found by library and header, because Debian's CMake config
-# for it also demands OpenGL and qhull development files that gaitlab does not use. NLopt and
-# pagmo for policy search, OpenMPI for evaluation across machines.
+# for it also demands OpenGL and qhull development files that gaitlab does not use. pagmo
+# for policy search, OpenMPI for evaluation across machines; NLopt only for the tests, whose
+# Nelder–Mead the simplex is checked against (optimization/nelder_mead.h).
 find_library(GAITLAB_MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(GAITLAB_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 add_library(mujoco::mujoco UNKNOWN IMPORTED)
@@ -117,7 +118,7 @@ add_custom_target(gaitlab_version
 #   gaitlab_io            io/, and the readers and writers of a model folder (files named
 #                         *config.* or *outputs.*): core, toml++, nlohmann_json
 #   gaitlab_mujoco        mujoco/ and models/toddler/: core, io, MuJoCo
-#   gaitlab_optimization  optimization/ and parallel/mpi: core, io, NLopt, pagmo, MPI
+#   gaitlab_optimization  optimization/ and parallel/mpi: core, io, pagmo, MPI
 #   gaitlab_experiments   experiments/: all of the above
 #   gaitlab_report        report/: experiments
 #   gaitlab_bridge        bridge/: the LCM hardware bridge: mujoco, io, core, LCM
@@ -182,7 +183,7 @@ gaitlab_layer(gaitlab_io SOURCES ${GAITLAB_IO_SOURCES} ${GAITLAB_MODEL_IO_SOURCE
 gaitlab_layer(gaitlab_mujoco SOURCES ${GAITLAB_MUJOCO_SOURCES}
               DEPENDS gaitlab_io gaitlab_core mujoco::mujoco)
 gaitlab_layer(gaitlab_optimization SOURCES ${GAITLAB_OPTIMIZATION_SOURCES}
-              DEPENDS gaitlab_io gaitlab_core NLopt::nlopt Pagmo::pagmo MPI::MPI_CXX)
+              DEPENDS gaitlab_io gaitlab_core Pagmo::pagmo MPI::MPI_CXX)
 # The bridge's message types, generated from lcm/*.lcm into <build>/generated/gaitlab_lcm/.
 file(GLOB GAITLAB_LCM_TYPES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcm/*.lcm)
 set(GAITLAB_LCM_HEADERS "")

@@ -8,7 +8,7 @@ add_executable(gaitlab_tests ${GAITLAB_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/bench/f
                              ${CMAKE_SOURCE_DIR}/bench/fuzz/io_targets.cc)
 target_include_directories(gaitlab_tests PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(gaitlab_tests PRIVATE gaitlab_report gaitlab_experiments gaitlab_bridge GTest::gtest
-                                            GTest::gtest_main)
+                                            GTest::gtest_main NLopt::nlopt)
 target_compile_definitions(gaitlab_tests PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>"
                            GAITLAB_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/test-screenshots"
                            GAITLAB_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/bench/fuzz/corpus")

@@ -176,6 +176,9 @@ void run_hopper_search(io::Config& config, RunContext& ctx) {
         n_ic,
         [&](std::span<const double> w, std::size_t i) { return task.rollout(w, ics[i]).cost; },
         ctx.threads);
+    plan.options.next_candidates = [&J](std::span<const std::vector<double>> next) {
+      J.prefetch(next);
+    };
     const auto start = std::chrono::steady_clock::now();
     SearchResult r = optimization::minimize(J, w0, plan.options);
     const double seconds =

@@ -407,6 +407,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   };
   optimization::SampledObjective J(gait.initial_rolls.size(), cost, ctx.threads);
   options.seed = ctx.seed;
+  // The simplex names its next candidates: their starts run in the slots an evaluation's own
+  // starts leave idle (3 starts on 2 ranks), which changes no cost (issue 15).
+  options.next_candidates = [&J](std::span<const std::vector<double>> next) { J.prefetch(next); };
   // Each stage's checkpoint, for --resume; a completed fit removes them.
   const std::filesystem::path checkpoints = ctx.writer->destination().string() + ".checkpoint";
   options.checkpoint = checkpoints / "stage1.json";
@@ -465,6 +468,12 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   m.add("stage1_initial_cost", initial_cost).note =
       "mean over the starts of Σ ((measure − thesis)/tolerance)², the default robot";
   m.add("stage1_final_cost", r.best_cost);
+  // How the ranks and threads shared stage 1 (these two depend on their count).
+  m.add("parallel_stage1_starts_run", static_cast<double>(J.scenarios_run())).note =
+      "gait starts simulated in stage 1 over all ranks, with those run ahead in idle slots for "
+      "the simplex's next candidates";
+  m.add("parallel_stage1_starts_prefetched_used", static_cast<double>(J.prefetched_used())).note =
+      "of the starts run ahead, those a later evaluation used";
   m.add("stage1_replayed", static_cast<double>(r.replayed)).note =
       "evaluations answered from the checkpoint log (with --resume)";
   const auto report = [&](const std::string& key, double was, double now, const Target& t,

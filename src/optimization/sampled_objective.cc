@@ -1,5 +1,6 @@
 #include "gaitlab/optimization/sampled_objective.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -15,15 +16,69 @@ SampledObjective::SampledObjective(std::size_t scenarios, ScenarioCost cost, int
   if (!cost_) throw std::invalid_argument("SampledObjective: no cost function");
 }
 
+void SampledObjective::prefetch(std::span<const std::vector<double>> candidates) {
+  candidates_.assign(candidates.begin(), candidates.end());
+}
+
 double SampledObjective::operator()(std::span<const double> w) {
-  const parallel::Block block = parallel::block_of(n_, parallel::mpi_rank(), parallel::mpi_size());
-  mine_.assign(block.end - block.begin, 0.0);
-  parallel::parallel_for(mine_.size(), threads_,
-                         [&](std::size_t k) { mine_[k] = cost_(w, block.begin + k); });
-  last_costs_ = parallel::gather_blocks(mine_, n_);
-  double J = 0;
-  if (parallel::mpi_rank() == 0) J = ordered_mean(last_costs_);
+  // This point's entry (its prefetched scenarios, if any), then the candidates'; the others go.
+  const auto named = [&](const std::vector<double>& p) {
+    return std::equal(p.begin(), p.end(), w.begin(), w.end()) ||
+           std::find(candidates_.begin(), candidates_.end(), p) != candidates_.end();
+  };
+  std::erase_if(prefetched_, [&](const Prefetched& e) { return !named(e.w); });
+  const auto entry = [&](std::span<const double> p) -> Prefetched& {
+    for (Prefetched& e : prefetched_) {
+      if (std::equal(p.begin(), p.end(), e.w.begin(), e.w.end())) return e;
+    }
+    prefetched_.push_back(
+        {{p.begin(), p.end()}, std::vector<char>(n_, 0), std::vector<double>(n_)});
+    return prefetched_.back();
+  };
+  // The jobs: w's missing scenarios, then candidates' until the last round of slots is full.
+  struct Job {
+    std::size_t point, scenario;  // point: index into prefetched_
+  };
+  std::vector<Job> jobs;
+  const std::size_t here = &entry(w) - prefetched_.data();
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (!prefetched_[here].known[i]) jobs.push_back({here, i});
+  }
+  const std::size_t own = jobs.size();
+  prefetched_used_ += n_ - own;
+  const auto slots =
+      static_cast<std::size_t>(parallel::mpi_size()) * static_cast<std::size_t>(threads_);
+  std::size_t idle = own % slots == 0 ? 0 : slots - own % slots;
+  for (const auto& c : candidates_) {
+    if (idle == 0) break;
+    const std::size_t p = &entry(c) - prefetched_.data();
+    if (p == here) continue;
+    for (std::size_t i = 0; i < n_ && idle > 0; ++i) {
+      if (prefetched_[p].known[i]) continue;
+      jobs.push_back({p, i});
+      prefetched_[p].known[i] = 1;
+      --idle;
+    }
+  }
+  const parallel::Block block =
+      parallel::block_of(jobs.size(), parallel::mpi_rank(), parallel::mpi_size());
+  mine_.assign(block.size(), 0.0);
+  parallel::parallel_for(mine_.size(), threads_, [&](std::size_t k) {
+    const Job& j = jobs[block.begin + k];
+    mine_[k] = cost_(prefetched_[j.point].w, j.scenario);
+  });
+  const std::vector<double> all = parallel::gather_blocks(mine_, jobs.size());
+  scenarios_run_ += jobs.size();
   ++evaluations_;
+  double J = 0;
+  if (parallel::mpi_rank() == 0) {
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      prefetched_[jobs[k].point].cost[jobs[k].scenario] = all[k];
+    }
+    last_costs_ = prefetched_[here].cost;
+    J = ordered_mean(last_costs_);
+  }
+  prefetched_.erase(prefetched_.begin() + static_cast<std::ptrdiff_t>(here));
   return parallel::broadcast(J);
 }
 

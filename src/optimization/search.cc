@@ -11,13 +11,13 @@
 #include <utility>
 
 #include <nlohmann/json.hpp>
-#include <nlopt.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
 #include "gaitlab/io/json_numbers.h"
 #include "gaitlab/io/results.h"
+#include "gaitlab/optimization/nelder_mead.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/fnv1a.h"
 #include "gaitlab/util/interrupt.h"
@@ -166,39 +166,10 @@ class Recorder {
   SearchResult result_;
 };
 
-/// Any exception from an evaluation, carried across NLopt (which swallows them) and rethrown.
-struct SimplexData {
-  Recorder* recorder;
-  std::exception_ptr error;
-  bool interrupted = false;
-};
-
-double simplex_objective(unsigned n, const double* x, double*, void* data) {
-  auto* d = static_cast<SimplexData*>(data);
-  try {
-    return (*d->recorder)(std::span<const double>(x, n));
-  } catch (const Interrupted&) {
-    d->interrupted = true;
-  } catch (...) {
-    d->error = std::current_exception();
-  }
-  throw nlopt::forced_stop();
-}
-
-void run_simplex(Recorder& rec, std::vector<double> w, const SearchOptions& o) {
-  nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(w.size()));
-  SimplexData data{&rec, nullptr};
-  opt.set_min_objective(&simplex_objective, &data);
-  opt.set_maxeval(static_cast<int>(std::min<std::uint64_t>(o.max_evaluations, 2'000'000'000)));
-  opt.set_initial_step(o.step);
-  double f = 0;
-  try {
-    opt.optimize(w, f);
-  } catch (const nlopt::forced_stop&) {
-  } catch (const nlopt::roundoff_limited&) {
-  }
-  if (data.error) std::rethrow_exception(data.error);
-  if (data.interrupted) throw Interrupted{};
+/// The downhill simplex (NLopt's Nelder–Mead, step for step: optimization/nelder_mead.h).
+void run_simplex(Recorder& rec, const std::vector<double>& w, const SearchOptions& o) {
+  nelder_mead([&rec](std::span<const double> x) { return rec(x); }, w, o.step, o.max_evaluations,
+              o.next_candidates);
 }
 
 /// Width of the box pagmo's CMA-ES is given. pagmo needs finite bounds and scales its step

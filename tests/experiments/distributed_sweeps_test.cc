@@ -53,7 +53,8 @@ std::string two_hosts(const std::string& config, const fs::path& out,
 }
 
 /// Expects the two run folders to hold the same data files (every .csv and weights*.json) and
-/// the same metrics but for wall times and the rank count; returns how many files matched.
+/// the same metrics but for wall times, the rank count and the metrics named parallel_* (how the
+/// work was shared); returns how many files matched.
 int expect_same_results(const fs::path& a, const fs::path& b) {
   int files = 0;
   for (const auto& e : fs::directory_iterator(a)) {
@@ -70,7 +71,10 @@ int expect_same_results(const fs::path& a, const fs::path& b) {
   const auto ma = nlohmann::json::parse(read_file(a / "metrics.json"))["metrics"];
   const auto mb = nlohmann::json::parse(read_file(b / "metrics.json"))["metrics"];
   for (const auto& [key, metric] : ma.items()) {
-    if (key.find("wall_time") != std::string::npos || key == "mpi_ranks") continue;
+    if (key.find("wall_time") != std::string::npos || key == "mpi_ranks" ||
+        key.starts_with("parallel_")) {
+      continue;
+    }
     if (!mb.contains(key)) {
       ADD_FAILURE() << "metric " << key << " is missing from " << b;
       continue;
@@ -154,16 +158,17 @@ TEST(DistributedSweeps, Fig410TrialsBasinAndBootstrapFromTwoRanksAreTheSinglePro
 
 TEST(DistributedSweeps, CalibrationFromTwoRanksIsTheSingleProcessCalibration) {
   // Stage 1's starts and each of stage 2's evaluations (its trials, releases and gait starts)
-  // split between the ranks: the same search, parameters and residuals.
-  // A smaller fit than --quick's: 2 gait starts, 6 + 9 evaluations of short runs.
+  // split between the ranks: the same search, parameters and residuals. With 3 starts on 2
+  // ranks, stage 1 runs starts of the simplex's next candidates in the idle slot.
+  // A smaller fit than --quick's: 3 gait starts, 12 + 9 evaluations of short runs.
   expect_same_from_two_ranks("toddler-calibrate", 3, R"(experiment = "toddler-calibrate"
 seed = 2
 [gait]
 duration = 6.0
 window = 3.0
-initial_rolls = [0.1, 0.14]
+initial_rolls = [0.1, 0.12, 0.14]
 [stage1]
-evaluations = 6
+evaluations = 12
 [stage2]
 evaluations = 9
 trials = 3

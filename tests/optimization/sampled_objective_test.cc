@@ -3,10 +3,13 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "gaitlab/optimization/search.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/random.h"
 
@@ -59,6 +62,59 @@ TEST(SampledObjective, CountsEvaluationsAndSimulations) {
   EXPECT_EQ(J.evaluations(), 2u);
   EXPECT_EQ(J.simulations(), 24u);
   EXPECT_EQ(calls.load(), 24);
+}
+
+TEST(SampledObjective, PrefetchFillsTheIdleSlotsAndChangesNoCost) {
+  // 3 scenarios on 2 threads leave one slot idle: it runs the first candidate's scenario 0.
+  std::atomic<int> calls{0};
+  const auto counted = [&](std::span<const double> w, std::size_t i) {
+    ++calls;
+    return scenario_cost(w, i);
+  };
+  SampledObjective J(3, counted, 2), plain(3, scenario_cost, 2);
+  const std::vector<double> a{0.1, 0.2}, b{0.4, -0.3}, c{1.5, 0.0};
+  const std::vector<std::vector<double>> next{b, c};
+  J.prefetch(next);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(J(a)), std::bit_cast<std::uint64_t>(plain(a)));
+  EXPECT_EQ(calls.load(), 4);
+  EXPECT_EQ(J.scenarios_run(), 4u);
+  // b's other two scenarios fill both slots: nothing is prefetched, one prefetched cost is used.
+  J.prefetch(next);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(J(b)), std::bit_cast<std::uint64_t>(plain(b)));
+  EXPECT_EQ(J.last_costs(), plain.last_costs());
+  EXPECT_EQ(calls.load(), 6);
+  EXPECT_EQ(J.prefetched_used(), 1u);
+  // A point never named is evaluated as before, and a candidate no longer named is dropped.
+  J.prefetch({});
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(J(c)), std::bit_cast<std::uint64_t>(plain(c)));
+  EXPECT_EQ(J.scenarios_run(), 9u);
+  EXPECT_EQ(J.evaluations(), 3u);
+  EXPECT_EQ(J.simulations(), 9u);
+}
+
+TEST(SampledObjective, ASimplexThatPrefetchesTakesTheSameStepsInFewerRounds) {
+  // Rounds of 3 scenarios on 2 threads: without prefetch every evaluation takes 2; with it, the
+  // idle slot runs ahead and about a third of the rounds go (toddler-calibrate's stage 1).
+  const auto search = [](bool prefetch) {
+    auto J = std::make_shared<SampledObjective>(3, scenario_cost, 2);
+    SearchOptions o;
+    o.method = Method::kSimplex;
+    o.max_evaluations = 400;
+    o.step = 0.4;
+    if (prefetch) {
+      o.next_candidates = [J](std::span<const std::vector<double>> next) { J->prefetch(next); };
+    }
+    const auto r =
+        minimize([J](std::span<const double> w) { return (*J)(w); }, {0.3, -0.2, 0.8, 0.1}, o);
+    return std::pair{r, J->scenarios_run() - J->prefetched_used()};
+  };
+  const auto [with, own_with] = search(true);
+  const auto [without, own_without] = search(false);
+  EXPECT_EQ(with.costs, without.costs);
+  EXPECT_EQ(with.best_w, without.best_w);
+  EXPECT_EQ(own_without, 3u * 400u);
+  // Evaluations that found a prefetched scenario ran only 2 of their own: one round, not two.
+  EXPECT_LT(double(own_with), 0.95 * double(own_without));
 }
 
 TEST(SampledObjective, RejectsAnEmptySampleOrNoThreads) {

@@ -7,6 +7,12 @@
 /// parallel/mpi.h) and, within a rank, across threads (parallel/parallel_for.h). Each scenario's
 /// cost is computed independently into its own slot; rank 0 gathers them and sums them in index
 /// order, then broadcasts J, so the same w gives the bit-identical J at any thread and rank count.
+///
+/// A search that knows what it may ask next (nelder_mead's candidates) can say so with
+/// prefetch(): the next evaluation then fills the slots its own scenarios leave idle (when n is
+/// not a multiple of ranks × threads) with scenarios of those points, and keeps their costs for
+/// the evaluation that asks for one of them. J does not change: each scenario's cost depends on
+/// (w, i) alone, and J sums a point's n costs in index order wherever they were computed.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -29,6 +35,10 @@ class SampledObjective {
   /// w in the same order. A non-finite scenario cost makes J non-finite (it is not hidden).
   double operator()(std::span<const double> w);
 
+  /// Names the points the search may evaluate after the next call, the likeliest first (the
+  /// same on every rank). Costs kept for points no longer named are dropped.
+  void prefetch(std::span<const std::vector<double>> candidates);
+
   /// The per-scenario costs of the last evaluation, in index order (on rank 0 only; empty on
   /// the others).
   const std::vector<double>& last_costs() const { return last_costs_; }
@@ -38,14 +48,27 @@ class SampledObjective {
   std::uint64_t evaluations() const { return evaluations_; }
   /// Simulations so far, over all ranks: evaluations × scenarios.
   std::uint64_t simulations() const { return evaluations_ * n_; }
+  /// Scenarios run so far, over all ranks: those of the evaluations not prefetched, plus every
+  /// prefetched one (used or not).
+  std::uint64_t scenarios_run() const { return scenarios_run_; }
+  /// Of those, the prefetched scenarios a later evaluation used.
+  std::uint64_t prefetched_used() const { return prefetched_used_; }
 
  private:
   std::size_t n_;
   ScenarioCost cost_;
   int threads_;
-  std::uint64_t evaluations_ = 0;
+  std::uint64_t evaluations_ = 0, scenarios_run_ = 0, prefetched_used_ = 0;
   std::vector<double> mine_;
   std::vector<double> last_costs_;
+  /// A point's scenarios run ahead: which (the same on every rank) and their costs (rank 0).
+  struct Prefetched {
+    std::vector<double> w;
+    std::vector<char> known;
+    std::vector<double> cost;
+  };
+  std::vector<Prefetched> prefetched_;
+  std::vector<std::vector<double>> candidates_;
 };
 
 /// The mean of `costs` summed in index order (the reduction every evaluation uses).

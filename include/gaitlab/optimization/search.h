@@ -3,7 +3,8 @@
 /// the downhill simplex; CMA-ES and a stochastic-gradient method are the comparison beyond the
 /// thesis), with atomic checkpoints and an exact resume.
 ///
-/// Methods: the downhill simplex (NLopt's Nelder–Mead), CMA-ES (pagmo's), and SPSA gradient
+/// Methods: the downhill simplex (NLopt's Nelder–Mead, rewritten step for step so that it names
+/// its next candidates: optimization/nelder_mead.h), CMA-ES (pagmo's), and SPSA gradient
 /// estimates (Spall 1992) followed by Adam steps (Kingma & Ba 2015), written here in a few lines
 /// because neither library has a stochastic-gradient method.
 ///
@@ -27,6 +28,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "gaitlab/optimization/nelder_mead.h"
 
 namespace gaitlab::optimization {
 
@@ -52,6 +55,9 @@ struct SearchOptions {
   std::uint64_t checkpoint_every = 50;  // evaluations between checkpoints, >= 1
   bool resume = false;           // continue from `checkpoint` if it exists (else start afresh)
   std::uint64_t stop_after = 0;  // stop as if killed after this many evaluations; 0: never
+  /// The simplex only: told before each evaluation the points it may evaluate after it (give
+  /// them to SampledObjective::prefetch). Changes no cost and no step of the search.
+  NextCandidates next_candidates;
   /// Called on every rank after each evaluation with the evaluations so far (for progress).
   std::function<void(std::uint64_t)> on_evaluation;
 };
