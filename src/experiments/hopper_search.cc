@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -180,7 +181,7 @@ void run_hopper_search(io::Config& config, RunContext& ctx) {
       J.prefetch(next);
     };
     const auto start = std::chrono::steady_clock::now();
-    SearchResult r = optimization::minimize(J, w0, plan.options);
+    SearchResult r = optimization::minimize(std::ref(J), w0, plan.options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (r.interrupted) {

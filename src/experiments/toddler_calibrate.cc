@@ -417,7 +417,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   io::Progress progress("toddler-calibrate stage 1", options.max_evaluations);
   options.on_evaluation = [&](std::uint64_t) { progress.advance(); };
   const double initial_cost = J(z0);
-  const optimization::SearchResult r = optimization::minimize(J, z0, options);
+  const optimization::SearchResult r = optimization::minimize(std::ref(J), z0, options);
   if (r.interrupted) {
     throw std::runtime_error(
         "toddler-calibrate: stopped after " + std::to_string(r.evaluations) +

@@ -6,6 +6,7 @@
 // veth pair, the ranks talking over TCP), a hopper-search, fig4-6 and fig5-4 do too.
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <string>
 
@@ -89,9 +90,11 @@ bool have_mpirun() { return run_command("command -v mpirun").exit_code == 0; }
 /// Runs the committed `experiment` with --quick (or `config_text`, when given, as is) in one
 /// process and on 2 ranks; expects the same results (at least `files` data files), and only
 /// rank 0's folder written beside the single process's. (Rank 1's scratch folder in the temp folder
-/// is not checked here: other MPI tests may be running at the same time.)
-void expect_same_from_two_ranks(const std::string& experiment, int files,
-                                const std::string& config_text = "") {
+/// is not checked here: other MPI tests may be running at the same time.) `also`, when given,
+/// then looks at both run folders.
+void expect_same_from_two_ranks(
+    const std::string& experiment, int files, const std::string& config_text = "",
+    const std::function<void(const fs::path& one, const fs::path& two)>& also = {}) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun is not installed (Debian package openmpi-bin)";
   TempDir dir;
   std::string config = committed(experiment), extra = "--quick";
@@ -106,6 +109,7 @@ void expect_same_from_two_ranks(const std::string& experiment, int files,
   const auto two = run_command(two_ranks(config, dir.path() / "two", extra));
   ASSERT_EQ(two.exit_code, 0) << two.output;
   EXPECT_GE(expect_same_results(dir.path() / "one", dir.path() / "two"), files);
+  if (also) also(dir.path() / "one", dir.path() / "two");
   std::set<std::string> left;
   for (const auto& e : fs::directory_iterator(dir.path()))
     left.insert(e.path().filename().string());
@@ -161,7 +165,8 @@ TEST(DistributedSweeps, CalibrationFromTwoRanksIsTheSingleProcessCalibration) {
   // split between the ranks: the same search, parameters and residuals. With 3 starts on 2
   // ranks, stage 1 runs starts of the simplex's next candidates in the idle slot.
   // A smaller fit than --quick's: 3 gait starts, 12 + 9 evaluations of short runs.
-  expect_same_from_two_ranks("toddler-calibrate", 3, R"(experiment = "toddler-calibrate"
+  expect_same_from_two_ranks(
+      "toddler-calibrate", 3, R"(experiment = "toddler-calibrate"
 seed = 2
 [gait]
 duration = 6.0
@@ -174,7 +179,16 @@ evaluations = 9
 trials = 3
 duration = 5.0
 rest_duration = 6.0
-)");
+)",
+      [](const fs::path& one, const fs::path& two) {
+        const auto used = [](const fs::path& run) {
+          return nlohmann::json::parse(read_file(
+              run / "metrics.json"))["metrics"]["parallel_stage1_starts_prefetched_used"]["value"]
+              .get<double>();
+        };
+        EXPECT_EQ(used(one), 0);  // one slot: nothing is idle
+        EXPECT_GT(used(two), 0);
+      });
 }
 
 /// Runs `config` in one process and across two hosts; skips where two hosts cannot be made.

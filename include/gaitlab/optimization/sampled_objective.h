@@ -30,6 +30,10 @@ class SampledObjective {
 
   /// `scenarios` >= 1 and `threads` >= 1 per rank; throws std::invalid_argument otherwise.
   SampledObjective(std::size_t scenarios, ScenarioCost cost, int threads);
+  /// Not copied: a search holds it by reference (std::ref), so that what prefetch() names
+  /// reaches the object that evaluates.
+  SampledObjective(const SampledObjective&) = delete;
+  SampledObjective& operator=(const SampledObjective&) = delete;
 
   /// J(w), identical on every rank. Collective under MPI: every rank must call it with the same
   /// w in the same order. A non-finite scenario cost makes J non-finite (it is not hidden).
