@@ -90,7 +90,8 @@ Command add_run_command(CLI::App& parent) {
   add_run_flags(*cmd, args->flags);
   cmd->add_flag("--resume", args->resume,
                 "Continue an interrupted or killed run from its checkpoints (the experiments "
-                "that write them: hopper-search, fig5-4, toddler-adaptation); the result equals "
+                "that write them: hopper-search, fig5-4, toddler-adaptation, toddler-calibrate, "
+                "toddler-sensitivity); the result equals "
                 "an uninterrupted run's");
   cmd->add_flag("--check", args->check,
                 "Only validate FILE: read and range-check every key, reject unknown ones, and "

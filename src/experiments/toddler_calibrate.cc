@@ -271,8 +271,9 @@ struct LossMeasures {
 
 // One stage-2 evaluation's simulations as one job (issue 15 item 4): the gait's starts, the two
 // releases at rest, the passive trials down the ramp and the feedback trials on flat ground,
-// shared between the ranks and their threads, each in the stream it had when they ran as
-// separate batches, so the measures do not depend on the split.
+// each in the stream it had when they ran as separate batches, so the measures do not depend on
+// the split. The ranks take them one at a time (parallel::shared_map), longest first: a fall
+// ends a trial early, so fixed shares would leave one rank waiting.
 LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOptions& env,
                             const LossSpec& s, const LossTargets& t,
                             const w3::PassiveGaitSpec& gait,
@@ -309,7 +310,7 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
     return w3::trial_to_row(
         w3::run_trial(flat, env, trials, feedback_controller, seed, 3000000, k - first_feedback));
   };
-  const auto rows = parallel::distributed_map(
+  const auto rows = parallel::shared_map(
       first_feedback + n_trials, threads, job, [](std::size_t) {}, parallel::MpiWorld{});
 
   LossMeasures out;
