@@ -66,8 +66,11 @@ TEST_P(EveryExperiment, QuickRunOfTheCommittedTomlIsTheSameAtOneAndTwoThreads) {
     const auto& [name, a] = one.metrics.items()[i];
     const auto& [name2, b] = two.metrics.items()[i];
     ASSERT_EQ(name, name2);
-    // The run's own clock: wall times and rates.
-    if (name.starts_with("wall_time") || name.ends_with("_per_second")) continue;
+    // The run's own clock (wall times and rates) and how its work was shared (parallel_*).
+    if (name.starts_with("wall_time") || name.ends_with("_per_second") ||
+        name.starts_with("parallel_")) {
+      continue;
+    }
     EXPECT_TRUE(same(a.value, b.value)) << e.name << ": " << name << " " << a.value << " at 1 "
                                         << "thread, " << b.value << " at 2";
   }
