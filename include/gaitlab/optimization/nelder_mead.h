@@ -3,7 +3,8 @@
 /// LN_NELDERMEAD without bounds or tolerances (nldrmd.c: reflection 1, expansion 2, contraction
 /// and shrink 1/2, the simplex ordered by cost and then by vertex slot, the contraction inside
 /// when the reflected point is no better than the worst), so a search gives the same points and
-/// costs as NLopt's (tests/optimization/nelder_mead_test.cc compares them).
+/// costs as NLopt's (tests/optimization/nelder_mead_test.cc compares them). A NaN cost, which
+/// NLopt's tree cannot order, is ordered here by its slot alone.
 ///
 /// Written here rather than called from NLopt because NLopt asks for one point at a time and keeps
 /// its simplex to itself: this one names, before each evaluation, the points it may ask for
