@@ -1,6 +1,7 @@
 #include "gaitlab/optimization/sampled_objective.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -8,6 +9,15 @@
 #include "gaitlab/parallel/parallel_for.h"
 
 namespace gaitlab::optimization {
+
+namespace {
+
+/// The same point, bit for bit (0.0 and −0.0 differ: a cost may tell them apart).
+bool same_point(std::span<const double> a, std::span<const double> b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size_bytes()) == 0;
+}
+
+}  // namespace
 
 SampledObjective::SampledObjective(std::size_t scenarios, ScenarioCost cost, int threads)
     : n_(scenarios), cost_(std::move(cost)), threads_(threads) {
@@ -23,13 +33,13 @@ void SampledObjective::prefetch(std::span<const std::vector<double>> candidates)
 double SampledObjective::operator()(std::span<const double> w) {
   // This point's entry (its prefetched scenarios, if any), then the candidates'; the others go.
   const auto named = [&](const std::vector<double>& p) {
-    return std::equal(p.begin(), p.end(), w.begin(), w.end()) ||
-           std::find(candidates_.begin(), candidates_.end(), p) != candidates_.end();
+    return same_point(p, w) || std::any_of(candidates_.begin(), candidates_.end(),
+                                           [&](const auto& c) { return same_point(p, c); });
   };
   std::erase_if(prefetched_, [&](const Prefetched& e) { return !named(e.w); });
   const auto entry = [&](std::span<const double> p) -> Prefetched& {
     for (Prefetched& e : prefetched_) {
-      if (std::equal(p.begin(), p.end(), e.w.begin(), e.w.end())) return e;
+      if (same_point(p, e.w)) return e;
     }
     prefetched_.push_back(
         {{p.begin(), p.end()}, std::vector<char>(n_, 0), std::vector<double>(n_)});

@@ -90,6 +90,13 @@ TEST(SampledObjective, PrefetchFillsTheIdleSlotsAndChangesNoCost) {
   EXPECT_EQ(J.scenarios_run(), 9u);
   EXPECT_EQ(J.evaluations(), 3u);
   EXPECT_EQ(J.simulations(), 9u);
+  // Points are matched bit for bit: −0.0 run ahead is not 0.0 asked for.
+  const std::vector<double> zero{0.0, 1.0}, negative_zero{-0.0, 1.0};
+  J.prefetch(std::vector<std::vector<double>>{negative_zero});
+  J(a);
+  J.prefetch({});
+  J(zero);
+  EXPECT_EQ(J.prefetched_used(), 1u);
 }
 
 TEST(SampledObjective, ASimplexThatPrefetchesTakesTheSameStepsInFewerRounds) {
