@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -177,11 +176,8 @@ void run_hopper_search(io::Config& config, RunContext& ctx) {
         n_ic,
         [&](std::span<const double> w, std::size_t i) { return task.rollout(w, ics[i]).cost; },
         ctx.threads);
-    plan.options.next_candidates = [&J](std::span<const std::vector<double>> next) {
-      J.prefetch(next);
-    };
     const auto start = std::chrono::steady_clock::now();
-    SearchResult r = optimization::minimize(std::ref(J), w0, plan.options);
+    SearchResult r = optimization::minimize(J, w0, plan.options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (r.interrupted) {

@@ -408,9 +408,6 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   };
   optimization::SampledObjective J(gait.initial_rolls.size(), cost, ctx.threads);
   options.seed = ctx.seed;
-  // The simplex names its next candidates: their starts run in the slots an evaluation's own
-  // starts leave idle (3 starts on 2 ranks), which changes no cost (issue 15).
-  options.next_candidates = [&J](std::span<const std::vector<double>> next) { J.prefetch(next); };
   // Each stage's checkpoint, for --resume; a completed fit removes them.
   const std::filesystem::path checkpoints = ctx.writer->destination().string() + ".checkpoint";
   options.checkpoint = checkpoints / "stage1.json";
@@ -418,7 +415,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   io::Progress progress("toddler-calibrate stage 1", options.max_evaluations);
   options.on_evaluation = [&](std::uint64_t) { progress.advance(); };
   const double initial_cost = J(z0);
-  const optimization::SearchResult r = optimization::minimize(std::ref(J), z0, options);
+  const optimization::SearchResult r = optimization::minimize(J, z0, options);
   if (r.interrupted) {
     throw std::runtime_error(
         "toddler-calibrate: stopped after " + std::to_string(r.evaluations) +

@@ -294,6 +294,11 @@ SearchResult minimize(const Objective& J, std::vector<double> w0, const SearchOp
   return rec.take();
 }
 
+SearchResult minimize(SampledObjective& J, std::vector<double> w0, SearchOptions options) {
+  options.next_candidates = [&J](std::span<const std::vector<double>> next) { J.prefetch(next); };
+  return minimize([&J](std::span<const double> w) { return J(w); }, std::move(w0), options);
+}
+
 SearchReplay read_search_checkpoint(std::string_view text, const SearchOptions& options,
                                     std::span<const double> w0, const std::string& source) {
   return read_checkpoint_text(text, settings_of(options, w0), source);

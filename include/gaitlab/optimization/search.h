@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "gaitlab/optimization/nelder_mead.h"
+#include "gaitlab/optimization/sampled_objective.h"
 
 namespace gaitlab::optimization {
 
@@ -81,6 +82,10 @@ using Objective = std::function<double(std::span<const double>)>;
 /// unreadable checkpoint, one written by a search with other settings, or a replay that does not
 /// retrace the log; exceptions from J propagate.
 SearchResult minimize(const Objective& J, std::vector<double> w0, const SearchOptions& options);
+
+/// minimize over a sampled objective, held by reference, with the simplex's next candidates
+/// given to J.prefetch (any next_candidates of `options` is replaced).
+SearchResult minimize(SampledObjective& J, std::vector<double> w0, SearchOptions options);
 
 /// The evaluation log of a search checkpoint: the cost and the point hash of every evaluation,
 /// in order (what a resumed search replays).
