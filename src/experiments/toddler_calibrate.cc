@@ -260,6 +260,7 @@ struct LossSpec {
   int skip = 2;                  // first crossings left out of the fit
   double passive_slope = 0.027;  // [rad] (Table 5.7's passive row, Fig. 4-10)
   double rest_duration = 20;     // [s] of each release at rest
+  int profile_points = 6;        // per loss, across its range, for the profile after the fit
 };
 
 struct LossMeasures {
@@ -353,6 +354,49 @@ double loss_cost(const LossMeasures& m, const Targets& g, const LossTargets& t) 
   c += (m.stands ? 0 : 4) + (m.walks ? 0 : 4);
   return c + gait_cost(m.gait, g);
 }
+
+// One point of stage 2's profile: a loss at `value`, the other losses at the fit.
+struct ProfilePoint {
+  std::size_t parameter = 0;  // index into kStage2
+  double value = 0;           // in the parameter's unit
+  bool fitted = false;        // the fit itself
+  double cost = 0;
+  LossMeasures measures;
+};
+
+// Stage 2's own uncertainty, and the trade-off its targets leave (issue 13): its cost along each
+// loss over the whole range (`points` evenly spaced, ends included, and the fit), the other
+// losses held at the fit, on the same trials as the fit (common random numbers). A flat profile
+// says the targets leave that loss free; a point below the fit's cost says CMA-ES stopped short
+// along it; the fewest feedback failures on any profile say whether one loss in its range could
+// meet that target with the others as fitted.
+std::vector<ProfilePoint> stage2_profile(
+    const w3::Params& fitted, const w3::Params& base, const LossMeasures& at_fit, double fit_cost,
+    int points, const std::function<LossMeasures(const w3::Params&)>& measure,
+    const std::function<double(const LossMeasures&)>& cost, io::Progress& progress) {
+  std::vector<ProfilePoint> out;
+  for (std::size_t i = 0; i < kStage2.size(); ++i) {
+    const FreeParameter& f = kStage2[i];
+    const double v_fit = f.get(fitted, base);
+    bool fit_placed = false;
+    for (int j = 0; j < points; ++j) {
+      const double v = f.lo + (f.hi - f.lo) * j / (points - 1);
+      if (!fit_placed && v >= v_fit) {
+        out.push_back({i, v_fit, true, fit_cost, at_fit});
+        fit_placed = true;
+        if (v == v_fit) continue;
+      }
+      w3::Params p = fitted;
+      f.set(p, v, base);
+      ProfilePoint point{i, v, false, 0, measure(p)};
+      point.cost = cost(point.measures);
+      out.push_back(point);
+      progress.advance();
+    }
+    if (!fit_placed) out.push_back({i, v_fit, true, fit_cost, at_fit});
+  }
+  return out;
+}
 }  // namespace
 
 void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
@@ -392,6 +436,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   loss.passive_slope =
       stage2.number("passive_slope", loss.passive_slope, io::Range::open(-0.2, 0.2));
   loss.rest_duration = stage2.number("rest_duration", loss.rest_duration, io::Range::open(5, 1e3));
+  loss.profile_points =
+      static_cast<int>(stage2.integer("profile_points", loss.profile_points, 2, 100));
   optimization::SearchOptions options2 =
       read_search(stage2, optimization::Method::kCmaes, 64, 0.5, 8);
   const w3::EnvironmentOptions env =
@@ -429,11 +475,12 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   const Identifiability id = stage1_identifiability(base, r.best_w, gait, targets, ctx.threads);
   std::vector<double> z2;
   for (const auto& f : kStage2) z2.push_back(from_range(f, f.get(geometry, base)));
+  const auto measure = [&](const w3::Params& p) {
+    return measure_losses(p, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads);
+  };
+  const auto cost2 = [&](const LossMeasures& m) { return loss_cost(m, targets, loss_targets); };
   const optimization::Objective J2 = [&](std::span<const double> z) {
-    const w3::Params p = robot_at(geometry, kStage2, z);
-    return loss_cost(
-        measure_losses(p, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads), targets,
-        loss_targets);
+    return cost2(measure(robot_at(geometry, kStage2, z)));
   };
   options2.seed = splitmix64(ctx.seed ^ 0x57a6e2ULL);
   options2.checkpoint = checkpoints / "stage2.json";
@@ -441,9 +488,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   options2.stop_after = options.stop_after > r.evaluations ? options.stop_after - r.evaluations : 0;
   io::Progress progress2("toddler-calibrate stage 2", options2.max_evaluations);
   options2.on_evaluation = [&](std::uint64_t) { progress2.advance(); };
-  const LossMeasures losses_before =
-      measure_losses(geometry, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads);
-  const double initial_cost2 = loss_cost(losses_before, targets, loss_targets);
+  const LossMeasures losses_before = measure(geometry);
+  const double initial_cost2 = cost2(losses_before);
   const optimization::SearchResult r2 = optimization::minimize(J2, z2, options2);
   if (r2.interrupted) {
     throw std::runtime_error("toddler-calibrate: stopped in stage 2 after " +
@@ -454,8 +500,12 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
 
   // The fitted robot, its gait measured on every start, and each target's residual.
   const w3::Params fitted = robot_at(geometry, kStage2, r2.best_w);
-  const LossMeasures losses_after =
-      measure_losses(fitted, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads);
+  const LossMeasures losses_after = measure(fitted);
+  io::Progress progress3("toddler-calibrate stage 2 profile",
+                         kStage2.size() * static_cast<std::size_t>(loss.profile_points));
+  const std::vector<ProfilePoint> profile =
+      stage2_profile(fitted, base, losses_after, cost2(losses_after), loss.profile_points, measure,
+                     cost2, progress3);
   const w3::PassiveGait before =
       w3::measure_passive_gait(base, gait, ctx.threads, parallel::MpiWorld{});
   const w3::PassiveGait after = losses_after.gait;
@@ -527,6 +577,46 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
                 "1 if released at rest at " + short_number(loss_targets.walk_roll) +
                     " rad (2φ) down the ramp it walks");
   m.add("mpi_ranks", parallel::mpi_size());
+
+  // Stage 2's profile (stage2_profile): per loss, how far the cost rises over its range, the
+  // values within one of the fit's cost, and the cheapest value.
+  io::CsvTable prof{
+      {"parameter", "value", "fitted", "cost", "passive_eigenvalue", "feedback_failed", "stands",
+       "walks", "step_frequency", "step_length", "section_roll_rate"},
+      {}};
+  const double fit_cost = cost2(losses_after);
+  int cheaper = 0, fewest_failed = losses_after.feedback_failed;
+  for (std::size_t i = 0; i < kStage2.size(); ++i) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double rise = 0, low = inf, high = -inf, best = 0, best_cost = inf;
+    for (const ProfilePoint& q : profile) {
+      if (q.parameter != i) continue;
+      const LossMeasures& lm = q.measures;
+      prof.add_row({double(i), q.value, double(q.fitted), q.cost, lm.passive_eigenvalue,
+                    double(lm.feedback_failed), double(lm.stands), double(lm.walks),
+                    lm.gait.frequency, lm.gait.step_length, lm.gait.section_roll_rate});
+      rise = std::max(rise, q.cost - fit_cost);
+      if (q.cost <= fit_cost + 1) low = std::min(low, q.value), high = std::max(high, q.value);
+      if (q.cost < best_cost) best_cost = q.cost, best = q.value;
+      cheaper += q.cost < fit_cost ? 1 : 0;
+      fewest_failed = std::min(fewest_failed, lm.feedback_failed);
+    }
+    const std::string key = std::string("stage2_profile_") + kStage2[i].name;
+    m.add(key + "_rise", rise).note =
+        "the most stage 2's cost rises over this loss's range, the other losses at the fit "
+        "(near 0: its targets leave it free)";
+    m.add(key + "_low", low, kStage2[i].unit).note =
+        "the smallest value on the profile (" + std::to_string(loss.profile_points) +
+        " across the range, and the fit) whose cost is within 1 of the fit's";
+    m.add(key + "_high", high, kStage2[i].unit).note = "the largest such value";
+    m.add(key + "_best", best, kStage2[i].unit).note = "the cheapest value on the profile";
+  }
+  m.add("stage2_profile_cheaper_points", cheaper).note =
+      "profile points cheaper than the fit (0: the fit is the least along every loss)";
+  m.add("stage2_profile_fewest_feedback_failed", fewest_failed).note =
+      "the fewest failed feedback trials at any profile point (of " + std::to_string(loss.trials) +
+      "; the target allows " + short_number(loss_targets.feedback_falls * loss.trials) + ")";
+  ctx.writer->write_csv("profile.csv", prof);
 
   // The fitted values, and a [walker] table that any Toddler experiment reads.
   io::CsvTable params{{"index", "default", "fitted", "low", "high"}, {}};

@@ -179,6 +179,7 @@ evaluations = 9
 trials = 3
 duration = 5.0
 rest_duration = 6.0
+profile_points = 2
 )",
       [](const fs::path& one, const fs::path& two) {
         const auto used = [](const fs::path& run) {

@@ -3,7 +3,9 @@
 // uninterrupted result at another thread count.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -34,6 +36,7 @@ checkpoint_every = 2
 trials = 3
 duration = 5.0
 rest_duration = 6.0
+profile_points = 2
 )";
 
 gaitlab::testing_support::CommandResult run(const fs::path& config, const fs::path& out,
@@ -51,6 +54,21 @@ fs::path write(const TempDir& dir, const std::string& name, const std::string& t
 
 double metric(const fs::path& run, const std::string& key) {
   return nlohmann::json::parse(read_file(run / "metrics.json"))["metrics"][key]["value"];
+}
+
+// A CSV file's rows of numbers, the header left out.
+std::vector<std::vector<double>> rows_of(const fs::path& csv) {
+  std::istringstream in(read_file(csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+    rows.push_back(v);
+  }
+  return rows;
 }
 
 TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
@@ -72,6 +90,28 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
   EXPECT_NEAR(p.tipping_roll(), metric(out, "psi"), 1e-5);
   EXPECT_NEAR(p.servo_kd, metric(out, "fitted_servo_kd"), 1e-5);
   EXPECT_EQ(p.contact_condim, 6);  // stage 2 fits rolling friction, which acts with condim 6
+
+  // Stage 2's profile: each of the 4 losses at both ends of its range and at the fit. The fit's
+  // rows are the fit, re-measured on the same trials: the same cost as the search's best, and
+  // none cheaper than the search found unless the metrics say so.
+  const auto profile = rows_of(out / "profile.csv");
+  ASSERT_EQ(profile.size(), 4u * 3u);
+  const double ranges[4][2] = {{0.05, 1.0}, {0.0, 0.003}, {0.0, 0.1}, {0.002, 0.02}};
+  int cheaper = 0;
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const auto& row = profile[i];
+    const auto loss = static_cast<std::size_t>(row[0]);
+    ASSERT_EQ(loss, i / 3);
+    const bool fitted = row[2] == 1;
+    EXPECT_EQ(fitted, i % 3 == 1) << "the fit lies between the range's ends, row " << i;
+    if (fitted) {
+      EXPECT_EQ(row[3], metric(out, "stage2_final_cost"));
+    } else {
+      EXPECT_DOUBLE_EQ(row[1], ranges[loss][i % 3 == 0 ? 0 : 1]);
+    }
+    cheaper += row[3] < metric(out, "stage2_final_cost") ? 1 : 0;
+  }
+  EXPECT_EQ(cheaper, metric(out, "stage2_profile_cheaper_points"));
 }
 
 // Stopped inside stage 2 (after 14 + 3 evaluations): the resumed run replays stage 1 and the

@@ -1,5 +1,6 @@
 """toddler-calibrate: each stage's cost against its evaluations, each fitted parameter's place
-in its range against the default robot's, and how well stage 1's targets determine each."""
+in its range against the default robot's, how well stage 1's targets determine each, and stage
+2's cost along each loss (its profile)."""
 
 from ._source import plt
 
@@ -48,3 +49,32 @@ def draw(src):
         ax.set_xlabel("resolution (1: determined by the targets, 0: not)")
         ax.set_title("Stage 1: 4 targets, 7 parameters")
         src.save(fig, "toddler-calibrate-identifiability.png")
+
+    # Stage 2's profile: its cost along each loss, the others at the fit, on the same trials.
+    if src.has("profile.csv"):
+        prof = src.csv("profile.csv")
+        fig, axes = plt.subplots(2, 2, figsize=(10, 7))
+        for k, ax in enumerate(axes.flat):
+            rows = [i for i, p in enumerate(prof["parameter"]) if p == k]
+            if not rows:
+                ax.set_visible(False)
+                continue
+            x = [prof["value"][i] for i in rows]
+            ax.semilogy(x, [prof["cost"][i] for i in rows], "o-", color="tab:orange",
+                        label="stage 2 cost")
+            fit = [i for i in rows if prof["fitted"][i] == 1]
+            ax.semilogy([prof["value"][i] for i in fit], [prof["cost"][i] for i in fit], "D",
+                        color="tab:red", label="the fit")
+            ax.set_xlabel(names[7 + k])
+            ax.set_ylabel("cost")
+            twin = ax.twinx()
+            twin.step(x, [prof["feedback_failed"][i] for i in rows], where="mid", color="0.5",
+                      label="feedback trials failed")
+            twin.set_ylabel("feedback trials failed", color="0.4")
+            twin.set_ylim(bottom=0)
+            if k == 0:
+                ax.legend(fontsize=8, loc="upper left")
+                twin.legend(fontsize=8, loc="upper right")
+        fig.suptitle("Stage 2's profile: each loss over its range, the others at the fit")
+        fig.tight_layout()
+        src.save(fig, "toddler-calibrate-profile.png")
