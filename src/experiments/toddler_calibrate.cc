@@ -226,6 +226,15 @@ double start_cost(const w3::PassiveGait& g, double psi, const Targets& t) {
   return gait_cost(g, t) + squared(psi, t.psi);
 }
 
+// Stage 1's restarts: after its budget, the simplex starts again `count` times from the best
+// point so far, each with a fresh simplex of `step` and the same budget. A simplex that has
+// shrunk along a valley stops short of its floor; a fresh one moves on (Nelder–Mead's usual
+// check of convergence).
+struct Restarts {
+  int count = 0;      // >= 0
+  double step = 0.1;  // in the fit's unbounded coordinates, > 0
+};
+
 // A stage's search settings: evaluations, step (in the unbounded coordinates) and
 // checkpoint_every, with these fallbacks.
 optimization::SearchOptions read_search(io::Config& t, optimization::Method method,
@@ -419,6 +428,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       read_search(stage1, optimization::Method::kSimplex, 300, 0.3, 10);
   options.stop_after =
       static_cast<std::uint64_t>(stage1.integer("stop_after_evaluations", 0, 0, 1000000));
+  Restarts restarts;
+  restarts.count = static_cast<int>(stage1.integer("restarts", restarts.count, 0, 100));
+  restarts.step = stage1.number("restart_step", restarts.step, io::Range::open(0, 3));
   LossTargets loss_targets;
   loss_targets.passive_eigenvalue =
       read_target(target_table, "passive_eigenvalue", loss_targets.passive_eigenvalue);
@@ -458,14 +470,45 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   const std::filesystem::path checkpoints = ctx.writer->destination().string() + ".checkpoint";
   options.checkpoint = checkpoints / "stage1.json";
   options.resume = ctx.resume;
-  io::Progress progress("toddler-calibrate stage 1", options.max_evaluations);
+  io::Progress progress("toddler-calibrate stage 1",
+                        options.max_evaluations * static_cast<std::size_t>(1 + restarts.count));
   options.on_evaluation = [&](std::uint64_t) { progress.advance(); };
   const double initial_cost = J(z0);
-  const optimization::SearchResult r = optimization::minimize(J, z0, options);
-  if (r.interrupted) {
+  // stage1.stop_after_evaluations counts the evaluations of every search, in order.
+  const auto stop_left = [&](std::uint64_t used) -> std::uint64_t {
+    if (options.stop_after == 0) return 0;
+    if (used >= options.stop_after) {
+      throw std::runtime_error(
+          "toddler-calibrate: stopped after " + std::to_string(used) +
+          " evaluations (stage1.stop_after_evaluations); continue with --resume");
+    }
+    return options.stop_after - used;
+  };
+  const auto stopped = [](const optimization::SearchResult& s, std::uint64_t used) {
+    if (!s.interrupted) return;
     throw std::runtime_error(
-        "toddler-calibrate: stopped after " + std::to_string(r.evaluations) +
+        "toddler-calibrate: stopped after " + std::to_string(used + s.evaluations) +
         " evaluations (stage1.stop_after_evaluations); continue with --resume");
+  };
+  optimization::SearchResult r = optimization::minimize(J, z0, options);
+  stopped(r, 0);
+  // The restarts: each a fresh simplex from the best point so far, its log appended to stage 1's.
+  std::vector<double> restart_costs;
+  for (int k = 1; k <= restarts.count; ++k) {
+    optimization::SearchOptions o = options;
+    o.step = restarts.step;
+    o.checkpoint = checkpoints / ("stage1-restart" + std::to_string(k) + ".json");
+    o.stop_after = stop_left(r.evaluations);
+    const optimization::SearchResult rk = optimization::minimize(J, r.best_w, o);
+    stopped(rk, r.evaluations);
+    for (double c : rk.costs) {
+      r.costs.push_back(c);
+      r.best_so_far.push_back(std::min(r.best_so_far.back(), c));
+    }
+    r.evaluations += rk.evaluations;
+    r.replayed += rk.replayed;
+    if (rk.best_cost < r.best_cost) r.best_cost = rk.best_cost, r.best_w = rk.best_w;
+    restart_costs.push_back(r.best_cost);
   }
 
   // Stage 2 from stage 1's robot: the losses, by CMA-ES on the same trials every evaluation
@@ -485,7 +528,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   options2.seed = splitmix64(ctx.seed ^ 0x57a6e2ULL);
   options2.checkpoint = checkpoints / "stage2.json";
   options2.resume = ctx.resume;
-  options2.stop_after = options.stop_after > r.evaluations ? options.stop_after - r.evaluations : 0;
+  options2.stop_after = stop_left(r.evaluations);
   io::Progress progress2("toddler-calibrate stage 2", options2.max_evaluations);
   options2.on_evaluation = [&](std::uint64_t) { progress2.advance(); };
   const LossMeasures losses_before = measure(geometry);
@@ -516,6 +559,10 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   m.add("stage1_initial_cost", initial_cost).note =
       "mean over the starts of Σ ((measure − thesis)/tolerance)², the default robot";
   m.add("stage1_final_cost", r.best_cost);
+  for (std::size_t k = 0; k < restart_costs.size(); ++k) {
+    m.add("stage1_restart_" + std::to_string(k + 1) + "_cost", restart_costs[k]).note =
+        "the best cost after this restart of the simplex from the best point";
+  }
   // How the ranks and threads shared stage 1 (these two depend on their count).
   m.add("parallel_stage1_starts_run", static_cast<double>(J.scenarios_run())).note =
       "gait starts simulated in stage 1 over all ranks, with those run ahead in idle slots for "

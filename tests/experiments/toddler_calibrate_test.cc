@@ -30,6 +30,7 @@ initial_rolls = [0.1, 0.14]
 [stage1]
 evaluations = 14
 checkpoint_every = 4
+restarts = 1
 [stage2]
 evaluations = 9
 checkpoint_every = 2
@@ -77,7 +78,9 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
   const auto r = run(write(dir, "c.toml", kConfig), out, "--threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_LE(metric(out, "stage1_final_cost"), metric(out, "stage1_initial_cost"));
-  EXPECT_EQ(metric(out, "stage1_evaluations"), 14);
+  EXPECT_EQ(metric(out, "stage1_evaluations"), 28);  // 14, and 14 of the restart
+  EXPECT_LE(metric(out, "stage1_restart_1_cost"), metric(out, "stage1_initial_cost"));
+  EXPECT_EQ(metric(out, "stage1_restart_1_cost"), metric(out, "stage1_final_cost"));
   EXPECT_LE(metric(out, "stage2_final_cost"), metric(out, "stage2_initial_cost"));
   EXPECT_EQ(metric(out, "stage2_evaluations"), 9);
   // The written table is a [walker] table of the fitted robot, accepted by the reader, and the
@@ -114,8 +117,9 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
   EXPECT_EQ(cheaper, metric(out, "stage2_profile_cheaper_points"));
 }
 
-// Stopped inside stage 2 (after 14 + 3 evaluations): the resumed run replays stage 1 and the
-// start of stage 2 from their checkpoints and ends with the uninterrupted run's files.
+// Stopped inside stage 2 (after 14 + 14 + 3 evaluations): the resumed run replays stage 1, its
+// restart and the start of stage 2 from their checkpoints and ends with the uninterrupted run's
+// files.
 TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
   TempDir dir;
   const auto config = write(dir, "c.toml", kConfig);
@@ -124,11 +128,12 @@ TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
   const fs::path out = dir.path() / "resumed";
   std::string stopping = kConfig;
   stopping.replace(stopping.find("checkpoint_every = 4\n"), 21,
-                   "checkpoint_every = 4\nstop_after_evaluations = 17\n");
+                   "checkpoint_every = 4\nstop_after_evaluations = 31\n");
   const auto stopped = run(write(dir, "stop.toml", stopping), out, "--threads 2");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
   ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
+  ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1-restart1.json"));
   ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage2.json"));
   const auto resumed = run(config, out, "--threads 1 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
@@ -141,6 +146,23 @@ TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
             read_file(dir.path() / "whole" / "convergence.csv"));
   EXPECT_GT(metric(out, "stage1_replayed"), 0);
   EXPECT_GT(metric(out, "stage2_replayed"), 0);
+}
+
+// Stopped where stage 1's first simplex ends, the run stops there and says so, rather than
+// running its restart and stage 2 to the end; resumed, it goes on from there.
+TEST(ToddlerCalibrate, AFitStoppedBetweenItsSearchesStopsThere) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  std::string stopping = kConfig;
+  stopping.replace(stopping.find("checkpoint_every = 4\n"), 21,
+                   "checkpoint_every = 4\nstop_after_evaluations = 14\n");
+  const auto stopped = run(write(dir, "stop.toml", stopping), out, "--threads 2");
+  EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
+  EXPECT_NE(stopped.output.find("stopped after 14 evaluations"), std::string::npos)
+      << stopped.output;
+  EXPECT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
+  EXPECT_FALSE(fs::exists(out.string() + ".checkpoint/stage1-restart1.json"));
+  EXPECT_FALSE(fs::exists(out / "metrics.json"));
 }
 
 }  // namespace
