@@ -53,19 +53,23 @@ def draw(src):
     # Stage 2's profile: its cost along each loss, the others at the fit, on the same trials.
     if src.has("profile.csv"):
         prof = src.csv("profile.csv")
+        # Each loss's axis: its name, unit and scale from the stored SI value.
+        axes_of = [("servo kd [N m s/rad]", 1), ("rolling friction [mm]", 1e3),
+                   ("hip damping [N m s/rad]", 1), ("soles' time constant [ms]", 1e3)]
         fig, axes = plt.subplots(2, 2, figsize=(10, 7))
         for k, ax in enumerate(axes.flat):
             rows = [i for i, p in enumerate(prof["parameter"]) if p == k]
             if not rows:
                 ax.set_visible(False)
                 continue
-            x = [prof["value"][i] for i in rows]
-            ax.semilogy(x, [prof["cost"][i] for i in rows], "o-", color="tab:orange",
-                        label="stage 2 cost")
+            label, scale = axes_of[k]
+            x = [scale * prof["value"][i] for i in rows]
+            ax.plot(x, [prof["cost"][i] for i in rows], "o-", color="tab:orange",
+                    label="stage 2 cost")
             fit = [i for i in rows if prof["fitted"][i] == 1]
-            ax.semilogy([prof["value"][i] for i in fit], [prof["cost"][i] for i in fit], "D",
-                        color="tab:red", label="the fit")
-            ax.set_xlabel(names[7 + k])
+            ax.plot([scale * prof["value"][i] for i in fit], [prof["cost"][i] for i in fit], "D",
+                    color="tab:red", label="the fit")
+            ax.set_xlabel(label)
             ax.set_ylabel("cost")
             twin = ax.twinx()
             twin.step(x, [prof["feedback_failed"][i] for i in rows], where="mid", color="0.5",
