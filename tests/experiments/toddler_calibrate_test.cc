@@ -57,6 +57,15 @@ double metric(const fs::path& run, const std::string& key) {
   return nlohmann::json::parse(read_file(run / "metrics.json"))["metrics"][key]["value"];
 }
 
+// kConfig stopped as if killed after `evaluations` (stage1.stop_after_evaluations).
+std::string stopping_after(int evaluations) {
+  std::string text = kConfig;
+  text.replace(
+      text.find("checkpoint_every = 4\n"), 21,
+      "checkpoint_every = 4\nstop_after_evaluations = " + std::to_string(evaluations) + "\n");
+  return text;
+}
+
 // A CSV file's rows of numbers, the header left out.
 std::vector<std::vector<double>> rows_of(const fs::path& csv) {
   std::istringstream in(read_file(csv));
@@ -126,10 +135,7 @@ TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
   const auto whole = run(config, dir.path() / "whole", "--threads 2");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const fs::path out = dir.path() / "resumed";
-  std::string stopping = kConfig;
-  stopping.replace(stopping.find("checkpoint_every = 4\n"), 21,
-                   "checkpoint_every = 4\nstop_after_evaluations = 31\n");
-  const auto stopped = run(write(dir, "stop.toml", stopping), out, "--threads 2");
+  const auto stopped = run(write(dir, "stop.toml", stopping_after(31)), out, "--threads 2");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
   ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
@@ -149,14 +155,11 @@ TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
 }
 
 // Stopped where stage 1's first simplex ends, the run stops there and says so, rather than
-// running its restart and stage 2 to the end; resumed, it goes on from there.
+// running its restart and stage 2 to the end.
 TEST(ToddlerCalibrate, AFitStoppedBetweenItsSearchesStopsThere) {
   TempDir dir;
   const fs::path out = dir.path() / "run";
-  std::string stopping = kConfig;
-  stopping.replace(stopping.find("checkpoint_every = 4\n"), 21,
-                   "checkpoint_every = 4\nstop_after_evaluations = 14\n");
-  const auto stopped = run(write(dir, "stop.toml", stopping), out, "--threads 2");
+  const auto stopped = run(write(dir, "stop.toml", stopping_after(14)), out, "--threads 2");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_NE(stopped.output.find("stopped after 14 evaluations"), std::string::npos)
       << stopped.output;
