@@ -26,96 +26,18 @@
 #include "gaitlab/util/random.h"
 #include "gaitlab/util/short_number.h"
 #include "gaitlab/version.h"
+#include "toddler_calibrate_parameters.h"
 
 namespace gaitlab::experiments {
 
 namespace w3 = models::walker3d;
+using calibration::FreeParameter;
+using calibration::from_range;
+using calibration::kStage1;
+using calibration::kStage2;
+using calibration::robot_at;
 
 namespace {
-
-// A fitted parameter: its range and how it sets the robot. The search runs on unbounded
-// coordinates z, mapped into the range by p = lo + (hi − lo)(1 + sin z)/2.
-struct FreeParameter {
-  const char* name;
-  const char* unit;
-  double lo, hi;
-  void (*set)(w3::Params&, double, const w3::Params& base);
-  double (*get)(const w3::Params&, const w3::Params& base);
-};
-
-// Stage 1's parameters. The mass split keeps the total: the computer takes what the legs give
-// up (feet and arms stay, being servos and batteries of known mass). The legs' three principal
-// moments scale together, so they stay a rigid body's.
-const std::array<FreeParameter, 7> kStage1{{
-    {"frontal_radius", "m", 0.20, 0.45,
-     [](w3::Params& p, double v, const w3::Params&) { p.frontal_radius = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.frontal_radius; }},
-    {"sagittal_radius", "m", 0.25, 1.0,
-     [](w3::Params& p, double v, const w3::Params&) { p.sagittal_radius = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.sagittal_radius; }},
-    {"foot_outer_lateral", "m", 0.06, 0.14,
-     [](w3::Params& p, double v, const w3::Params&) { p.foot_outer_lateral = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.foot_outer_lateral; }},
-    {"leg_mass", "kg", 0.50, 0.90,
-     [](w3::Params& p, double v, const w3::Params& b) {
-       p.leg_mass = v;
-       p.computer_mass = b.total_mass() - 2 * (v + b.foot_mass + b.arm_mass);
-     },
-     [](const w3::Params& p, const w3::Params&) { return p.leg_mass; }},
-    {"leg_com_below_hip", "m", 0.08, 0.22,
-     [](w3::Params& p, double v, const w3::Params&) { p.leg_com_below_hip = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.leg_com_below_hip; }},
-    {"computer_com_below_hip", "m", 0.02, 0.20,
-     [](w3::Params& p, double v, const w3::Params&) { p.computer_com_below_hip = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.computer_com_below_hip; }},
-    {"leg_inertia_scale", "", 0.5, 2.0,
-     [](w3::Params& p, double v, const w3::Params& b) {
-       p.leg_inertia_roll = v * b.leg_inertia_roll;
-       p.leg_inertia_pitch = v * b.leg_inertia_pitch;
-       p.leg_inertia_yaw = v * b.leg_inertia_yaw;
-     },
-     [](const w3::Params& p, const w3::Params& b) {
-       return p.leg_inertia_roll / b.leg_inertia_roll;
-     }},
-}};
-
-double to_range(const FreeParameter& f, double z) {
-  return f.lo + (f.hi - f.lo) * (1 + std::sin(z)) / 2;
-}
-
-double from_range(const FreeParameter& f, double v) {
-  const double u = std::clamp(2 * (v - f.lo) / (f.hi - f.lo) - 1, -1.0, 1.0);
-  return std::asin(u);
-}
-
-// Stage 2's parameters: the losses, on stage 1's robot. Rolling friction switches the contacts
-// to condim 6, where it acts.
-const std::array<FreeParameter, 4> kStage2{{
-    {"servo_kd", "N m s/rad", 0.05, 1.0,
-     [](w3::Params& p, double v, const w3::Params&) { p.servo_kd = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.servo_kd; }},
-    {"rolling_friction", "m", 0.0, 0.003,
-     [](w3::Params& p, double v, const w3::Params&) {
-       p.contact_condim = 6;
-       p.rolling_friction = v;
-     },
-     [](const w3::Params& p, const w3::Params&) {
-       return p.contact_condim == 6 ? p.rolling_friction : 0.0;
-     }},
-    {"hip_damping", "N m s/rad", 0.0, 0.1,
-     [](w3::Params& p, double v, const w3::Params&) { p.hip_damping = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.hip_damping; }},
-    {"sole_time_constant", "s", 0.002, 0.02,
-     [](w3::Params& p, double v, const w3::Params&) { p.sole_time_constant = v; },
-     [](const w3::Params& p, const w3::Params&) { return p.sole_time_constant; }},
-}};
-
-w3::Params robot_at(const w3::Params& base, std::span<const FreeParameter> free,
-                    std::span<const double> z) {
-  w3::Params p = base;
-  for (std::size_t i = 0; i < free.size(); ++i) free[i].set(p, to_range(free[i], z[i]), base);
-  return p;
-}
 
 // The thesis's targets with the agreement of issue 13 (the normalising scale of each residual).
 struct Target {
@@ -269,7 +191,7 @@ struct LossSpec {
   int skip = 2;                  // first crossings left out of the fit
   double passive_slope = 0.027;  // [rad] (Table 5.7's passive row, Fig. 4-10)
   double rest_duration = 20;     // [s] of each release at rest
-  int profile_points = 6;        // per loss, across its range, for the profile after the fit
+  int profile_points = 6;  // per loss, across its range, for the profile after the fit; 0: none
 };
 
 struct LossMeasures {
@@ -449,7 +371,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       stage2.number("passive_slope", loss.passive_slope, io::Range::open(-0.2, 0.2));
   loss.rest_duration = stage2.number("rest_duration", loss.rest_duration, io::Range::open(5, 1e3));
   loss.profile_points =
-      static_cast<int>(stage2.integer("profile_points", loss.profile_points, 2, 100));
+      static_cast<int>(stage2.integer("profile_points", loss.profile_points, 0, 100));
+  stage2.require(loss.profile_points != 1, "0 (no profile) or 2 to 100 (the range's ends and more)",
+                 {"profile_points"});
   optimization::SearchOptions options2 =
       read_search(stage2, optimization::Method::kCmaes, 64, 0.5, 8);
   const w3::EnvironmentOptions env =
@@ -547,8 +471,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   io::Progress progress3("toddler-calibrate stage 2 profile",
                          kStage2.size() * static_cast<std::size_t>(loss.profile_points));
   const std::vector<ProfilePoint> profile =
-      stage2_profile(fitted, base, losses_after, cost2(losses_after), loss.profile_points, measure,
-                     cost2, progress3);
+      loss.profile_points == 0 ? std::vector<ProfilePoint>{}
+                               : stage2_profile(fitted, base, losses_after, cost2(losses_after),
+                                                loss.profile_points, measure, cost2, progress3);
   const w3::PassiveGait before =
       w3::measure_passive_gait(base, gait, ctx.threads, parallel::MpiWorld{});
   const w3::PassiveGait after = losses_after.gait;
@@ -627,43 +552,46 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
 
   // Stage 2's profile (stage2_profile): per loss, how far the cost rises over its range, the
   // values within one of the fit's cost, and the cheapest value.
-  io::CsvTable prof{
-      {"parameter", "value", "fitted", "cost", "passive_eigenvalue", "feedback_failed", "stands",
-       "walks", "step_frequency", "step_length", "section_roll_rate"},
-      {}};
-  const double fit_cost = cost2(losses_after);
-  int cheaper = 0, fewest_failed = losses_after.feedback_failed;
-  for (std::size_t i = 0; i < kStage2.size(); ++i) {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    double rise = 0, low = inf, high = -inf, best = 0, best_cost = inf;
-    for (const ProfilePoint& q : profile) {
-      if (q.parameter != i) continue;
-      const LossMeasures& lm = q.measures;
-      prof.add_row({double(i), q.value, double(q.fitted), q.cost, lm.passive_eigenvalue,
-                    double(lm.feedback_failed), double(lm.stands), double(lm.walks),
-                    lm.gait.frequency, lm.gait.step_length, lm.gait.section_roll_rate});
-      rise = std::max(rise, q.cost - fit_cost);
-      if (q.cost <= fit_cost + 1) low = std::min(low, q.value), high = std::max(high, q.value);
-      if (q.cost < best_cost) best_cost = q.cost, best = q.value;
-      cheaper += q.cost < fit_cost ? 1 : 0;
-      fewest_failed = std::min(fewest_failed, lm.feedback_failed);
+  if (!profile.empty()) {
+    io::CsvTable prof{
+        {"parameter", "value", "fitted", "cost", "passive_eigenvalue", "feedback_failed", "stands",
+         "walks", "step_frequency", "step_length", "section_roll_rate"},
+        {}};
+    const double fit_cost = cost2(losses_after);
+    int cheaper = 0, fewest_failed = losses_after.feedback_failed;
+    for (std::size_t i = 0; i < kStage2.size(); ++i) {
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      double rise = 0, low = inf, high = -inf, best = 0, best_cost = inf;
+      for (const ProfilePoint& q : profile) {
+        if (q.parameter != i) continue;
+        const LossMeasures& lm = q.measures;
+        prof.add_row({double(i), q.value, double(q.fitted), q.cost, lm.passive_eigenvalue,
+                      double(lm.feedback_failed), double(lm.stands), double(lm.walks),
+                      lm.gait.frequency, lm.gait.step_length, lm.gait.section_roll_rate});
+        rise = std::max(rise, q.cost - fit_cost);
+        if (q.cost <= fit_cost + 1) low = std::min(low, q.value), high = std::max(high, q.value);
+        if (q.cost < best_cost) best_cost = q.cost, best = q.value;
+        cheaper += q.cost < fit_cost ? 1 : 0;
+        fewest_failed = std::min(fewest_failed, lm.feedback_failed);
+      }
+      const std::string key = std::string("stage2_profile_") + kStage2[i].name;
+      m.add(key + "_rise", rise).note =
+          "the most stage 2's cost rises over this loss's range, the other losses at the fit "
+          "(near 0: its targets leave it free)";
+      m.add(key + "_low", low, kStage2[i].unit).note =
+          "the smallest value on the profile (" + std::to_string(loss.profile_points) +
+          " across the range, and the fit) whose cost is within 1 of the fit's";
+      m.add(key + "_high", high, kStage2[i].unit).note = "the largest such value";
+      m.add(key + "_best", best, kStage2[i].unit).note = "the cheapest value on the profile";
     }
-    const std::string key = std::string("stage2_profile_") + kStage2[i].name;
-    m.add(key + "_rise", rise).note =
-        "the most stage 2's cost rises over this loss's range, the other losses at the fit "
-        "(near 0: its targets leave it free)";
-    m.add(key + "_low", low, kStage2[i].unit).note =
-        "the smallest value on the profile (" + std::to_string(loss.profile_points) +
-        " across the range, and the fit) whose cost is within 1 of the fit's";
-    m.add(key + "_high", high, kStage2[i].unit).note = "the largest such value";
-    m.add(key + "_best", best, kStage2[i].unit).note = "the cheapest value on the profile";
+    m.add("stage2_profile_cheaper_points", cheaper).note =
+        "profile points cheaper than the fit (0: the fit is the least along every loss)";
+    m.add("stage2_profile_fewest_feedback_failed", fewest_failed).note =
+        "the fewest failed feedback trials at any profile point (of " +
+        std::to_string(loss.trials) + "; the target allows " +
+        short_number(loss_targets.feedback_falls * loss.trials) + ")";
+    ctx.writer->write_csv("profile.csv", prof);
   }
-  m.add("stage2_profile_cheaper_points", cheaper).note =
-      "profile points cheaper than the fit (0: the fit is the least along every loss)";
-  m.add("stage2_profile_fewest_feedback_failed", fewest_failed).note =
-      "the fewest failed feedback trials at any profile point (of " + std::to_string(loss.trials) +
-      "; the target allows " + short_number(loss_targets.feedback_falls * loss.trials) + ")";
-  ctx.writer->write_csv("profile.csv", prof);
 
   // The fitted values, and a [walker] table that any Toddler experiment reads.
   io::CsvTable params{{"index", "default", "fitted", "low", "high"}, {}};

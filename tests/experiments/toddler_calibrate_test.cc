@@ -168,4 +168,17 @@ TEST(ToddlerCalibrate, AFitStoppedBetweenItsSearchesStopsThere) {
   EXPECT_FALSE(fs::exists(out / "metrics.json"));
 }
 
+// One profile point cannot span a range: the run refuses it, naming the key, and writes nothing.
+TEST(ToddlerCalibrate, OneProfilePointIsRefusedByName) {
+  TempDir dir;
+  std::string text = kConfig;
+  text.replace(text.find("profile_points = 2"), 18, "profile_points = 1");
+  const fs::path out = dir.path() / "run";
+  const auto r = run(write(dir, "c.toml", text), out, "--threads 1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("stage2.profile_points"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 (no profile) or 2 to 100"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
