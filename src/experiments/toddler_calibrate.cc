@@ -399,20 +399,18 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   options.on_evaluation = [&](std::uint64_t) { progress.advance(); };
   const double initial_cost = J(z0);
   // stage1.stop_after_evaluations counts the evaluations of every search, in order.
+  const auto stop_error = [](std::uint64_t used) {
+    return std::runtime_error(
+        "toddler-calibrate: stopped after " + std::to_string(used) +
+        " evaluations (stage1.stop_after_evaluations); continue with --resume");
+  };
   const auto stop_left = [&](std::uint64_t used) -> std::uint64_t {
     if (options.stop_after == 0) return 0;
-    if (used >= options.stop_after) {
-      throw std::runtime_error(
-          "toddler-calibrate: stopped after " + std::to_string(used) +
-          " evaluations (stage1.stop_after_evaluations); continue with --resume");
-    }
+    if (used >= options.stop_after) throw stop_error(used);
     return options.stop_after - used;
   };
-  const auto stopped = [](const optimization::SearchResult& s, std::uint64_t used) {
-    if (!s.interrupted) return;
-    throw std::runtime_error(
-        "toddler-calibrate: stopped after " + std::to_string(used + s.evaluations) +
-        " evaluations (stage1.stop_after_evaluations); continue with --resume");
+  const auto stopped = [&](const optimization::SearchResult& s, std::uint64_t used) {
+    if (s.interrupted) throw stop_error(used + s.evaluations);
   };
   optimization::SearchResult r = optimization::minimize(J, z0, options);
   stopped(r, 0);
@@ -468,11 +466,12 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   // The fitted robot, its gait measured on every start, and each target's residual.
   const w3::Params fitted = robot_at(geometry, kStage2, r2.best_w);
   const LossMeasures losses_after = measure(fitted);
+  const double fit_cost = cost2(losses_after);
   io::Progress progress3("toddler-calibrate stage 2 profile",
                          kStage2.size() * static_cast<std::size_t>(loss.profile_points));
   const std::vector<ProfilePoint> profile =
       loss.profile_points == 0 ? std::vector<ProfilePoint>{}
-                               : stage2_profile(fitted, base, losses_after, cost2(losses_after),
+                               : stage2_profile(fitted, base, losses_after, fit_cost,
                                                 loss.profile_points, measure, cost2, progress3);
   const w3::PassiveGait before =
       w3::measure_passive_gait(base, gait, ctx.threads, parallel::MpiWorld{});
@@ -557,7 +556,6 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
         {"parameter", "value", "fitted", "cost", "passive_eigenvalue", "feedback_failed", "stands",
          "walks", "step_frequency", "step_length", "section_roll_rate"},
         {}};
-    const double fit_cost = cost2(losses_after);
     int cheaper = 0, fewest_failed = losses_after.feedback_failed;
     for (std::size_t i = 0; i < kStage2.size(); ++i) {
       constexpr double inf = std::numeric_limits<double>::infinity();
