@@ -148,15 +148,6 @@ double start_cost(const w3::PassiveGait& g, double psi, const Targets& t) {
   return gait_cost(g, t) + squared(psi, t.psi);
 }
 
-// Stage 1's restarts: after its budget, the simplex starts again `count` times from the best
-// point so far, each with a fresh simplex of `step` and the same budget. A simplex that has
-// shrunk along a valley stops short of its floor; a fresh one moves on (Nelder–Mead's usual
-// check of convergence).
-struct Restarts {
-  int count = 0;      // >= 0
-  double step = 0.1;  // in the fit's unbounded coordinates, > 0
-};
-
 // A stage's search settings: evaluations, step (in the unbounded coordinates) and
 // checkpoint_every, with these fallbacks.
 optimization::SearchOptions read_search(io::Config& t, optimization::Method method,
@@ -350,9 +341,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       read_search(stage1, optimization::Method::kSimplex, 300, 0.3, 10);
   options.stop_after =
       static_cast<std::uint64_t>(stage1.integer("stop_after_evaluations", 0, 0, 1000000));
-  Restarts restarts;
-  restarts.count = static_cast<int>(stage1.integer("restarts", restarts.count, 0, 100));
-  restarts.step = stage1.number("restart_step", restarts.step, io::Range::open(0, 3));
+  // Restarts: fresh simplexes from the best point (optimization::SearchOptions::restarts).
+  options.restarts = static_cast<int>(stage1.integer("restarts", 0, 0, 100));
+  options.restart_step = stage1.number("restart_step", 0.1, io::Range::open(0, 3));
   LossTargets loss_targets;
   loss_targets.passive_eigenvalue =
       read_target(target_table, "passive_eigenvalue", loss_targets.passive_eigenvalue);
@@ -395,7 +386,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   options.checkpoint = checkpoints / "stage1.json";
   options.resume = ctx.resume;
   io::Progress progress("toddler-calibrate stage 1",
-                        options.max_evaluations * static_cast<std::size_t>(1 + restarts.count));
+                        options.max_evaluations * static_cast<std::size_t>(1 + options.restarts));
   options.on_evaluation = [&](std::uint64_t) { progress.advance(); };
   const double initial_cost = J(z0);
   // stage1.stop_after_evaluations counts the evaluations of every search, in order.
@@ -409,29 +400,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
     if (used >= options.stop_after) throw stop_error(used);
     return options.stop_after - used;
   };
-  const auto stopped = [&](const optimization::SearchResult& s, std::uint64_t used) {
-    if (s.interrupted) throw stop_error(used + s.evaluations);
-  };
-  optimization::SearchResult r = optimization::minimize(J, z0, options);
-  stopped(r, 0);
-  // The restarts: each a fresh simplex from the best point so far, its log appended to stage 1's.
-  std::vector<double> restart_costs;
-  for (int k = 1; k <= restarts.count; ++k) {
-    optimization::SearchOptions o = options;
-    o.step = restarts.step;
-    o.checkpoint = checkpoints / ("stage1-restart" + std::to_string(k) + ".json");
-    o.stop_after = stop_left(r.evaluations);
-    const optimization::SearchResult rk = optimization::minimize(J, r.best_w, o);
-    stopped(rk, r.evaluations);
-    for (double c : rk.costs) {
-      r.costs.push_back(c);
-      r.best_so_far.push_back(std::min(r.best_so_far.back(), c));
-    }
-    r.evaluations += rk.evaluations;
-    r.replayed += rk.replayed;
-    if (rk.best_cost < r.best_cost) r.best_cost = rk.best_cost, r.best_w = rk.best_w;
-    restart_costs.push_back(r.best_cost);
-  }
+  const optimization::SearchResult r = optimization::minimize(J, z0, options);
+  if (r.interrupted) throw stop_error(r.evaluations);
 
   // Stage 2 from stage 1's robot: the losses, by CMA-ES on the same trials every evaluation
   // (common random numbers). Each evaluation's simulations are shared between the ranks and their
@@ -483,8 +453,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   m.add("stage1_initial_cost", initial_cost).note =
       "mean over the starts of Σ ((measure − thesis)/tolerance)², the default robot";
   m.add("stage1_final_cost", r.best_cost);
-  for (std::size_t k = 0; k < restart_costs.size(); ++k) {
-    m.add("stage1_restart_" + std::to_string(k + 1) + "_cost", restart_costs[k]).note =
+  for (std::size_t k = 0; k < r.restart_best_costs.size(); ++k) {
+    m.add("stage1_restart_" + std::to_string(k + 1) + "_cost", r.restart_best_costs[k]).note =
         "the best cost after this restart of the simplex from the best point";
   }
   // How the ranks and threads shared stage 1 (these two depend on their count).

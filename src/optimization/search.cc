@@ -237,6 +237,52 @@ void run_spsa_adam(Recorder& rec, std::vector<double> w, const SearchOptions& o)
   if (used < o.max_evaluations) rec(w);
 }
 
+/// One search of o.method from w0 on its budget (o.restarts not looked at).
+SearchResult minimize_once(const Objective& J, const std::vector<double>& w0,
+                           const SearchOptions& o) {
+  Recorder rec(J, o, w0);
+  try {
+    switch (o.method) {
+      case Method::kSimplex:
+        run_simplex(rec, w0, o);
+        break;
+      case Method::kCmaes:
+        run_cmaes(rec, w0, o);
+        break;
+      case Method::kSpsaAdam:
+        run_spsa_adam(rec, w0, o);
+        break;
+    }
+  } catch (const Interrupted&) {
+    rec.save(false);
+    return rec.take();
+  } catch (const util::Interrupted&) {
+    rec.save(false);  // the evaluations done so far; --resume replays them
+    throw;
+  }
+  rec.save(true);
+  return rec.take();
+}
+
+/// Restart k's settings (k >= 1) after `used` evaluations: its step, seed, checkpoint and stop,
+/// and the progress counted over every search.
+SearchOptions restart_options(const SearchOptions& o, int k, std::uint64_t used) {
+  SearchOptions r = o;
+  r.restarts = 0;
+  if (o.restart_step > 0) r.step = o.restart_step;
+  r.seed = splitmix64(o.seed + static_cast<std::uint64_t>(k));
+  if (!o.checkpoint.empty()) {
+    r.checkpoint =
+        o.checkpoint.parent_path() / (o.checkpoint.stem().string() + "-restart" +
+                                      std::to_string(k) + o.checkpoint.extension().string());
+  }
+  r.stop_after = o.stop_after == 0 ? 0 : o.stop_after - used;
+  if (o.on_evaluation) {
+    r.on_evaluation = [f = o.on_evaluation, used](std::uint64_t n) { f(used + n); };
+  }
+  return r;
+}
+
 }  // namespace
 
 std::string_view method_name(Method m) {
@@ -270,28 +316,27 @@ SearchResult minimize(const Objective& J, std::vector<double> w0, const SearchOp
     throw std::invalid_argument("search: population must be 0 (automatic) or >= 5");
   }
   if (o.checkpoint_every < 1) throw std::invalid_argument("search: checkpoint_every must be >= 1");
-  Recorder rec(J, o, w0);
-  try {
-    switch (o.method) {
-      case Method::kSimplex:
-        run_simplex(rec, w0, o);
-        break;
-      case Method::kCmaes:
-        run_cmaes(rec, w0, o);
-        break;
-      case Method::kSpsaAdam:
-        run_spsa_adam(rec, w0, o);
-        break;
-    }
-  } catch (const Interrupted&) {
-    rec.save(false);
-    return rec.take();
-  } catch (const util::Interrupted&) {
-    rec.save(false);  // the evaluations done so far; --resume replays them
-    throw;
+  if (o.restarts < 0 || !(o.restart_step >= 0)) {
+    throw std::invalid_argument("search: restarts and restart_step must be >= 0");
   }
-  rec.save(true);
-  return rec.take();
+  SearchResult r = minimize_once(J, w0, o);
+  for (int k = 1; k <= o.restarts && !r.interrupted; ++k) {
+    if (o.stop_after > 0 && r.evaluations >= o.stop_after) {
+      r.interrupted = true;  // stopped where the last search ended: the next has not begun
+      break;
+    }
+    const SearchResult rk = minimize_once(J, r.best_w, restart_options(o, k, r.evaluations));
+    for (const double c : rk.costs) {
+      r.costs.push_back(c);
+      r.best_so_far.push_back(std::min(r.best_so_far.back(), c));
+    }
+    r.evaluations += rk.evaluations;
+    r.replayed += rk.replayed;
+    r.interrupted = rk.interrupted;
+    if (rk.best_cost < r.best_cost) r.best_cost = rk.best_cost, r.best_w = rk.best_w;
+    if (!rk.interrupted) r.restart_best_costs.push_back(r.best_cost);
+  }
+  return r;
 }
 
 SearchResult minimize(SampledObjective& J, std::vector<double> w0, SearchOptions options) {

@@ -57,9 +57,15 @@ double metric(const fs::path& run, const std::string& key) {
   return nlohmann::json::parse(read_file(run / "metrics.json"))["metrics"][key]["value"];
 }
 
-// kConfig stopped as if killed after `evaluations` (stage1.stop_after_evaluations).
-std::string stopping_after(int evaluations) {
+// kConfig with no profile (stage 2's profile follows the fit; the first test checks it).
+std::string without_profile() {
   std::string text = kConfig;
+  text.replace(text.find("profile_points = 2"), 18, "profile_points = 0");
+  return text;
+}
+
+// kConfig stopped as if killed after `evaluations` (stage1.stop_after_evaluations).
+std::string stopping_after(int evaluations, std::string text = kConfig) {
   text.replace(
       text.find("checkpoint_every = 4\n"), 21,
       "checkpoint_every = 4\nstop_after_evaluations = " + std::to_string(evaluations) + "\n");
@@ -131,11 +137,12 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
 // files.
 TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
   TempDir dir;
-  const auto config = write(dir, "c.toml", kConfig);
+  const auto config = write(dir, "c.toml", without_profile());
   const auto whole = run(config, dir.path() / "whole", "--threads 2");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const fs::path out = dir.path() / "resumed";
-  const auto stopped = run(write(dir, "stop.toml", stopping_after(31)), out, "--threads 2");
+  const auto stopped =
+      run(write(dir, "stop.toml", stopping_after(31, without_profile())), out, "--threads 2");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
   ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));

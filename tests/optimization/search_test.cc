@@ -12,6 +12,7 @@
 
 #include "../support/test_support.h"
 #include "gaitlab/util/interrupt.h"
+#include "gaitlab/util/random.h"
 
 namespace gaitlab::optimization {
 namespace {
@@ -202,6 +203,73 @@ TEST(Search, ResumeWithoutACheckpointStartsAfresh) {
   EXPECT_EQ(r.costs, fresh.costs);
 }
 
+// Restarts are fresh searches from the best point: the same as running them by hand, each
+// with its budget and step, their logs appended in order.
+TEST(Search, RestartsAreFreshSearchesFromTheBestPoint) {
+  for (const Method m : {Method::kSimplex, Method::kCmaes, Method::kSpsaAdam}) {
+    SearchOptions o = options(m, 61, 0.3);
+    o.restarts = 2;
+    o.restart_step = 0.05;
+    std::uint64_t reported = 0;
+    o.on_evaluation = [&](std::uint64_t n) { reported = n; };
+    const auto r = minimize(rosenbrock, {-1.2, 1.0}, o);
+    ASSERT_EQ(r.restart_best_costs.size(), 2u);
+
+    SearchOptions by_hand = options(m, 61, 0.3);
+    const auto first = minimize(rosenbrock, {-1.2, 1.0}, by_hand);
+    by_hand.step = 0.05;
+    by_hand.seed = splitmix64(o.seed + 1);
+    const auto second = minimize(rosenbrock, first.best_w, by_hand);
+    const std::size_t n = first.evaluations;  // each search's (CMA-ES: whole generations)
+    ASSERT_EQ(r.evaluations, 3 * n) << method_name(m);
+    EXPECT_EQ(reported, 3 * n) << "progress counts every search";
+    for (std::size_t k = 0; k < 2 * n; ++k) {
+      const double expected = k < n ? first.costs[k] : second.costs[k - n];
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(r.costs[k]), std::bit_cast<std::uint64_t>(expected))
+          << method_name(m) << " evaluation " << k;
+    }
+    EXPECT_EQ(r.restart_best_costs[0], std::min(first.best_cost, second.best_cost));
+    EXPECT_LE(r.restart_best_costs[1], r.restart_best_costs[0]);
+    EXPECT_EQ(r.best_cost, r.restart_best_costs[1]);
+    EXPECT_EQ(r.best_so_far.back(), r.best_cost);
+    EXPECT_EQ(rosenbrock(r.best_w), r.best_cost);
+  }
+}
+
+// A search with restarts stopped inside a restart resumes through each search's checkpoint to
+// the uninterrupted result; stopped where a search ends, it stops before the next begins.
+TEST(Search, RestartsStopAndResumeThroughTheirOwnCheckpoints) {
+  TempDir dir;
+  SearchOptions o = options(Method::kSimplex, 40, 0.3);
+  o.restarts = 2;
+  const auto whole = minimize(quadratic, {0.0, 0.0, 0.0}, o);
+  o.checkpoint = dir.path() / "search.json";
+  o.stop_after = 40;
+  const auto between = minimize(quadratic, {0.0, 0.0, 0.0}, o);
+  EXPECT_TRUE(between.interrupted);
+  EXPECT_EQ(between.evaluations, 40u);
+  EXPECT_TRUE(between.restart_best_costs.empty());
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "search-restart1.json"));
+
+  o.resume = true;
+  o.stop_after = 95;
+  const auto inside = minimize(quadratic, {0.0, 0.0, 0.0}, o);
+  EXPECT_TRUE(inside.interrupted);
+  EXPECT_EQ(inside.evaluations, 95u);
+  EXPECT_EQ(inside.replayed, 40u);
+  EXPECT_EQ(inside.restart_best_costs.size(), 1u);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "search-restart1.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "search-restart2.json"));
+
+  o.stop_after = 0;
+  const auto resumed = minimize(quadratic, {0.0, 0.0, 0.0}, o);
+  EXPECT_FALSE(resumed.interrupted);
+  EXPECT_EQ(resumed.replayed, 95u);
+  EXPECT_EQ(resumed.costs, whole.costs);
+  EXPECT_EQ(resumed.best_w, whole.best_w);
+  EXPECT_EQ(resumed.restart_best_costs, whole.restart_best_costs);
+}
+
 TEST(Search, InvalidOptionsAreRejected) {
   SearchOptions o = options(Method::kSimplex, 0, 0.1);
   EXPECT_THROW(minimize(quadratic, {0.0}, o), std::invalid_argument);
@@ -211,6 +279,12 @@ TEST(Search, InvalidOptionsAreRejected) {
   o.population = 3;
   EXPECT_THROW(minimize(quadratic, {0.0}, o), std::invalid_argument);
   EXPECT_THROW(minimize(quadratic, {}, options(Method::kSimplex, 10, 0.1)), std::invalid_argument);
+  o = options(Method::kSimplex, 10, 0.1);
+  o.restarts = -1;
+  EXPECT_THROW(minimize(quadratic, {0.0}, o), std::invalid_argument);
+  o.restarts = 1;
+  o.restart_step = -0.1;
+  EXPECT_THROW(minimize(quadratic, {0.0}, o), std::invalid_argument);
 }
 
 TEST(Search, MethodNamesRoundTrip) {

@@ -55,7 +55,16 @@ struct SearchOptions {
   std::filesystem::path checkpoint;  // where checkpoints go; empty: none
   std::uint64_t checkpoint_every = 50;  // evaluations between checkpoints, >= 1
   bool resume = false;           // continue from `checkpoint` if it exists (else start afresh)
-  std::uint64_t stop_after = 0;  // stop as if killed after this many evaluations; 0: never
+  std::uint64_t stop_after = 0;  // stop as if killed after this many evaluations (of every
+                                 // search, restarts included); 0: never
+  /// Restarts: after its budget the method starts again, this many times, from the best point
+  /// so far, each time with a fresh state (a new simplex; CMA-ES's mean, σ0 and covariance anew,
+  /// with its own seed; SPSA's moments at zero) and the same budget. A simplex that has shrunk
+  /// along a valley stops short of the floor; a fresh one moves on (Nelder–Mead's usual
+  /// restart). Restart k checkpoints to `checkpoint` named "<stem>-restart<k><extension>".
+  /// >= 0; 0: none.
+  int restarts = 0;
+  double restart_step = 0;  // the restarts' step; 0: `step`; >= 0
   /// The simplex only: told before each evaluation the points it may evaluate after it (give
   /// them to SampledObjective::prefetch). Changes no cost and no step of the search.
   NextCandidates next_candidates;
@@ -67,20 +76,22 @@ struct SearchOptions {
 struct SearchResult {
   std::vector<double> best_w;  // the evaluated w with the lowest J (the first, on ties)
   double best_cost = 0;
-  std::vector<double> costs;        // J of every evaluation, in order
-  std::vector<double> best_so_far;  // min of costs[0..k], per evaluation
-  std::uint64_t evaluations = 0;    // costs.size()
-  std::uint64_t replayed = 0;       // evaluations answered from the checkpoint
-  bool interrupted = false;         // stopped by stop_after
+  std::vector<double> costs;               // J of every evaluation, in order
+  std::vector<double> best_so_far;         // min of costs[0..k], per evaluation
+  std::uint64_t evaluations = 0;           // costs.size(), over the first search and its restarts
+  std::vector<double> restart_best_costs;  // best_cost after each restart that ran to its end
+  std::uint64_t replayed = 0;              // evaluations answered from the checkpoint
+  bool interrupted = false;                // stopped by stop_after
 };
 
 /// The objective: J(w), collective under MPI (see SampledObjective).
 using Objective = std::function<double(std::span<const double>)>;
 
 /// Minimises J from w0 (named minimize, not search: std::search would be found by ADL) with
-/// options.method. Throws std::invalid_argument for invalid options, std::runtime_error for an
-/// unreadable checkpoint, one written by a search with other settings, or a replay that does not
-/// retrace the log; exceptions from J propagate.
+/// options.method, then its options.restarts. A stop (stop_after) between two searches returns
+/// interrupted before the next one starts. Throws std::invalid_argument for invalid options,
+/// std::runtime_error for an unreadable checkpoint, one written by a search with other settings, or
+/// a replay that does not retrace the log; exceptions from J propagate.
 SearchResult minimize(const Objective& J, std::vector<double> w0, const SearchOptions& options);
 
 /// minimize over a sampled objective, held by reference, with the simplex's next candidates
