@@ -577,6 +577,10 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
         std::string("range [") + short_number(f.lo) + ", " + short_number(f.hi) + "], default " +
         short_number(f.get(base, base));
   }
+  m.add("fitted_leg_inertia_of_bound", fitted.leg_inertia_roll / fitted.leg_roll_inertia_bound())
+      .note =
+      "the legs' roll inertia as a share of the most their mass and centre of mass allow on "
+      "their frame (all the mass at its two ends; Params::leg_roll_inertia_bound)";
   // Stage 1's identifiability: what its four targets determine of its seven parameters.
   io::CsvTable jac{{"parameter", "frequency", "step_length", "section_roll_rate", "psi",
                     "resolution", "conditional_sigma"},

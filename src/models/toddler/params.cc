@@ -101,6 +101,12 @@ double Params::com_height() const {
   return moment / total_mass();
 }
 
+double Params::leg_roll_inertia_bound() const {
+  const double top = leg_top_above_hip;             // the frame's top, above the hip [m]
+  const double bottom = hip_height - ankle_height;  // the ankle, below the hip [m]
+  return leg_mass * (leg_com_below_hip + top) * (bottom - leg_com_below_hip);
+}
+
 double Params::tipping_roll() const {
   const double edge_height = frontal_radius - std::sqrt(frontal_radius * frontal_radius -
                                                         foot_outer_lateral * foot_outer_lateral);

@@ -9,8 +9,11 @@
 #include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "gaitlab/util/random.h"
 
 namespace gaitlab::models::walker3d {
 namespace {
@@ -59,6 +62,43 @@ TEST(ToddlerDefaults, AreTheStoredCalibration) {
   EXPECT_NEAR(p.total_mass(), design_total, 1e-5);
   // And ψ, the fit's target, is the stored run's.
   EXPECT_NEAR(p.tipping_roll(), m["psi"]["value"].get<double>(), 1e-5);
+}
+
+// The bound is the most any distribution of the leg's mass on its frame allows: point masses
+// anywhere on it never exceed it, the two ends reach it, and a uniform bar has a third of it.
+TEST(ToddlerParams, NoLegWithinItsFrameExceedsTheRollInertiaBound) {
+  Params p = toddler();
+  const double top = -p.leg_top_above_hip, bottom = p.hip_height - p.ankle_height;  // [m] below
+  const auto leg_of = [&](const std::vector<std::pair<double, double>>& masses) {
+    double m = 0, moment = 0;
+    for (const auto& [mi, z] : masses) m += mi, moment += mi * z;
+    const double c = moment / m;
+    double inertia = 0;
+    for (const auto& [mi, z] : masses) inertia += mi * (z - c) * (z - c);
+    p.leg_mass = m;
+    p.leg_com_below_hip = c;
+    return inertia;
+  };
+  Rng rng(3, 0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<std::pair<double, double>> masses;
+    for (int k = 0; k < 2 + trial % 5; ++k) {
+      masses.push_back({0.05 + rng.uniform(), top + (bottom - top) * rng.uniform()});
+    }
+    const double inertia = leg_of(masses);
+    EXPECT_LE(inertia, p.leg_roll_inertia_bound() * (1 + 1e-12)) << "trial " << trial;
+  }
+  for (const double share : {0.2, 0.5, 0.8}) {
+    const double inertia = leg_of({{share, top}, {1 - share, bottom}});
+    EXPECT_NEAR(inertia, p.leg_roll_inertia_bound(), 1e-15) << share;
+  }
+  const int n = 1000;
+  std::vector<std::pair<double, double>> bar;
+  for (int k = 0; k < n; ++k) bar.push_back({1.0 / n, top + (bottom - top) * (k + 0.5) / n});
+  EXPECT_NEAR(leg_of(bar) / p.leg_roll_inertia_bound(), 1.0 / 3, 1e-5);
+  // The calibrated legs and the design's are physical: inside their bound.
+  EXPECT_LT(toddler().leg_inertia_roll, toddler().leg_roll_inertia_bound());
+  EXPECT_LT(toddler_design().leg_inertia_roll, toddler_design().leg_roll_inertia_bound());
 }
 
 TEST(ToddlerDefaults, TheCalibrationStartsFromTheDesignRobot) {

@@ -118,6 +118,15 @@ struct Params {
   /// The whole robot's centre of mass above the ground, upright with every joint at zero [m].
   double com_height() const;
 
+  /// The largest roll moment of inertia about its own centre of mass [kg m²] that a leg of
+  /// leg_mass with that centre leg_com_below_hip below the hip can have, its mass on the frame
+  /// from leg_top_above_hip above the hip down to the ankle (hip_height − ankle_height below
+  /// it): m (c + top)(L − c), all the mass at the frame's two ends (the Bhatia–Davis bound on a
+  /// variance: (μ − a)(b − μ)). The leg's lateral extent is left out: a 4 cm wide frame adds
+  /// m w²/12 ≈ 1e-4 kg m². A uniform bar along the frame, its centre at the middle, has a third of
+  /// its bound.
+  double leg_roll_inertia_bound() const;
+
   /// ψ of 4.5: the roll at which the centre of mass is straight above the foot's outer edge,
   /// atan(foot_outer_lateral / (com_height − edge height)) [rad]; released at rest beyond it
   /// the robot falls over sideways (test Walker3dWalker.ReleasedBeyondPsiItFallsOver).
