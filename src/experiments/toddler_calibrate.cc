@@ -36,6 +36,8 @@ using calibration::from_range;
 using calibration::kStage1;
 using calibration::kStage2;
 using calibration::robot_at;
+using calibration::Stage1;
+using calibration::Stage2;
 
 namespace {
 
@@ -79,9 +81,9 @@ struct Identifiability {
   std::vector<double> resolution, conditional_sigma;  // per parameter; sigma in its unit
 };
 
-Identifiability stage1_identifiability(const w3::Params& base, std::span<const double> z,
-                                       const w3::PassiveGaitSpec& gait, const Targets& t,
-                                       int threads, double h = 0.02) {
+Identifiability stage1_identifiability(const w3::Params& base, const Stage1& free,
+                                       std::span<const double> z, const w3::PassiveGaitSpec& gait,
+                                       const Targets& t, int threads, double h = 0.02) {
   const auto residuals = [&](const w3::Params& p, const w3::PassiveGait& g) {
     if (g.walked == 0) throw std::runtime_error("toddler-calibrate: a perturbed robot stopped");
     Eigen::Vector4d r;
@@ -91,13 +93,13 @@ Identifiability stage1_identifiability(const w3::Params& base, std::span<const d
         (p.tipping_roll() - t.psi.value) / t.psi.tolerance;
     return r;
   };
-  const std::size_t n = kStage1.size();
+  const std::size_t n = free.size();
   Identifiability out;
   out.jacobian.resize(4, static_cast<Eigen::Index>(n));
-  const w3::Params at = robot_at(base, kStage1, z);
+  const w3::Params at = robot_at(base, free, z);
   std::vector<w3::Params> robots;  // parameter i up, then down
   for (std::size_t i = 0; i < n; ++i) {
-    const FreeParameter& f = kStage1[i];
+    const FreeParameter& f = free[i];
     const double v = f.get(at, base), step = h * (f.hi - f.lo);
     robots.push_back(at);
     robots.push_back(at);
@@ -137,7 +139,7 @@ Identifiability stage1_identifiability(const w3::Params& base, std::span<const d
     const auto c = static_cast<Eigen::Index>(i);
     out.resolution.push_back(vk.row(c).squaredNorm());
     const double norm = out.jacobian.col(c).norm();
-    out.conditional_sigma.push_back(norm > 0 ? (kStage1[i].hi - kStage1[i].lo) / norm
+    out.conditional_sigma.push_back(norm > 0 ? (free[i].hi - free[i].lo) / norm
                                              : std::numeric_limits<double>::infinity());
   }
   return out;
@@ -279,7 +281,7 @@ double loss_cost(const LossMeasures& m, const Targets& g, const LossTargets& t) 
 
 // One point of stage 2's profile: a loss at `value`, the other losses at the fit.
 struct ProfilePoint {
-  std::size_t parameter = 0;  // index into kStage2
+  std::size_t parameter = 0;  // index into stage 2's parameters
   double value = 0;           // in the parameter's unit
   bool fitted = false;        // the fit itself
   double cost = 0;
@@ -293,12 +295,13 @@ struct ProfilePoint {
 // along it; the fewest feedback failures on any profile say whether one loss in its range could
 // meet that target with the others as fitted.
 std::vector<ProfilePoint> stage2_profile(
-    const w3::Params& fitted, const w3::Params& base, const LossMeasures& at_fit, double fit_cost,
-    int points, const std::function<LossMeasures(const w3::Params&)>& measure,
+    const Stage2& free, const w3::Params& fitted, const w3::Params& base,
+    const LossMeasures& at_fit, double fit_cost, int points,
+    const std::function<LossMeasures(const w3::Params&)>& measure,
     const std::function<double(const LossMeasures&)>& cost, io::Progress& progress) {
   std::vector<ProfilePoint> out;
-  for (std::size_t i = 0; i < kStage2.size(); ++i) {
-    const FreeParameter& f = kStage2[i];
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const FreeParameter& f = free[i];
     const double v_fit = f.get(fitted, base);
     bool fit_placed = false;
     for (int j = 0; j < points; ++j) {
@@ -318,6 +321,33 @@ std::vector<ProfilePoint> stage2_profile(
     if (!fit_placed) out.push_back({i, v_fit, true, fit_cost, at_fit});
   }
   return out;
+}
+
+// `free` with the ranges of `table` ([stage1.ranges], [stage2.ranges]): each key a parameter's
+// name, its value [lo, hi] in the parameter's unit. A range must hold the start robot's value,
+// and the robot must be valid at both of its ends.
+template <std::size_t N>
+std::array<FreeParameter, N> read_ranges(io::Config& table, std::array<FreeParameter, N> free,
+                                         const w3::Params& start) {
+  for (FreeParameter& f : free) {
+    const auto r = table.numbers(f.name, {f.lo, f.hi}, io::Range::any(), 2, 2);
+    const double v = f.get(start, start);
+    table.require(r[0] < r[1] && r[0] <= v && v <= r[1],
+                  "[lo, hi] with lo < hi holding the start value " + short_number(v), {f.name});
+    for (const double end : r) {
+      w3::Params p = start;
+      f.set(p, end, start);
+      try {
+        p.validate();
+      } catch (const std::invalid_argument& e) {
+        table.require(false, std::string("a range whose ends are valid robots (") + e.what() + ")",
+                      {f.name});
+      }
+    }
+    f.lo = r[0];
+    f.hi = r[1];
+  }
+  return free;
 }
 }  // namespace
 
@@ -341,6 +371,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       read_search(stage1, optimization::Method::kSimplex, 300, 0.3, 10);
   options.stop_after =
       static_cast<std::uint64_t>(stage1.integer("stop_after_evaluations", 0, 0, 1000000));
+  const Stage1 stage1_free = read_ranges(stage1.table("ranges"), kStage1, base);
   // Restarts: fresh simplexes from the best point (optimization::SearchOptions::restarts).
   options.restarts = static_cast<int>(stage1.integer("restarts", 0, 0, 100));
   options.restart_step = stage1.number("restart_step", 0.1, io::Range::open(0, 3));
@@ -354,6 +385,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   loss_targets.walk_roll = target_table.number("walk_roll", loss_targets.walk_roll,
                                                io::Range::open(loss_targets.stand_roll, 0.5));
   io::Config& stage2 = config.table("stage2");
+  const Stage2 stage2_free = read_ranges(stage2.table("ranges"), kStage2, base);
   LossSpec loss;
   loss.trials = static_cast<int>(stage2.integer("trials", loss.trials, 3, 10000));
   loss.duration = stage2.number("duration", loss.duration, io::Range::open(2, 1e3));
@@ -373,9 +405,9 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   ctx.parameters_read();
 
   std::vector<double> z0;
-  for (const auto& f : kStage1) z0.push_back(from_range(f, f.get(base, base)));
+  for (const auto& f : stage1_free) z0.push_back(from_range(f, f.get(base, base)));
   const auto cost = [&](std::span<const double> z, std::size_t i) {
-    const w3::Params p = robot_at(base, kStage1, z);
+    const w3::Params p = robot_at(base, stage1_free, z);
     return start_cost(w3::measure_passive_start(p, gait, gait.initial_rolls[i]), p.tipping_roll(),
                       targets);
   };
@@ -406,16 +438,17 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   // Stage 2 from stage 1's robot: the losses, by CMA-ES on the same trials every evaluation
   // (common random numbers). Each evaluation's simulations are shared between the ranks and their
   // threads (measure_losses).
-  const w3::Params geometry = robot_at(base, kStage1, r.best_w);
-  const Identifiability id = stage1_identifiability(base, r.best_w, gait, targets, ctx.threads);
+  const w3::Params geometry = robot_at(base, stage1_free, r.best_w);
+  const Identifiability id =
+      stage1_identifiability(base, stage1_free, r.best_w, gait, targets, ctx.threads);
   std::vector<double> z2;
-  for (const auto& f : kStage2) z2.push_back(from_range(f, f.get(geometry, base)));
+  for (const auto& f : stage2_free) z2.push_back(from_range(f, f.get(geometry, base)));
   const auto measure = [&](const w3::Params& p) {
     return measure_losses(p, env, loss, loss_targets, gait, feedback, ctx.seed, ctx.threads);
   };
   const auto cost2 = [&](const LossMeasures& m) { return loss_cost(m, targets, loss_targets); };
   const optimization::Objective J2 = [&](std::span<const double> z) {
-    return cost2(measure(robot_at(geometry, kStage2, z)));
+    return cost2(measure(robot_at(geometry, stage2_free, z)));
   };
   options2.seed = splitmix64(ctx.seed ^ 0x57a6e2ULL);
   options2.checkpoint = checkpoints / "stage2.json";
@@ -434,14 +467,14 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   }
 
   // The fitted robot, its gait measured on every start, and each target's residual.
-  const w3::Params fitted = robot_at(geometry, kStage2, r2.best_w);
+  const w3::Params fitted = robot_at(geometry, stage2_free, r2.best_w);
   const LossMeasures losses_after = measure(fitted);
   const double fit_cost = cost2(losses_after);
   io::Progress progress3("toddler-calibrate stage 2 profile",
-                         kStage2.size() * static_cast<std::size_t>(loss.profile_points));
+                         stage2_free.size() * static_cast<std::size_t>(loss.profile_points));
   const std::vector<ProfilePoint> profile =
       loss.profile_points == 0 ? std::vector<ProfilePoint>{}
-                               : stage2_profile(fitted, base, losses_after, fit_cost,
+                               : stage2_profile(stage2_free, fitted, base, losses_after, fit_cost,
                                                 loss.profile_points, measure, cost2, progress3);
   const w3::PassiveGait before =
       w3::measure_passive_gait(base, gait, ctx.threads, parallel::MpiWorld{});
@@ -527,7 +560,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
          "walks", "step_frequency", "step_length", "section_roll_rate"},
         {}};
     int cheaper = 0, fewest_failed = losses_after.feedback_failed;
-    for (std::size_t i = 0; i < kStage2.size(); ++i) {
+    for (std::size_t i = 0; i < stage2_free.size(); ++i) {
       constexpr double inf = std::numeric_limits<double>::infinity();
       double rise = 0, low = inf, high = -inf, best = 0, best_cost = inf;
       for (const ProfilePoint& q : profile) {
@@ -542,15 +575,15 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
         cheaper += q.cost < fit_cost ? 1 : 0;
         fewest_failed = std::min(fewest_failed, lm.feedback_failed);
       }
-      const std::string key = std::string("stage2_profile_") + kStage2[i].name;
+      const std::string key = std::string("stage2_profile_") + stage2_free[i].name;
       m.add(key + "_rise", rise).note =
           "the most stage 2's cost rises over this loss's range, the other losses at the fit "
           "(near 0: its targets leave it free)";
-      m.add(key + "_low", low, kStage2[i].unit).note =
+      m.add(key + "_low", low, stage2_free[i].unit).note =
           "the smallest value on the profile (" + std::to_string(loss.profile_points) +
           " across the range, and the fit) whose cost is within 1 of the fit's";
-      m.add(key + "_high", high, kStage2[i].unit).note = "the largest such value";
-      m.add(key + "_best", best, kStage2[i].unit).note = "the cheapest value on the profile";
+      m.add(key + "_high", high, stage2_free[i].unit).note = "the largest such value";
+      m.add(key + "_best", best, stage2_free[i].unit).note = "the cheapest value on the profile";
     }
     m.add("stage2_profile_cheaper_points", cheaper).note =
         "profile points cheaper than the fit (0: the fit is the least along every loss)";
@@ -567,8 +600,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
                      std::string(kGitDescribe) + ", seed " + std::to_string(ctx.seed) +
                      ", final costs " + short_number(r.best_cost) + " and " +
                      short_number(r2.best_cost) + "\n[walker]\n";
-  std::vector<FreeParameter> all(kStage1.begin(), kStage1.end());
-  all.insert(all.end(), kStage2.begin(), kStage2.end());
+  std::vector<FreeParameter> all(stage1_free.begin(), stage1_free.end());
+  all.insert(all.end(), stage2_free.begin(), stage2_free.end());
   for (std::size_t i = 0; i < all.size(); ++i) {
     const FreeParameter& f = all[i];
     const double v = f.get(fitted, base);
@@ -585,14 +618,14 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   io::CsvTable jac{{"parameter", "frequency", "step_length", "section_roll_rate", "psi",
                     "resolution", "conditional_sigma"},
                    {}};
-  for (std::size_t i = 0; i < kStage1.size(); ++i) {
+  for (std::size_t i = 0; i < stage1_free.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     jac.add_row({double(i), id.jacobian(0, c), id.jacobian(1, c), id.jacobian(2, c),
                  id.jacobian(3, c), id.resolution[i], id.conditional_sigma[i]});
-    const std::string name = std::string("fitted_") + kStage1[i].name;
+    const std::string name = std::string("fitted_") + stage1_free[i].name;
     m.add(name + "_resolution", id.resolution[i]).note =
         "diagonal of the resolution matrix of stage 1's targets: 1 determined, 0 not";
-    m.add(name + "_conditional_sigma", id.conditional_sigma[i], kStage1[i].unit).note =
+    m.add(name + "_conditional_sigma", id.conditional_sigma[i], stage1_free[i].unit).note =
         "the change of this parameter alone (the others held) that raises stage 1's cost by one";
   }
   ctx.writer->write_csv("jacobian.csv", jac);

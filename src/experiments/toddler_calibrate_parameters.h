@@ -23,10 +23,12 @@ struct FreeParameter {
   double (*get)(const w3::Params&, const w3::Params& base);
 };
 
-/// Stage 1's parameters. The mass split keeps the total: the computer takes what the legs give
-/// up (feet and arms stay, being servos and batteries of known mass). The legs' three principal
-/// moments scale together, so they stay a rigid body's.
-inline const std::array<FreeParameter, 7> kStage1{{
+/// Stage 1's parameters, with their committed ranges ([stage1.ranges] may set others). The mass
+/// split keeps the total: the computer takes what the legs give up (feet and arms stay, being
+/// servos and batteries of known mass). The legs' three principal moments scale together, so they
+/// stay a rigid body's.
+using Stage1 = std::array<FreeParameter, 7>;
+inline const Stage1 kStage1{{
     {"frontal_radius", "m", 0.20, 0.45,
      [](w3::Params& p, double v, const w3::Params&) { p.frontal_radius = v; },
      [](const w3::Params& p, const w3::Params&) { return p.frontal_radius; }},
@@ -70,9 +72,11 @@ inline double from_range(const FreeParameter& f, double v) {
   return std::asin(u);
 }
 
-/// Stage 2's parameters: the losses, on stage 1's robot. Rolling friction switches the contacts
+/// Stage 2's parameters: the losses, on stage 1's robot, with their committed ranges
+/// ([stage2.ranges] may set others). Rolling friction switches the contacts
 /// to condim 6, where it acts.
-inline const std::array<FreeParameter, 4> kStage2{{
+using Stage2 = std::array<FreeParameter, 4>;
+inline const Stage2 kStage2{{
     {"servo_kd", "N m s/rad", 0.05, 1.0,
      [](w3::Params& p, double v, const w3::Params&) { p.servo_kd = v; },
      [](const w3::Params& p, const w3::Params&) { return p.servo_kd; }},

@@ -74,6 +74,13 @@ std::string describe_value(const toml::node& n) {
   if (const auto* f = n.as_floating_point()) return format_double(f->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
   if (const auto* s = n.as_string()) return "\"" + s->get() + "\"";
+  if (const auto* a = n.as_array()) {  // as written, its first 8 elements
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size() && i < 8; ++i) {
+      out += (i > 0 ? ", " : "") + describe_value(*a->get(i));
+    }
+    return out + (a->size() > 8 ? ", …]" : "]");
+  }
   return "a " + type_name(n);
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -31,6 +32,8 @@ initial_rolls = [0.1, 0.14]
 evaluations = 14
 checkpoint_every = 4
 restarts = 1
+[stage1.ranges]
+frontal_radius = [0.33, 0.36]
 [stage2]
 evaluations = 9
 checkpoint_every = 2
@@ -38,6 +41,8 @@ trials = 3
 duration = 5.0
 rest_duration = 6.0
 profile_points = 2
+[stage2.ranges]
+servo_kd = [0.1, 0.8]
 )";
 
 gaitlab::testing_support::CommandResult run(const fs::path& config, const fs::path& out,
@@ -108,13 +113,18 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
   EXPECT_NEAR(p.tipping_roll(), metric(out, "psi"), 1e-5);
   EXPECT_NEAR(p.servo_kd, metric(out, "fitted_servo_kd"), 1e-5);
   EXPECT_EQ(p.contact_condim, 6);  // stage 2 fits rolling friction, which acts with condim 6
+  // The configured ranges hold the fit.
+  EXPECT_GE(p.frontal_radius, 0.33);
+  EXPECT_LE(p.frontal_radius, 0.36);
+  EXPECT_GE(p.servo_kd, 0.1);
+  EXPECT_LE(p.servo_kd, 0.8);
 
   // Stage 2's profile: each of the 4 losses at both ends of its range and at the fit. The fit's
   // rows are the fit, re-measured on the same trials: the same cost as the search's best, and
   // none cheaper than the search found unless the metrics say so.
   const auto profile = rows_of(out / "profile.csv");
   ASSERT_EQ(profile.size(), 4u * 3u);
-  const double ranges[4][2] = {{0.05, 1.0}, {0.0, 0.003}, {0.0, 0.1}, {0.002, 0.02}};
+  const double ranges[4][2] = {{0.1, 0.8}, {0.0, 0.003}, {0.0, 0.1}, {0.002, 0.02}};
   int cheaper = 0;
   for (std::size_t i = 0; i < profile.size(); ++i) {
     const auto& row = profile[i];
@@ -173,6 +183,26 @@ TEST(ToddlerCalibrate, AFitStoppedBetweenItsSearchesStopsThere) {
   EXPECT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
   EXPECT_FALSE(fs::exists(out.string() + ".checkpoint/stage1-restart1.json"));
   EXPECT_FALSE(fs::exists(out / "metrics.json"));
+}
+
+// A range must hold the start robot's value and be valid robots at its ends: the run refuses
+// others, naming the key, and writes nothing.
+TEST(ToddlerCalibrate, ARangeThatCannotHoldTheRobotIsRefusedByName) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"frontal_radius = [0.36, 0.33]", "holding the start value"},
+      {"frontal_radius = [0.1, 0.2]", "holding the start value"},
+      {"frontal_radius = [0.01, 0.45]", "whose ends are valid robots"}};
+  for (const auto& [range, message] : cases) {
+    TempDir dir;
+    std::string text = kConfig;
+    text.replace(text.find("frontal_radius = [0.33, 0.36]"), 29, range);
+    const fs::path out = dir.path() / "run";
+    const auto r = run(write(dir, "c.toml", text), out, "--threads 1");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("stage1.ranges.frontal_radius"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 // One profile point cannot span a range: the run refuses it, naming the key, and writes nothing.

@@ -120,6 +120,19 @@ TEST(Config, NumberArraysCheckLengthAndEveryElement) {
   EXPECT_EQ(c.numbers("absent", {9.0}), std::vector<double>{9.0});
 }
 
+TEST(Config, ARequirementOnAnArrayQuotesItsValues) {
+  auto c =
+      Config::from_string("range = [0.5, 0.2]\nmany = [1, 2, 3, 4, 5, 6, 7, 8, 9]\n", "t.toml");
+  EXPECT_NE(config_error([&] {
+              c.require(false, "lo < hi", {"range"});
+            }).find("key 'range' = [0.5, 0.2]: need lo < hi"),
+            std::string::npos);
+  EXPECT_NE(config_error([&] {
+              c.require(false, "fewer", {"many"});
+            }).find("key 'many' = [1, 2, 3, 4, 5, 6, 7, 8, …]: need fewer"),
+            std::string::npos);
+}
+
 TEST(Config, DottedKeysReachIntoSubTables) {
   auto c = Config::from_string("[model]\nmu = 0.25\n", "t.toml");
   EXPECT_TRUE(c.has("model.mu"));
