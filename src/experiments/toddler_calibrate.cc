@@ -323,25 +323,37 @@ std::vector<ProfilePoint> stage2_profile(
   return out;
 }
 
-// `free` with the ranges of `table` ([stage1.ranges], [stage2.ranges]): each key a parameter's
-// name, its value [lo, hi] in the parameter's unit. A range must hold the start robot's value,
-// and the robot must be valid at both of its ends.
+// `free` with the ranges of `config`'s table `path` ("stage1.ranges", "stage2.ranges"): each
+// key a parameter's name, its value [lo, hi] in the parameter's unit (each within ±100, far
+// beyond any of these parameters). A range must hold the start robot's value, and the robot
+// must be valid at both of its ends; an error names the range's end and the [walker] keys the
+// parameter sets.
 template <std::size_t N>
-std::array<FreeParameter, N> read_ranges(io::Config& table, std::array<FreeParameter, N> free,
+std::array<FreeParameter, N> read_ranges(io::Config& config, const std::string& path,
+                                         std::array<FreeParameter, N> free,
                                          const w3::Params& start) {
   for (FreeParameter& f : free) {
-    const auto r = table.numbers(f.name, {f.lo, f.hi}, io::Range::any(), 2, 2);
+    const auto r =
+        config.table(path).numbers(f.name, {f.lo, f.hi}, io::Range::closed(-100, 100), 2, 2);
     const double v = f.get(start, start);
-    table.require(r[0] < r[1] && r[0] <= v && v <= r[1],
-                  "[lo, hi] with lo < hi holding the start value " + short_number(v), {f.name});
-    for (const double end : r) {
+    const auto keys = [&](int end) {
+      std::vector<std::string> k{path + "." + f.name + "[" + std::to_string(end) + "]"};
+      for (const char* s : f.sets) {
+        if (s != nullptr) k.push_back(std::string("walker.") + s);
+      }
+      return k;
+    };
+    config.require(r[0] <= v, "at most the start robot's value " + short_number(v), keys(0));
+    config.require(r[1] >= v && r[1] > r[0],
+                   "at least the start robot's value " + short_number(v) + ", above [0]", keys(1));
+    for (int end = 0; end < 2; ++end) {
       w3::Params p = start;
-      f.set(p, end, start);
+      f.set(p, r[end], start);
       try {
         p.validate();
       } catch (const std::invalid_argument& e) {
-        table.require(false, std::string("a range whose ends are valid robots (") + e.what() + ")",
-                      {f.name});
+        config.require(false, std::string("a valid robot at the range's end (") + e.what() + ")",
+                       keys(end));
       }
     }
     f.lo = r[0];
@@ -371,7 +383,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       read_search(stage1, optimization::Method::kSimplex, 300, 0.3, 10);
   options.stop_after =
       static_cast<std::uint64_t>(stage1.integer("stop_after_evaluations", 0, 0, 1000000));
-  const Stage1 stage1_free = read_ranges(stage1.table("ranges"), kStage1, base);
+  const Stage1 stage1_free = read_ranges(config, "stage1.ranges", kStage1, base);
   // Restarts: fresh simplexes from the best point (optimization::SearchOptions::restarts).
   options.restarts = static_cast<int>(stage1.integer("restarts", 0, 0, 100));
   options.restart_step = stage1.number("restart_step", 0.1, io::Range::open(0, 3));
@@ -385,7 +397,7 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
   loss_targets.walk_roll = target_table.number("walk_roll", loss_targets.walk_roll,
                                                io::Range::open(loss_targets.stand_roll, 0.5));
   io::Config& stage2 = config.table("stage2");
-  const Stage2 stage2_free = read_ranges(stage2.table("ranges"), kStage2, base);
+  const Stage2 stage2_free = read_ranges(config, "stage2.ranges", kStage2, base);
   LossSpec loss;
   loss.trials = static_cast<int>(stage2.integer("trials", loss.trials, 3, 10000));
   loss.duration = stage2.number("duration", loss.duration, io::Range::open(2, 1e3));

@@ -84,6 +84,12 @@ std::string describe_value(const toml::node& n) {
   return "a " + type_name(n);
 }
 
+/// The node at `key` in `table`: a key, a dotted path, either ending in an array index
+/// ("range[1]"); null if there is none.
+const toml::node* element(const toml::table& table, std::string_view key) {
+  return table.at_path(key).node();
+}
+
 std::string join_key(std::string_view prefix, std::string_view key) {
   if (prefix.empty()) return std::string(key);
   std::string out(prefix);
@@ -406,14 +412,20 @@ std::pair<std::string_view, std::string_view> split_last(std::string_view key) {
 void Config::require(bool ok, std::string_view need,
                      std::initializer_list<std::string_view> keys) const {
   if (ok) return;
+  const std::vector<std::string> named(keys.begin(), keys.end());
+  require(false, need, std::span<const std::string>(named));
+}
+
+void Config::require(bool ok, std::string_view need, std::span<const std::string> keys) const {
+  if (ok) return;
   std::string message = keys.size() == 1 ? "key " : "keys ";
   std::size_t i = 0;
-  for (const std::string_view key : keys) {
+  for (const std::string& key : keys) {
     if (i > 0) message += i + 1 == keys.size() ? " and " : ", ";
     ++i;
     const std::string full = impl_->full(key);
     message += "'" + full + "'";
-    const toml::node* n = impl_->node == nullptr ? nullptr : impl_->node->get(key);
+    const toml::node* n = impl_->node == nullptr ? nullptr : element(*impl_->node, key);
     if (n != nullptr) {
       message += " = " + describe_value(*n);
     } else if (const auto d = impl_->shared->defaulted.find(full);

@@ -188,19 +188,26 @@ TEST(ToddlerCalibrate, AFitStoppedBetweenItsSearchesStopsThere) {
 // A range must hold the start robot's value and be valid robots at its ends: the run refuses
 // others, naming the key, and writes nothing.
 TEST(ToddlerCalibrate, ARangeThatCannotHoldTheRobotIsRefusedByName) {
-  const std::pair<const char*, const char*> cases[] = {
-      {"frontal_radius = [0.36, 0.33]", "holding the start value"},
-      {"frontal_radius = [0.1, 0.2]", "holding the start value"},
-      {"frontal_radius = [0.01, 0.45]", "whose ends are valid robots"}};
-  for (const auto& [range, message] : cases) {
+  struct Case {
+    const char* range;  // replacing kConfig's frontal_radius range
+    const char* key;    // the range's end named, with its value
+    const char* need;
+  };
+  const Case cases[] = {
+      {"frontal_radius = [0.36, 0.33]", "frontal_radius[0]' = 0.36", "need at most the start"},
+      {"frontal_radius = [0.1, 0.2]", "frontal_radius[1]' = 0.2", "need at least the start"},
+      {"frontal_radius = [0.01, 0.45]", "frontal_radius[0]' = 0.01", "need a valid robot"},
+      {"frontal_radius = [0.33, 0.36]\nleg_mass = [0.5, 1.5]",
+       "leg_mass[1]' = 1.5, 'walker.leg_mass'", "need a valid robot"}};
+  for (const auto& [range, key, need] : cases) {
     TempDir dir;
     std::string text = kConfig;
     text.replace(text.find("frontal_radius = [0.33, 0.36]"), 29, range);
     const fs::path out = dir.path() / "run";
     const auto r = run(write(dir, "c.toml", text), out, "--threads 1");
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("stage1.ranges.frontal_radius"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(std::string("'stage1.ranges.") + key), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(need), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
   }
 }

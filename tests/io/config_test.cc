@@ -131,6 +131,13 @@ TEST(Config, ARequirementOnAnArrayQuotesItsValues) {
               c.require(false, "fewer", {"many"});
             }).find("key 'many' = [1, 2, 3, 4, 5, 6, 7, 8, …]: need fewer"),
             std::string::npos);
+  EXPECT_NE(config_error([&] {
+              c.require(false, "at least 0.3", {"range[1]"});
+            }).find("key 'range[1]' = 0.2: need at least 0.3"),
+            std::string::npos);
+  EXPECT_NE(
+      config_error([&] { c.require(false, "one", {"range[5]"}); }).find("key 'range[5]': need one"),
+      std::string::npos);
 }
 
 TEST(Config, DottedKeysReachIntoSubTables) {

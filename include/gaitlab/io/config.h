@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -120,6 +121,9 @@ class Config {
   /// default it took) and `need`, e.g. require(lo < hi, "min < max", {"min", "max"}) gives
   /// "F: keys 'sweep.min' = 2 and 'sweep.max' = 1: need min < max".
   void require(bool ok, std::string_view need, std::initializer_list<std::string_view> keys) const;
+  /// The same for keys named at run time. A key may end in an array index ("range[1]") and,
+  /// from the file's top table, be a dotted path ("walker.leg_mass").
+  void require(bool ok, std::string_view need, std::span<const std::string> keys) const;
   /// A sub-table (an empty one when absent). Its unknown keys are reported by this table's
   /// finish(), with their full dotted path.
   Config& table(std::string_view key);
