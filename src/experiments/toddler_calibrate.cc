@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -338,9 +339,8 @@ std::array<FreeParameter, N> read_ranges(io::Config& config, const std::string& 
     const double v = f.get(start, start);
     const auto keys = [&](int end) {
       std::vector<std::string> k{path + "." + f.name + "[" + std::to_string(end) + "]"};
-      for (const char* s : f.sets) {
-        if (s != nullptr) k.push_back(std::string("walker.") + s);
-      }
+      std::istringstream sets(f.sets);
+      for (std::string key; sets >> key;) k.push_back("walker." + key);
       return k;
     };
     config.require(r[0] <= v, "at most the start robot's value " + short_number(v), keys(0));

@@ -19,67 +19,40 @@ struct FreeParameter {
   const char* name;
   const char* unit;
   double lo, hi;
-  std::array<const char*, 3> sets;  // the [walker] keys it sets (null-padded), for messages
+  const char* sets;  // the [walker] keys it sets, separated by spaces (for messages)
   void (*set)(w3::Params&, double, const w3::Params& base);
   double (*get)(const w3::Params&, const w3::Params& base);
 };
 
-/// Stage 1's parameters, with their committed ranges ([stage1.ranges] may set others). The mass
+/// Stage 1's parameters, with their default ranges (the committed file writes them in
+/// [stage1.ranges]). The mass
 /// split keeps the total: the computer takes what the legs give up (feet and arms stay, being
 /// servos and batteries of known mass). The legs' three principal moments scale together, so they
 /// stay a rigid body's.
 using Stage1 = std::array<FreeParameter, 7>;
 inline const Stage1 kStage1{{
-    {"frontal_radius",
-     "m",
-     0.20,
-     0.45,
-     {"frontal_radius"},
+    {"frontal_radius", "m", 0.20, 0.45, "frontal_radius",
      [](w3::Params& p, double v, const w3::Params&) { p.frontal_radius = v; },
      [](const w3::Params& p, const w3::Params&) { return p.frontal_radius; }},
-    {"sagittal_radius",
-     "m",
-     0.25,
-     1.0,
-     {"sagittal_radius"},
+    {"sagittal_radius", "m", 0.25, 1.0, "sagittal_radius",
      [](w3::Params& p, double v, const w3::Params&) { p.sagittal_radius = v; },
      [](const w3::Params& p, const w3::Params&) { return p.sagittal_radius; }},
-    {"foot_outer_lateral",
-     "m",
-     0.06,
-     0.14,
-     {"foot_outer_lateral"},
+    {"foot_outer_lateral", "m", 0.06, 0.14, "foot_outer_lateral",
      [](w3::Params& p, double v, const w3::Params&) { p.foot_outer_lateral = v; },
      [](const w3::Params& p, const w3::Params&) { return p.foot_outer_lateral; }},
-    {"leg_mass",
-     "kg",
-     0.50,
-     0.90,
-     {"leg_mass", "computer_mass"},
+    {"leg_mass", "kg", 0.50, 0.90, "leg_mass computer_mass",
      [](w3::Params& p, double v, const w3::Params& b) {
        p.leg_mass = v;
        p.computer_mass = b.total_mass() - 2 * (v + b.foot_mass + b.arm_mass);
      },
      [](const w3::Params& p, const w3::Params&) { return p.leg_mass; }},
-    {"leg_com_below_hip",
-     "m",
-     0.08,
-     0.22,
-     {"leg_com_below_hip"},
+    {"leg_com_below_hip", "m", 0.08, 0.22, "leg_com_below_hip",
      [](w3::Params& p, double v, const w3::Params&) { p.leg_com_below_hip = v; },
      [](const w3::Params& p, const w3::Params&) { return p.leg_com_below_hip; }},
-    {"computer_com_below_hip",
-     "m",
-     0.02,
-     0.20,
-     {"computer_com_below_hip"},
+    {"computer_com_below_hip", "m", 0.02, 0.20, "computer_com_below_hip",
      [](w3::Params& p, double v, const w3::Params&) { p.computer_com_below_hip = v; },
      [](const w3::Params& p, const w3::Params&) { return p.computer_com_below_hip; }},
-    {"leg_inertia_scale",
-     "",
-     0.5,
-     2.0,
-     {"leg_inertia_roll", "leg_inertia_pitch", "leg_inertia_yaw"},
+    {"leg_inertia_scale", "", 0.5, 2.0, "leg_inertia_roll leg_inertia_pitch leg_inertia_yaw",
      [](w3::Params& p, double v, const w3::Params& b) {
        p.leg_inertia_roll = v * b.leg_inertia_roll;
        p.leg_inertia_pitch = v * b.leg_inertia_pitch;
@@ -101,23 +74,15 @@ inline double from_range(const FreeParameter& f, double v) {
   return std::asin(u);
 }
 
-/// Stage 2's parameters: the losses, on stage 1's robot, with their committed ranges
-/// ([stage2.ranges] may set others). Rolling friction switches the contacts
+/// Stage 2's parameters: the losses, on stage 1's robot, with their default ranges (the
+/// committed file writes them in [stage2.ranges]). Rolling friction switches the contacts
 /// to condim 6, where it acts.
 using Stage2 = std::array<FreeParameter, 4>;
 inline const Stage2 kStage2{{
-    {"servo_kd",
-     "N m s/rad",
-     0.05,
-     1.0,
-     {"servo_kd"},
+    {"servo_kd", "N m s/rad", 0.05, 1.0, "servo_kd",
      [](w3::Params& p, double v, const w3::Params&) { p.servo_kd = v; },
      [](const w3::Params& p, const w3::Params&) { return p.servo_kd; }},
-    {"rolling_friction",
-     "m",
-     0.0,
-     0.003,
-     {"rolling_friction", "contact_condim"},
+    {"rolling_friction", "m", 0.0, 0.003, "rolling_friction contact_condim",
      [](w3::Params& p, double v, const w3::Params&) {
        p.contact_condim = 6;
        p.rolling_friction = v;
@@ -125,18 +90,10 @@ inline const Stage2 kStage2{{
      [](const w3::Params& p, const w3::Params&) {
        return p.contact_condim == 6 ? p.rolling_friction : 0.0;
      }},
-    {"hip_damping",
-     "N m s/rad",
-     0.0,
-     0.1,
-     {"hip_damping"},
+    {"hip_damping", "N m s/rad", 0.0, 0.1, "hip_damping",
      [](w3::Params& p, double v, const w3::Params&) { p.hip_damping = v; },
      [](const w3::Params& p, const w3::Params&) { return p.hip_damping; }},
-    {"sole_time_constant",
-     "s",
-     0.002,
-     0.02,
-     {"sole_time_constant"},
+    {"sole_time_constant", "s", 0.002, 0.02, "sole_time_constant",
      [](w3::Params& p, double v, const w3::Params&) { p.sole_time_constant = v; },
      [](const w3::Params& p, const w3::Params&) { return p.sole_time_constant; }},
 }};
