@@ -337,23 +337,24 @@ std::array<FreeParameter, N> read_ranges(io::Config& config, const std::string& 
     const auto r =
         config.table(path).numbers(f.name, {f.lo, f.hi}, io::Range::closed(-100, 100), 2, 2);
     const double v = f.get(start, start);
-    const auto keys = [&](int end) {
-      std::vector<std::string> k{path + "." + f.name + "[" + std::to_string(end) + "]"};
+    // Names the range's end `end` and the [walker] keys the parameter sets.
+    const auto refuse = [&](int end, const std::string& need) {
+      std::vector<std::string> keys{path + "." + f.name + "[" + std::to_string(end) + "]"};
       std::istringstream sets(f.sets);
-      for (std::string key; sets >> key;) k.push_back("walker." + key);
-      return k;
+      for (std::string key; sets >> key;) keys.push_back("walker." + key);
+      config.require(false, need, keys);
     };
-    config.require(r[0] <= v, "at most the start robot's value " + short_number(v), keys(0));
-    config.require(r[1] >= v && r[1] > r[0],
-                   "at least the start robot's value " + short_number(v) + ", above [0]", keys(1));
+    if (!(r[0] <= v)) refuse(0, "at most the start robot's value " + short_number(v));
+    if (!(r[1] >= v && r[1] > r[0])) {
+      refuse(1, "at least the start robot's value " + short_number(v) + ", above [0]");
+    }
     for (int end = 0; end < 2; ++end) {
       w3::Params p = start;
       f.set(p, r[end], start);
       try {
         p.validate();
       } catch (const std::invalid_argument& e) {
-        config.require(false, std::string("a valid robot at the range's end (") + e.what() + ")",
-                       keys(end));
+        refuse(end, std::string("a valid robot at the range's end (") + e.what() + ")");
       }
     }
     f.lo = r[0];

@@ -84,12 +84,6 @@ std::string describe_value(const toml::node& n) {
   return "a " + type_name(n);
 }
 
-/// The node at `key` in `table`: a key, a dotted path, either ending in an array index
-/// ("range[1]"); null if there is none.
-const toml::node* element(const toml::table& table, std::string_view key) {
-  return table.at_path(key).node();
-}
-
 std::string join_key(std::string_view prefix, std::string_view key) {
   if (prefix.empty()) return std::string(key);
   std::string out(prefix);
@@ -425,7 +419,8 @@ void Config::require(bool ok, std::string_view need, std::span<const std::string
     ++i;
     const std::string full = impl_->full(key);
     message += "'" + full + "'";
-    const toml::node* n = impl_->node == nullptr ? nullptr : element(*impl_->node, key);
+    // at_path: a key or a dotted path, either ending in an array index ("range[1]").
+    const toml::node* n = impl_->node == nullptr ? nullptr : impl_->node->at_path(key).node();
     if (n != nullptr) {
       message += " = " + describe_value(*n);
     } else if (const auto d = impl_->shared->defaulted.find(full);
