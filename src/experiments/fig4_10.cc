@@ -1,20 +1,28 @@
 #include "gaitlab/experiments/fig4_10.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/experiments/walker_reports.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/parallel/distributed_map.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/median.h"
+#include "gaitlab/util/short_number.h"
 
 namespace gaitlab::experiments {
 
 namespace w3 = models::walker3d;
 
 namespace {
+
+// The trials' streams on the two slopes.
+constexpr std::uint64_t kShallowStream = 1000000, kSteepStream = 2000000;
 
 using Outcome = w3::RestingStart::Outcome;
 
@@ -102,6 +110,89 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
       "the roll at which the contact reaches the outer edge, rolling on the Rf arc";
 }
 
+/// [noise_sweep]: the factors, each in [0, 10], at most 20 (none: no sweep), by which both
+/// slopes' trials are sensed again with all their sensor noise scaled: the white noise on the
+/// angles and rates ([environment] angle_noise, rate_noise) and the leg's vibration
+/// ([stability] vibration_rms). 1 is the reported trials. The thesis gives no noise level.
+std::vector<double> read_noise_sweep(io::Config& t) {
+  return t.numbers("noise_scale", {0.0, 0.25, 0.5}, io::Range::closed(0, 10), 0, 20);
+}
+
+/// One slope's reported trials, for the noise sweep.
+struct SlopeTrials {
+  std::string key;
+  const w3::Params* walker;
+  std::uint64_t stream;
+  const std::vector<w3::TrialResult>* results;
+};
+
+/// noise_sweep.csv and the noise_sweep_* metrics: the thesis's pipeline (least squares, one
+/// equilibrium per trial) on each slope's trials with their sensor noise scaled by each factor
+/// of `scales` and by 1 (the reported trials). The trials are run again from the same streams;
+/// the servos are at zero, so the sensors act on nothing and the robot's trials are the reported
+/// ones exactly (noise_sweep_true_state_unchanged).
+void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
+                 const std::vector<SlopeTrials>& slopes, const w3::EnvironmentOptions& env,
+                 const w3::TrialSpec& spec, double thesis) {
+  if (scales.empty()) return;
+  io::CsvTable csv{{"noise_scale", "slope", "largest_eigenvalue", "sensed_spread_ratio_max"}, {}};
+  const w3::ControllerFactory none = [] { return std::unique_ptr<w3::Controller>(); };
+  std::vector<double> all = scales;
+  all.push_back(1.0);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  bool unchanged = true;
+  std::vector<double> quietest(slopes.size(), std::nan("")), within(slopes.size(), -1.0);
+  for (const double scale : all) {
+    for (std::size_t k = 0; k < slopes.size(); ++k) {
+      const SlopeTrials& slope = slopes[k];
+      std::vector<w3::TrialResult> rerun;
+      if (scale != 1.0) {
+        w3::EnvironmentOptions quieter = env;
+        quieter.angle_noise *= scale;
+        quieter.rate_noise *= scale;
+        w3::TrialSpec at = spec;
+        at.sensor.vibration_rms *= scale;
+        rerun = w3::run_trials(*slope.walker, quieter, at, none, ctx.seed, slope.stream,
+                               ctx.threads, "fig4-10 noise sweep", parallel::MpiWorld{});
+        unchanged = unchanged && rerun.size() == slope.results->size();
+        for (std::size_t i = 0; unchanged && i < rerun.size(); ++i) {
+          unchanged = rerun[i].crossings == (*slope.results)[i].crossings;
+        }
+      }
+      const auto& results = rerun.empty() ? *slope.results : rerun;
+      const auto sensed = w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed);
+      double largest = std::nan("");
+      try {
+        largest =
+            std::abs(analysis::fit_linear_return_map(sensed, w3::thesis_fit_options(spec.skip))
+                         .eigenvalues[0]);
+      } catch (const std::invalid_argument&) {
+        // too few crossings to fit: NaN in the table, and this scale is not within the thesis
+      }
+      const auto spread = section_spread(
+          sensed, w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), spec.skip);
+      csv.add_row({scale, slope.walker->ramp_slope, largest, spread.ratio_max});
+      if (std::abs(largest - thesis) <= 0.05) within[k] = scale;
+      if (scale == all.front()) quietest[k] = largest;
+    }
+  }
+  ctx.writer->write_csv("noise_sweep.csv", csv);
+  io::Metrics& m = *ctx.metrics;
+  m.add("noise_sweep_true_state_unchanged", unchanged ? 1.0 : 0.0).note =
+      "1 if the trials at every noise scale crossed the section exactly as the reported trials "
+      "did (the sensors act on nothing)";
+  for (std::size_t k = 0; k < slopes.size(); ++k) {
+    m.add("noise_sweep_" + slopes[k].key + "_quietest_largest_eigenvalue", quietest[k]).note =
+        "the thesis's pipeline with the sensor noise scaled by the sweep's smallest factor (" +
+        short_number(all.front()) + ")";
+    m.add("noise_sweep_" + slopes[k].key + "_scale_within_thesis", within[k]).note =
+        "the largest noise scale (of the sweep's and 1, the reported trials) at which the "
+        "thesis's pipeline gives a largest eigenvalue within 0.05 of the thesis's " +
+        short_number(thesis) + " (-1: none)";
+  }
+}
+
 }  // namespace
 
 void run_fig4_10(io::Config& config, RunContext& ctx) {
@@ -113,6 +204,7 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   w3::Params steep_walker = walker;
   steep_walker.ramp_slope = stability.number("second_slope", io::Range::open(-0.2, 0.2));
   const auto basin = w3::read_domain_of_attraction(config.table("basin"));
+  const auto vibration_levels = read_noise_sweep(config.table("noise_sweep"));
   ctx.parameters_read();
 
   // The traces and the roll limit cycle.
@@ -126,14 +218,19 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
 
   // The experimental eigenvalues on the two slopes.
   const w3::ControllerFactory none = [] { return std::unique_ptr<w3::Controller>(); };
-  const auto shallow = w3::run_trials(walker, env, spec, none, ctx.seed, 1000000, ctx.threads,
-                                      "fig4-10 trials, ramp", parallel::MpiWorld{});
+  const auto shallow = w3::run_trials(walker, env, spec, none, ctx.seed, kShallowStream,
+                                      ctx.threads, "fig4-10 trials, ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_027", "noisy trials down the first slope", shallow, spec,
                      {0.88, 0.87, 0.75, 0.70, 0.34}, 11);
-  const auto steep = w3::run_trials(steep_walker, env, spec, none, ctx.seed, 2000000, ctx.threads,
-                                    "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
+  const auto steep =
+      w3::run_trials(steep_walker, env, spec, none, ctx.seed, kSteepStream, ctx.threads,
+                     "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_035", "noisy trials down the second slope", steep, spec,
                      {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
+  noise_sweep(ctx, vibration_levels,
+              {{"slope_0_027", &walker, kShallowStream, &shallow},
+               {"slope_0_035", &steep_walker, kSteepStream, &steep}},
+              env, spec, 0.88);
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
   const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads,

@@ -21,6 +21,25 @@ using models::walker3d::TrialSpec;
 
 namespace {
 
+// The RMS over all trials of each component's deviation from its trial's mean, the first
+// `skip` crossings left out: the spread the thesis's fit (one equilibrium per trial) regresses on.
+Eigen::VectorXd deviation_spread(const std::vector<analysis::Trial>& trials, int skip) {
+  Eigen::VectorXd sum_sq;
+  double count = 0;
+  for (const auto& t : trials) {
+    if (static_cast<int>(t.size()) <= skip) continue;
+    Eigen::VectorXd mean = Eigen::VectorXd::Zero(t.front().size());
+    for (std::size_t i = static_cast<std::size_t>(skip); i < t.size(); ++i) mean += t[i];
+    mean /= static_cast<double>(t.size() - static_cast<std::size_t>(skip));
+    if (sum_sq.size() == 0) sum_sq = Eigen::VectorXd::Zero(mean.size());
+    for (std::size_t i = static_cast<std::size_t>(skip); i < t.size(); ++i) {
+      sum_sq += (t[i] - mean).cwiseAbs2();
+      count += 1;
+    }
+  }
+  return count > 0 ? Eigen::VectorXd((sum_sq / count).cwiseSqrt()) : Eigen::VectorXd();
+}
+
 // The same trials without yaw and yaw rate (components 0 and 3 of the section state).
 std::vector<analysis::Trial> without_yaw(const std::vector<analysis::Trial>& trials) {
   std::vector<analysis::Trial> out;
@@ -34,6 +53,26 @@ std::vector<analysis::Trial> without_yaw(const std::vector<analysis::Trial>& tri
     out.push_back(std::move(u));
   }
   return out;
+}
+
+// section_spread_<key>.csv and <key>_sensed_spread_ratio_max (section_spread).
+void report_spread(RunContext& ctx, const std::string& key,
+                   const std::vector<analysis::Trial>& sensed,
+                   const std::vector<analysis::Trial>& truth, int skip) {
+  const SectionSpread spread = section_spread(sensed, truth, skip);
+  io::CsvTable csv{{"component", "sensed_spread", "true_spread", "ratio"}, {}};
+  for (Eigen::Index i = 0; i < spread.sensed.size(); ++i) {
+    csv.add_row({double(i), spread.sensed[i], spread.truth[i], spread.ratio[i]});
+  }
+  ctx.writer->write_csv("section_spread_" + key + ".csv", csv);
+  auto& m = ctx.metrics->add(key + "_sensed_spread_ratio_max", spread.ratio_max);
+  m.note = spread.worst < 0
+               ? "no component varies"
+               : std::string("the largest sensed-to-true spread of a section component (") +
+                     models::walker3d::Environment::section_component_name(spread.worst) +
+                     ") about its trial's mean: the sensor noise against the gait's deviations, "
+                     "which least squares takes for signal (section_spread_" +
+                     key + ".csv has every component)";
 }
 
 // One fit with bootstrap intervals: eigenvalues_<name>.csv and the metrics
@@ -79,6 +118,24 @@ std::optional<analysis::ReturnMapFit> fit_and_report(RunContext& ctx, const std:
 
 }  // namespace
 
+SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
+                             const std::vector<analysis::Trial>& truth, int skip) {
+  SectionSpread out;
+  out.sensed = deviation_spread(sensed, skip);
+  out.truth = deviation_spread(truth, skip);
+  if (out.sensed.size() != out.truth.size()) return out;
+  out.ratio = Eigen::VectorXd::Constant(out.sensed.size(), std::nan(""));
+  for (Eigen::Index i = 0; i < out.sensed.size(); ++i) {
+    if (!(out.truth[i] > 0)) continue;
+    out.ratio[i] = out.sensed[i] / out.truth[i];
+    if (out.worst < 0 || out.ratio[i] > out.ratio_max) {
+      out.worst = static_cast<int>(i);
+      out.ratio_max = out.ratio[i];
+    }
+  }
+  return out;
+}
+
 void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,
                         const std::vector<TrialResult>& results, const TrialSpec& s,
                         const std::vector<double>& thesis, std::uint64_t stream) {
@@ -114,9 +171,12 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
   // Beside it: the true simulated state, fixed effects (unbiased for converging trials).
   analysis::ReturnMapFitOptions fixed_effects;
   fixed_effects.skip = s.skip;
-  fit_and_report(ctx, key + "_true_state",
-                 models::walker3d::fittable_trials(results, s.skip, &TrialResult::crossings),
-                 fixed_effects, s, seed, "true simulated state, fixed-effects fit", thesis_largest);
+  const auto true_trials =
+      models::walker3d::fittable_trials(results, s.skip, &TrialResult::crossings);
+  fit_and_report(ctx, key + "_true_state", true_trials, fixed_effects, s, seed,
+                 "true simulated state, fixed-effects fit", thesis_largest);
+
+  report_spread(ctx, key, sensed_trials, true_trials, s.skip);
 
   // The spectrum without yaw, and the yaw mode: the mode whose eigenvector (in units of each
   // component's spread) has the largest share in yaw and yaw rate.

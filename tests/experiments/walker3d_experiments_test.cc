@@ -1,6 +1,11 @@
 // fig4-10, fig5-2, fig5-3 and table5-7 end to end at small settings: their files are written,
 // animation.json holds the robot, and the numbers are in the expected places.
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -16,17 +21,44 @@
 namespace gaitlab::experiments {
 namespace {
 
+using testing_support::metric_value;
 using testing_support::read_file;
 using testing_support::run_experiment_kept;
 using testing_support::run_experiment_quick;
 
 TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
-  const auto m = run_experiment_quick(
+  auto run = run_experiment_kept(
       &run_fig4_10, "fig4-10",
       "[trajectory]\nduration = 6.0\n[stability]\ntrials = 3\nduration = 8.0\nresamples = 10\n"
-      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\n",
-      {"trajectory.csv", "roll_filtered.csv", "basin.csv", "eigenvalues_slope_0_027.csv",
-       "eigenvalues_slope_0_035.csv", "animation.json"});
+      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\n");
+  for (const char* f : {"trajectory.csv", "roll_filtered.csv", "basin.csv",
+                        "eigenvalues_slope_0_027.csv", "eigenvalues_slope_0_035.csv",
+                        "section_spread_slope_0_027.csv", "noise_sweep.csv", "animation.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(run.dir / f)) << f;
+  }
+  // The noise sweep ([quick]: scale 0, beside 1) runs the same robots: the sensors act on
+  // nothing. Without noise the sensed section spreads as the true one (the filter and the
+  // section's timing aside); with it, the rates spread several times as far.
+  const io::Metrics& m = run.metrics;
+  EXPECT_EQ(metric_value(m, "noise_sweep_true_state_unchanged"), 1);
+  std::istringstream sweep(read_file(run.dir / "noise_sweep.csv"));
+  std::string line;
+  std::getline(sweep, line);
+  EXPECT_EQ(line, "noise_scale,slope,largest_eigenvalue,sensed_spread_ratio_max");
+  std::map<std::pair<double, double>, double> ratio;  // (scale, slope) -> spread ratio
+  while (std::getline(sweep, line)) {
+    double scale = 0, slope = 0, largest = 0, r = 0;
+    char c = 0;
+    std::istringstream(line) >> scale >> c >> slope >> c >> largest >> c >> r;
+    ratio[{scale, slope}] = r;
+  }
+  ASSERT_EQ(ratio.size(), 4u);
+  for (const double slope : {0.027, 0.035}) {
+    EXPECT_LT(ratio.at({0.0, slope}), 2.0) << slope;
+    EXPECT_GT(ratio.at({1.0, slope}), 2 * ratio.at({0.0, slope})) << slope;
+  }
+  EXPECT_DOUBLE_EQ(metric_value(m, "slope_0_027_sensed_spread_ratio_max"), ratio.at({1.0, 0.027}));
+  std::filesystem::remove_all(run.dir);
   ASSERT_NE(m.find("trajectory_fell"), nullptr);
   EXPECT_EQ(m.find("trajectory_fell")->value, 0);
   EXPECT_GE(m.find("trajectory_footfalls")->value, 6);

@@ -1,17 +1,36 @@
 #pragma once
 /// The outputs the 3D walker experiments share (fig4-10, fig5-2, fig5-3, table5-7): the fitted
 /// return-map eigenvalues of a set of trials, a recorded trajectory with its filtered roll and
-/// animation, and the steady cycle's summary. Each writes CSV/JSON through ctx.writer and its
-/// numbers into ctx.metrics.
+/// animation, the steady cycle's summary, and the sensed section's spread against the true one.
+/// Each writes CSV/JSON through ctx.writer and its numbers into ctx.metrics.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/models/toddler/recording.h"
 #include "gaitlab/models/toddler/stability_trials.h"
 
 namespace gaitlab::experiments {
+
+/// Each section component's spread about its trial's mean (the first `skip` crossings left
+/// out; the deviations the thesis's fit regresses on), as sensed and in truth. The excess of
+/// `sensed` over `truth` is the sensor noise, which least squares takes for signal: on a
+/// component with ratio r it keeps about 1/r² of the slope (errors in variables).
+struct SectionSpread {
+  Eigen::VectorXd sensed, truth;  // per component, in its units
+  Eigen::VectorXd ratio;          // sensed / truth, NaN where truth does not vary
+  int worst = -1;                 // the component of the largest ratio (-1: none)
+  double ratio_max = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The SectionSpread of the same trials `sensed` and in `truth` (empty if their dimensions
+/// differ).
+SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
+                             const std::vector<analysis::Trial>& truth, int skip);
 
 /// Fits the return map of `results` with bootstrap intervals (thesis 4.5); writes
 /// eigenvalues_<key>.csv and the metrics <key>_*. `thesis` are the thesis's eigenvalue moduli

@@ -1,5 +1,6 @@
 #include "gaitlab/models/toddler/environment.h"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -126,6 +127,17 @@ Eigen::VectorXd Environment::section_state(const Coordinates& c, bool actuated) 
     x[8] = c.body_pitch_rate;
   }
   return x;
+}
+
+const char* Environment::section_component_name(int i) {
+  static constexpr std::array<const char*, 9> kNames = {
+      "yaw",       "left_pitch",      "right_pitch",
+      "yaw_rate",  "left_pitch_rate", "right_pitch_rate",
+      "roll_rate", "body_pitch",      "body_pitch_rate"};
+  if (i < 0 || i >= static_cast<int>(kNames.size())) {
+    throw std::out_of_range("section_component_name: no component " + std::to_string(i));
+  }
+  return kNames[static_cast<std::size_t>(i)];
 }
 
 bool Environment::control_due() const {

@@ -119,6 +119,8 @@ class Environment {
 
   /// The return map's state at a crossing (SectionCrossing::state's order and size).
   static Eigen::VectorXd section_state(const Coordinates& c, bool actuated);
+  /// The name of component i of section_state ("yaw", ..., "body_pitch_rate"), i in [0, 9).
+  static const char* section_component_name(int i);
 
  private:
   double draw_interval();
