@@ -1,6 +1,7 @@
 """Fig. 4-10: the 3D passive walker in MuJoCo: raw roll/pitch/yaw traces, the roll limit cycle
 low-pass filtered at 8 Hz, the return-map eigenvalues on two slopes with bootstrap intervals,
-and the outcome against the initial roll (domain of attraction)."""
+and the outcome against the initial roll (domain of attraction); beside it, fig4-10-noise.png:
+the thesis's pipeline on the same trials with their sensor noise scaled ([noise_sweep])."""
 
 from ._source import plt
 from ._walker3d import eigenvalue_bars, limit_cycle, roll_traces, true_state_markers
@@ -40,3 +41,26 @@ def draw(src):
     ax.set_xlabel("initial roll at rest [rad]")
     ax.set_title("Domain of attraction in initial roll")
     src.save(fig, "fig4-10.png")
+
+    if src.has("noise_sweep.csv"):
+        draw_noise_sweep(src)
+
+
+def draw_noise_sweep(src):
+    """The largest eigenvalue of the thesis's pipeline against the sensor noise's scale, per
+    slope (noise_sweep.csv; scale 1 is the reported trials)."""
+    sweep = src.csv("noise_sweep.csv")
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for slope, color in ((0.027, "tab:blue"), (0.035, "tab:orange")):
+        rows = sorted((s, e) for s, sl, e in zip(sweep["noise_scale"], sweep["slope"],
+                                                 sweep["largest_eigenvalue"])
+                      if abs(sl - slope) < 1e-9)
+        if rows:
+            ax.plot([r[0] for r in rows], [r[1] for r in rows], "o-", color=color,
+                    label="%g rad" % slope)
+    ax.axhspan(0.83, 0.93, color="tab:red", alpha=0.1, label="thesis 0.88 ± 0.05")
+    ax.set_xlabel("sensor noise scale (1: the reported trials)")
+    ax.set_ylabel("largest |eigenvalue|, thesis's pipeline")
+    ax.set_title("Errors in variables: the fit against the sensor noise")
+    ax.legend(fontsize=8)
+    src.save(fig, "fig4-10-noise.png")
