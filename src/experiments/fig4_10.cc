@@ -204,7 +204,7 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   w3::Params steep_walker = walker;
   steep_walker.ramp_slope = stability.number("second_slope", io::Range::open(-0.2, 0.2));
   const auto basin = w3::read_domain_of_attraction(config.table("basin"));
-  const auto vibration_levels = read_noise_sweep(config.table("noise_sweep"));
+  const auto noise_scales = read_noise_sweep(config.table("noise_sweep"));
   ctx.parameters_read();
 
   // The traces and the roll limit cycle.
@@ -227,7 +227,7 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
                      "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_035", "noisy trials down the second slope", steep, spec,
                      {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
-  noise_sweep(ctx, vibration_levels,
+  noise_sweep(ctx, noise_scales,
               {{"slope_0_027", &walker, kShallowStream, &shallow},
                {"slope_0_035", &steep_walker, kSteepStream, &steep}},
               env, spec, 0.88);

@@ -123,7 +123,7 @@ SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
   SectionSpread out;
   out.sensed = deviation_spread(sensed, skip);
   out.truth = deviation_spread(truth, skip);
-  if (out.sensed.size() != out.truth.size()) return out;
+  if (out.sensed.size() != out.truth.size()) return {};
   out.ratio = Eigen::VectorXd::Constant(out.sensed.size(), std::nan(""));
   for (Eigen::Index i = 0; i < out.sensed.size(); ++i) {
     if (!(out.truth[i] > 0)) continue;

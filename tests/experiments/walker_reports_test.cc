@@ -53,6 +53,9 @@ TEST(SectionSpread, MismatchedDimensionsGiveNoSpread) {
   const auto truth = alternating(3, 5, 1);
   std::vector<analysis::Trial> other{{Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()}};
   const SectionSpread s = section_spread(other, truth, 0);
+  EXPECT_EQ(s.sensed.size(), 0);
+  EXPECT_EQ(s.truth.size(), 0);
+  EXPECT_EQ(s.ratio.size(), 0);
   EXPECT_EQ(s.worst, -1);
   EXPECT_TRUE(std::isnan(s.ratio_max));
 }
