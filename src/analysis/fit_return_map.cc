@@ -217,4 +217,18 @@ Eigen::VectorXd component_spread(const std::vector<Trial>& trials) {
   return spread;
 }
 
+Eigen::VectorXd trial_deviation_spread(const std::vector<Trial>& trials, int skip) {
+  const auto first = static_cast<std::size_t>(std::max(skip, 0));
+  Eigen::VectorXd sum_sq;
+  double count = 0;
+  for (const Trial& t : trials) {
+    if (t.size() <= first) continue;
+    const Eigen::VectorXd mean = mean_of(t, first, t.size());
+    if (sum_sq.size() == 0) sum_sq = Eigen::VectorXd::Zero(mean.size());
+    for (std::size_t i = first; i < t.size(); ++i) sum_sq += (t[i] - mean).cwiseAbs2();
+    count += static_cast<double>(t.size() - first);
+  }
+  return count > 0 ? Eigen::VectorXd((sum_sq / count).cwiseSqrt()) : Eigen::VectorXd();
+}
+
 }  // namespace gaitlab::analysis

@@ -136,7 +136,6 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
                  const w3::TrialSpec& spec, double thesis) {
   if (scales.empty()) return;
   io::CsvTable csv{{"noise_scale", "slope", "largest_eigenvalue", "sensed_spread_ratio_max"}, {}};
-  const w3::ControllerFactory none = [] { return std::unique_ptr<w3::Controller>(); };
   std::vector<double> all = scales;
   all.push_back(1.0);
   std::sort(all.begin(), all.end());
@@ -153,8 +152,9 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
         quieter.rate_noise *= scale;
         w3::TrialSpec at = spec;
         at.sensor.vibration_rms *= scale;
-        rerun = w3::run_trials(*slope.walker, quieter, at, none, ctx.seed, slope.stream,
-                               ctx.threads, "fig4-10 noise sweep", parallel::MpiWorld{});
+        rerun =
+            w3::run_trials(*slope.walker, quieter, at, w3::servos_at_zero, ctx.seed, slope.stream,
+                           ctx.threads, "fig4-10 noise sweep", parallel::MpiWorld{});
         unchanged = unchanged && rerun.size() == slope.results->size();
         for (std::size_t i = 0; unchanged && i < rerun.size(); ++i) {
           unchanged = rerun[i].crossings == (*slope.results)[i].crossings;
@@ -217,14 +217,14 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   report_cycle(ctx, "trajectory", rec, std::min(10.0, trajectory.duration / 2));
 
   // The experimental eigenvalues on the two slopes.
-  const w3::ControllerFactory none = [] { return std::unique_ptr<w3::Controller>(); };
-  const auto shallow = w3::run_trials(walker, env, spec, none, ctx.seed, kShallowStream,
-                                      ctx.threads, "fig4-10 trials, ramp", parallel::MpiWorld{});
+  const auto shallow =
+      w3::run_trials(walker, env, spec, w3::servos_at_zero, ctx.seed, kShallowStream, ctx.threads,
+                     "fig4-10 trials, ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_027", "noisy trials down the first slope", shallow, spec,
                      {0.88, 0.87, 0.75, 0.70, 0.34}, 11);
   const auto steep =
-      w3::run_trials(steep_walker, env, spec, none, ctx.seed, kSteepStream, ctx.threads,
-                     "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
+      w3::run_trials(steep_walker, env, spec, w3::servos_at_zero, ctx.seed, kSteepStream,
+                     ctx.threads, "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_035", "noisy trials down the second slope", steep, spec,
                      {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
   noise_sweep(ctx, noise_scales,

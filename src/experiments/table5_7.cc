@@ -54,9 +54,8 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const auto policy = read_learned_policy(config.table("learned"), learned);
   ctx.parameters_read();
 
-  const auto passive = w3::run_trials(
-      ramp, env, spec, [] { return std::unique_ptr<w3::Controller>(); }, ctx.seed, 1000000,
-      ctx.threads, "table5-7 passive", parallel::MpiWorld{});
+  const auto passive = w3::run_trials(ramp, env, spec, w3::servos_at_zero, ctx.seed, 1000000,
+                                      ctx.threads, "table5-7 passive", parallel::MpiWorld{});
   report_eigenvalues(ctx, "passive", "Toddler, servos at zero, down the ramp", passive, spec,
                      {0.88, 0.88, 0.75, 0.66, 0.66, 0.54, 0.36, 0.32, 0.32}, 21);
   const auto feed_forward =

@@ -213,7 +213,6 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
   ramp.ramp_slope = s.passive_slope;
   w3::Params flat = robot;
   flat.ramp_slope = 0;
-  const w3::ControllerFactory servos_at_zero = [] { return std::unique_ptr<w3::Controller>(); };
   const w3::ControllerFactory feedback_controller = [&] {
     return std::unique_ptr<w3::Controller>(new control::FeedbackController(feedback));
   };
@@ -231,7 +230,7 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
     }
     if (k < first_feedback) {
       return w3::trial_to_row(
-          w3::run_trial(ramp, env, trials, servos_at_zero, seed, 1000000, k - first_passive));
+          w3::run_trial(ramp, env, trials, w3::servos_at_zero, seed, 1000000, k - first_passive));
     }
     return w3::trial_to_row(
         w3::run_trial(flat, env, trials, feedback_controller, seed, 3000000, k - first_feedback));

@@ -21,25 +21,6 @@ using models::walker3d::TrialSpec;
 
 namespace {
 
-// The RMS over all trials of each component's deviation from its trial's mean, the first
-// `skip` crossings left out: the spread the thesis's fit (one equilibrium per trial) regresses on.
-Eigen::VectorXd deviation_spread(const std::vector<analysis::Trial>& trials, int skip) {
-  Eigen::VectorXd sum_sq;
-  double count = 0;
-  for (const auto& t : trials) {
-    if (static_cast<int>(t.size()) <= skip) continue;
-    Eigen::VectorXd mean = Eigen::VectorXd::Zero(t.front().size());
-    for (std::size_t i = static_cast<std::size_t>(skip); i < t.size(); ++i) mean += t[i];
-    mean /= static_cast<double>(t.size() - static_cast<std::size_t>(skip));
-    if (sum_sq.size() == 0) sum_sq = Eigen::VectorXd::Zero(mean.size());
-    for (std::size_t i = static_cast<std::size_t>(skip); i < t.size(); ++i) {
-      sum_sq += (t[i] - mean).cwiseAbs2();
-      count += 1;
-    }
-  }
-  return count > 0 ? Eigen::VectorXd((sum_sq / count).cwiseSqrt()) : Eigen::VectorXd();
-}
-
 // The same trials without yaw and yaw rate (components 0 and 3 of the section state).
 std::vector<analysis::Trial> without_yaw(const std::vector<analysis::Trial>& trials) {
   std::vector<analysis::Trial> out;
@@ -121,8 +102,8 @@ std::optional<analysis::ReturnMapFit> fit_and_report(RunContext& ctx, const std:
 SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
                              const std::vector<analysis::Trial>& truth, int skip) {
   SectionSpread out;
-  out.sensed = deviation_spread(sensed, skip);
-  out.truth = deviation_spread(truth, skip);
+  out.sensed = analysis::trial_deviation_spread(sensed, skip);
+  out.truth = analysis::trial_deviation_spread(truth, skip);
   if (out.sensed.size() != out.truth.size()) return {};
   out.ratio = Eigen::VectorXd::Constant(out.sensed.size(), std::nan(""));
   for (Eigen::Index i = 0; i < out.sensed.size(); ++i) {

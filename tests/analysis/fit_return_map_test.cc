@@ -153,6 +153,23 @@ TEST(FitReturnMap, ModeSharesNameTheModeOfAComponentWhateverItsUnits) {
   EXPECT_THROW(mode_shares(r, Eigen::Vector2d(1, 1), {2}), std::invalid_argument);
 }
 
+TEST(FitReturnMap, TrialDeviationSpreadIsAboutEachTrialsOwnMeanPastTheSkip) {
+  // Trial j: a transient far off, then j ± 1 alternating; about each trial's own mean the
+  // deviation is 1 however far apart the trials are, and the transient is left out.
+  std::vector<Trial> trials;
+  for (int j = 0; j < 3; ++j) {
+    Trial t{Eigen::Vector2d(50, 50)};
+    for (int i = 0; i < 6; ++i) t.emplace_back(Eigen::Vector2d(10.0 * j + (i % 2 ? 1 : -1), j));
+    trials.push_back(std::move(t));
+  }
+  const Eigen::VectorXd spread = trial_deviation_spread(trials, 1);
+  ASSERT_EQ(spread.size(), 2);
+  EXPECT_DOUBLE_EQ(spread[0], 1.0);
+  EXPECT_EQ(spread[1], 0.0);
+  EXPECT_GT(trial_deviation_spread(trials, 0)[0], 1.0);  // the transient counts when not skipped
+  EXPECT_EQ(trial_deviation_spread(trials, 7).size(), 0);
+}
+
 TEST(FitReturnMap, ComponentSpreadIsTheStandardDeviationOverAllCrossings) {
   const std::vector<Trial> trials{{Eigen::Vector2d(0, 5), Eigen::Vector2d(2, 5)},
                                   {Eigen::Vector2d(4, 5), Eigen::Vector2d(6, 5)}};

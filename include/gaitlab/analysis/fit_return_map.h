@@ -93,4 +93,9 @@ std::vector<ModeShare> mode_shares(const Eigen::MatrixXd& a, const Eigen::Vector
 /// mean); components that never vary get 1, so the result can scale.
 Eigen::VectorXd component_spread(const std::vector<Trial>& trials);
 
+/// The RMS over all crossings of each component's deviation from its trial's mean, the first
+/// `skip` crossings of each trial left out: the deviations the kTrialMean fit regresses on.
+/// Empty when no trial has more than `skip` crossings.
+Eigen::VectorXd trial_deviation_spread(const std::vector<Trial>& trials, int skip);
+
 }  // namespace gaitlab::analysis

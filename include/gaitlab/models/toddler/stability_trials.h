@@ -58,6 +58,9 @@ analysis::ReturnMapFitOptions thesis_fit_options(int skip);
 /// Makes a fresh controller for each trial (nullptr: the servos at zero).
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
+/// The ControllerFactory of no controller: the servos hold zero (the passive robot).
+inline std::unique_ptr<Controller> servos_at_zero() { return nullptr; }
+
 /// Trial i of s: its start drawn from Rng(seed, stream + 2i), its environment from stream +
 /// 2i + 1 and its sensor log from Rng(splitmix64(seed ^ kSensorLogSeed), stream + 2i), so it
 /// depends on nothing else.
