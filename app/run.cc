@@ -1,12 +1,11 @@
 /// `gaitlab run FILE.toml`: one experiment into one folder (default out/<experiment>).
-#include <unistd.h>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "gaitlab/experiments/runner.h"
+#include "gaitlab/io/rank_scratch.h"
 #include "gaitlab/parallel/mpi.h"
 #include "gaitlab/util/interrupt.h"
 
@@ -37,9 +36,7 @@ int execute_run(const RunArgs& args) {
   // (the others write into a scratch folder that is removed, and draw no figures).
   const int rank = parallel::mpi_rank();
   if (rank != 0) {
-    std::string scratch = "gaitlab-rank";
-    scratch += std::to_string(rank) + "-" + std::to_string(::getpid());
-    options.out_dir = std::filesystem::temp_directory_path() / scratch;
+    options.out_dir = io::rank_scratch_folder(options.out_dir, rank);
     options.plot = false;
   }
 

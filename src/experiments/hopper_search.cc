@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -261,6 +262,8 @@ void run_hopper_search(io::Config& config, RunContext& ctx) {
         "weights-" + std::string(optimization::method_name(o.plan.method)) + ".json", w);
     if (&o == &*best) ctx.writer->write_json("weights.json", w);
   }
+  std::error_code ignored;
+  std::filesystem::remove_all(checkpoints, ignored);  // a completed search no longer needs them
 }
 
 }  // namespace gaitlab::experiments

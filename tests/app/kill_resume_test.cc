@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.h"
+#include "gaitlab/io/rank_scratch.h"
 
 extern char** environ;
 
@@ -184,6 +185,15 @@ void expect_no_staging(const fs::path& dir) {
   }
 }
 
+/// Nothing of rank 1's for the run into `out` (its scratch folder, or the staging folder of a
+/// killed rank 1) is left under the temp folder.
+void expect_no_rank_scratch(const fs::path& out) {
+  const std::string name = gaitlab::io::rank_scratch_folder(out, 1).filename().string();
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+    EXPECT_FALSE(e.path().filename().string().starts_with(name)) << e.path();
+  }
+}
+
 class KillAndResume : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -240,6 +250,7 @@ int kill_and_resume(const TempDir& dir, const fs::path& config, std::vector<std:
     EXPECT_TRUE(fs::exists(out / "metrics.json")) << read_file(log);
     if (fs::exists(out / "metrics.json")) expect_same_results(dir.path() / "whole", out);
     expect_no_staging(dir.path());
+    if (!launcher.empty()) expect_no_rank_scratch(out);
   }
   return landed;
 }

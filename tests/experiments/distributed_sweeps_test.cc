@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.h"
+#include "gaitlab/io/rank_scratch.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -88,10 +89,9 @@ int expect_same_results(const fs::path& a, const fs::path& b) {
 bool have_mpirun() { return run_command("command -v mpirun").exit_code == 0; }
 
 /// Runs the committed `experiment` with --quick (or `config_text`, when given, as is) in one
-/// process and on 2 ranks; expects the same results (at least `files` data files), and only
-/// rank 0's folder written beside the single process's. (Rank 1's scratch folder in the temp folder
-/// is not checked here: other MPI tests may be running at the same time.) `also`, when given,
-/// then looks at both run folders.
+/// process and on 2 ranks; expects the same results (at least `files` data files), only rank 0's
+/// folder written beside the single process's, and rank 1's scratch folder gone from the temp
+/// folder. `also`, when given, then looks at both run folders.
 void expect_same_from_two_ranks(
     const std::string& experiment, int files, const std::string& config_text = "",
     const std::function<void(const fs::path& one, const fs::path& two)>& also = {}) {
@@ -116,6 +116,11 @@ void expect_same_from_two_ranks(
   std::set<std::string> expected{"one", "two"};
   if (!config_text.empty()) expected.insert(experiment + ".toml");
   EXPECT_EQ(left, expected);
+  const std::string scratch =
+      gaitlab::io::rank_scratch_folder(dir.path() / "two", 1).filename().string();
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+    EXPECT_FALSE(e.path().filename().string().starts_with(scratch)) << e.path();
+  }
 }
 
 TEST(DistributedSweeps, Fig46BasinFromTwoRanksIsTheSingleProcessBasin) {

@@ -128,6 +128,9 @@ TEST(HopperSearch, AStoppedSearchResumesToTheUninterruptedResult) {
   expect_same_weights(dir.path() / "whole", out);
   const auto metrics = nlohmann::json::parse(read_file(out / "metrics.json"));
   EXPECT_EQ(metrics["metrics"]["replayed_simplex"]["value"], 13) << metrics.dump();
+  // A completed search, resumed or not, leaves no checkpoints behind.
+  EXPECT_FALSE(fs::exists(out.string() + ".checkpoint"));
+  EXPECT_FALSE(fs::exists(dir.path().string() + "/whole.checkpoint"));
 }
 
 TEST(HopperSearch, ADamagedCheckpointExitsTwoNamingItAndWritesNothing) {
