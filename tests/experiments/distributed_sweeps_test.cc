@@ -169,7 +169,8 @@ TEST(DistributedSweeps, CalibrationFromTwoRanksIsTheSingleProcessCalibration) {
   // Stage 1's starts and each of stage 2's evaluations (its trials, releases and gait starts)
   // split between the ranks: the same search, parameters and residuals. With 3 starts on 2
   // ranks, stage 1 runs starts of the simplex's next candidates in the idle slot.
-  // A smaller fit than --quick's: 3 gait starts, 12 + 9 evaluations of short runs.
+  // A smaller fit than --quick's: 3 gait starts, 12 + 9 evaluations of short runs. No profile:
+  // its points are stage 2's measure of other robots, split between the ranks as stage 2's are.
   expect_same_from_two_ranks(
       "toddler-calibrate", 3, R"(experiment = "toddler-calibrate"
 seed = 2
@@ -184,7 +185,7 @@ evaluations = 9
 trials = 3
 duration = 5.0
 rest_duration = 6.0
-profile_points = 2
+profile_points = 0
 )",
       [](const fs::path& one, const fs::path& two) {
         const auto used = [](const fs::path& run) {
