@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -47,10 +48,11 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   EXPECT_EQ(line, "noise_scale,slope,largest_eigenvalue,sensed_spread_ratio_max");
   std::map<std::pair<double, double>, double> ratio;  // (scale, slope) -> spread ratio
   while (std::getline(sweep, line)) {
-    double scale = 0, slope = 0, largest = 0, r = 0;
-    char c = 0;
-    std::istringstream(line) >> scale >> c >> slope >> c >> largest >> c >> r;
-    ratio[{scale, slope}] = r;
+    std::vector<double> v;  // scale, slope, largest eigenvalue (NaN when too few crossings), ratio
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+    ASSERT_EQ(v.size(), 4u) << line;
+    ratio[{v[0], v[1]}] = v[3];
   }
   ASSERT_EQ(ratio.size(), 4u);
   for (const double slope : {0.027, 0.035}) {

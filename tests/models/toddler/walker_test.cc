@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "gaitlab/models/curved_foot/foot_surface.h"
@@ -253,6 +254,32 @@ TEST(Walker3dPassive, WalksDownTheRampWithServosHoldingZero) {
   EXPECT_LT(r.step_length, 0.09);
   EXPECT_LT(r.arm_error, 2e-3);    // the joint equalities hold the arms to the opposite leg
   EXPECT_LT(r.ankle_error, 0.05);  // the servos hold zero under the stance load
+}
+
+// Fig. 4-10's walker walks on (4.5): down both of fig4-10's slopes, under its D(t), it still
+// steps forward with clearance a minute after its release. A gait that slowly comes to a stand
+// can give the thesis's slow eigenvalues over 20 s trials and still not be a limit cycle: feet
+// that slip in yaw (3 mm of torsional friction) on stiffer soles (impedance 0.7) did, standing
+// within 10 to 20 s (issue 13's closing note of 2026-12-24).
+TEST(Walker3dPassive, TheLockedAnkleWalkerStillWalksAMinuteAfterItsRelease) {
+  EnvironmentOptions o;
+  o.disturbance_torque = 0.01;  // fig4-10's D(t) [N m]
+  o.disturbance_interval = 0.1;
+  for (const double slope : {0.027, 0.035}) {
+    for (const std::uint64_t seed : {1, 3}) {
+      Params p = passive_walker();
+      p.ramp_slope = slope;
+      Environment e(p, o, seed);
+      e.reset(0.15);  // fig4-10's trajectory start [rad]
+      ASSERT_TRUE(e.run(50, nullptr)) << "slope " << slope << ", seed " << seed;
+      const double forward = e.coordinates().forward;
+      const int steps = e.clear_steps();
+      ASSERT_TRUE(e.run(10, nullptr)) << "slope " << slope << ", seed " << seed;
+      // The committed walker covers about 0.66 m and 18 steps in those 10 s down 0.027 rad.
+      EXPECT_GT(e.coordinates().forward - forward, 0.3) << "slope " << slope << ", seed " << seed;
+      EXPECT_GE(e.clear_steps() - steps, 12) << "slope " << slope << ", seed " << seed;
+    }
+  }
 }
 
 TEST(Walker3dEnvironment, DeterministicFromTheSeed) {
