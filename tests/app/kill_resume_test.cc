@@ -22,12 +22,12 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.h"
-#include "gaitlab/io/rank_scratch.h"
 
 extern char** environ;
 
 namespace {
 namespace fs = std::filesystem;
+using gaitlab::testing_support::expect_no_rank_scratch;
 using gaitlab::testing_support::read_file;
 using gaitlab::testing_support::TempDir;
 using Clock = std::chrono::steady_clock;
@@ -182,15 +182,6 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
 void expect_no_staging(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
-  }
-}
-
-/// Nothing of rank 1's for the run into `out` (its scratch folder, or the staging folder of a
-/// killed rank 1) is left under the temp folder.
-void expect_no_rank_scratch(const fs::path& out) {
-  const std::string name = gaitlab::io::rank_scratch_folder(out, 1).filename().string();
-  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
-    EXPECT_FALSE(e.path().filename().string().starts_with(name)) << e.path();
   }
 }
 

@@ -14,7 +14,6 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.h"
-#include "gaitlab/io/rank_scratch.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -116,11 +115,7 @@ void expect_same_from_two_ranks(
   std::set<std::string> expected{"one", "two"};
   if (!config_text.empty()) expected.insert(experiment + ".toml");
   EXPECT_EQ(left, expected);
-  const std::string scratch =
-      gaitlab::io::rank_scratch_folder(dir.path() / "two", 1).filename().string();
-  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
-    EXPECT_FALSE(e.path().filename().string().starts_with(scratch)) << e.path();
-  }
+  gaitlab::testing_support::expect_no_rank_scratch(dir.path() / "two");
 }
 
 TEST(DistributedSweeps, Fig46BasinFromTwoRanksIsTheSingleProcessBasin) {

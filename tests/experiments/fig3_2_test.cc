@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,15 +42,10 @@ TEST(Fig32, ReportsFixedPointSlopeAndPeriodAgainstReferences) {
   }
   // The staircases approach the fixed point monotonically: from below for the trajectory
   // started inside the cycle, from above for the one started outside.
-  std::ifstream stairs(run.dir / "staircase.csv");
-  std::string line;
-  std::getline(stairs, line);
-  ASSERT_EQ(line, "trajectory,n,t,xdot_n,xdot_next");
+  const auto stairs = testing_support::read_csv(run.dir / "staircase.csv");
+  ASSERT_EQ(stairs.header, "trajectory,n,t,xdot_n,xdot_next");
   int rows[2] = {0, 0};
-  while (std::getline(stairs, line)) {
-    std::vector<double> v;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+  for (const auto& v : stairs.rows) {
     ASSERT_EQ(v.size(), 5u);
     const int k = static_cast<int>(v[0]);
     const double now = v[3], next = v[4];

@@ -3,7 +3,6 @@
 // uninterrupted result at another thread count.
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +16,7 @@
 
 namespace {
 namespace fs = std::filesystem;
+using gaitlab::testing_support::read_csv;
 using gaitlab::testing_support::read_file;
 using gaitlab::testing_support::run_command;
 using gaitlab::testing_support::single_quoted;
@@ -77,21 +77,6 @@ std::string stopping_after(int evaluations, std::string text = kConfig) {
   return text;
 }
 
-// A CSV file's rows of numbers, the header left out.
-std::vector<std::vector<double>> rows_of(const fs::path& csv) {
-  std::istringstream in(read_file(csv));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::istringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
-    rows.push_back(v);
-  }
-  return rows;
-}
-
 TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
   TempDir dir;
   const fs::path out = dir.path() / "run";
@@ -122,7 +107,7 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
   // Stage 2's profile: each of the 4 losses at both ends of its range and at the fit. The fit's
   // rows are the fit, re-measured on the same trials: the same cost as the search's best, and
   // none cheaper than the search found unless the metrics say so.
-  const auto profile = rows_of(out / "profile.csv");
+  const auto profile = read_csv(out / "profile.csv").rows;
   ASSERT_EQ(profile.size(), 4u * 3u);
   const double ranges[4][2] = {{0.1, 0.8}, {0.0, 0.003}, {0.0, 0.1}, {0.002, 0.02}};
   int cheaper = 0;

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +22,7 @@ namespace gaitlab::experiments {
 namespace {
 
 using testing_support::metric_value;
+using testing_support::read_csv;
 using testing_support::read_file;
 using testing_support::run_experiment_kept;
 using testing_support::run_experiment_quick;
@@ -42,16 +42,11 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   // section's timing aside); with it, the rates spread several times as far.
   const io::Metrics& m = run.metrics;
   EXPECT_EQ(metric_value(m, "noise_sweep_true_state_unchanged"), 1);
-  std::istringstream sweep(read_file(run.dir / "noise_sweep.csv"));
-  std::string line;
-  std::getline(sweep, line);
-  EXPECT_EQ(line, "noise_scale,slope,largest_eigenvalue,sensed_spread_ratio_max");
+  const auto sweep = read_csv(run.dir / "noise_sweep.csv");
+  EXPECT_EQ(sweep.header, "noise_scale,slope,largest_eigenvalue,sensed_spread_ratio_max");
   std::map<std::pair<double, double>, double> ratio;  // (scale, slope) -> spread ratio
-  while (std::getline(sweep, line)) {
-    std::vector<double> v;  // scale, slope, largest eigenvalue (NaN when too few crossings), ratio
-    std::istringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
-    ASSERT_EQ(v.size(), 4u) << line;
+  for (const auto& v : sweep.rows) {  // the eigenvalue is NaN where there are too few crossings
+    ASSERT_EQ(v.size(), 4u);
     ratio[{v[0], v[1]}] = v[3];
   }
   ASSERT_EQ(ratio.size(), 4u);

@@ -23,6 +23,7 @@
 
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/io/config.h"
+#include "gaitlab/io/rank_scratch.h"
 #include "gaitlab/io/results.h"
 
 namespace gaitlab::testing_support {
@@ -107,6 +108,36 @@ inline std::string read_file(const std::filesystem::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A CSV file of numbers as a run writes it (io::CsvTable): its header line and its rows, each
+/// field read by std::stod (so "nan" and "inf" read as such).
+struct Csv {
+  std::string header;
+  std::vector<std::vector<double>> rows;
+};
+
+/// The CSV file at `p` (empty if it cannot be opened).
+inline Csv read_csv(const std::filesystem::path& p) {
+  Csv csv;
+  std::istringstream in(read_file(p));
+  std::getline(in, csv.header);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double>& row = csv.rows.emplace_back();
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+  }
+  return csv;
+}
+
+/// Expects nothing of rank 1's for an MPI run into `out` under the temp folder: neither its
+/// scratch folder nor the staging folder of a killed rank 1 (io::rank_scratch_folder).
+inline void expect_no_rank_scratch(const std::filesystem::path& out) {
+  const std::string name = io::rank_scratch_folder(out, 1).filename().string();
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
+    EXPECT_FALSE(e.path().filename().string().starts_with(name)) << e.path();
+  }
 }
 
 /// The metrics an experiment run reported and the folder it committed its files to.
