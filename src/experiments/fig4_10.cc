@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -110,6 +111,17 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
       "the roll at which the contact reaches the outer edge, rolling on the Rf arc";
 }
 
+/// The largest eigenvalue modulus of the return map fitted to `trials` with `options`; NaN
+/// when there are too few crossings to fit.
+double largest_modulus(const std::vector<analysis::Trial>& trials,
+                       const analysis::ReturnMapFitOptions& options) {
+  try {
+    return std::abs(analysis::fit_linear_return_map(trials, options).eigenvalues[0]);
+  } catch (const std::invalid_argument&) {
+    return std::nan("");
+  }
+}
+
 /// [noise_sweep]: the factors, each in [0, 10], at most 20 (none: no sweep), by which both
 /// slopes' trials are sensed again with all their sensor noise scaled: the white noise on the
 /// angles and rates ([environment] angle_noise, rate_noise) and the leg's vibration
@@ -162,14 +174,8 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
       }
       const auto& results = rerun.empty() ? *slope.results : rerun;
       const auto sensed = w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed);
-      double largest = std::nan("");
-      try {
-        largest =
-            std::abs(analysis::fit_linear_return_map(sensed, w3::thesis_fit_options(spec.skip))
-                         .eigenvalues[0]);
-      } catch (const std::invalid_argument&) {
-        // too few crossings to fit: NaN in the table, and this scale is not within the thesis
-      }
+      // NaN with too few crossings to fit: NaN in the table, and not within the thesis.
+      const double largest = largest_modulus(sensed, w3::thesis_fit_options(spec.skip));
       const auto spread = section_spread(
           sensed, w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), spec.skip);
       csv.add_row({scale, slope.walker->ramp_slope, largest, spread.ratio_max});
@@ -193,6 +199,129 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
   }
 }
 
+/// [feet_tradeoff] (issue 13): walkers that differ from [walker] only in the feet's torsional
+/// friction and the soles' impedance, variant i taking element i of each list (equal lengths,
+/// at most 12; none: no trade-off). Each is measured as the reported walker is, on the same
+/// trials (common random numbers), and released at rest from [trajectory]'s initial roll for
+/// `release_duration` to see whether its gait lasts.
+struct FeetTradeoff {
+  std::vector<double> torsional_friction;  // [m], each in [0, 1]
+  std::vector<double> sole_impedance;      // MuJoCo solimp d of the soles, each in (0, 1)
+  double release_duration = 60;            // [s], > 5 (the outcome looks at the last 5 s)
+  int releases = 2;                        // per slope, each in its own stream, in [1, 20]
+};
+
+FeetTradeoff read_feet_tradeoff(io::Config& t) {
+  FeetTradeoff f;
+  f.torsional_friction = t.numbers("torsional_friction", {}, io::Range::closed(0, 1), 0, 12);
+  f.sole_impedance = t.numbers("sole_impedance", {}, io::Range::open(0, 1), 0, 12);
+  t.require(f.torsional_friction.size() == f.sole_impedance.size(),
+            "one sole impedance for each torsional friction",
+            {"torsional_friction", "sole_impedance"});
+  f.release_duration = t.number("release_duration", f.release_duration, io::Range::greater_than(5));
+  f.releases = static_cast<int>(t.integer("releases", f.releases, 1, 20));
+  return f;
+}
+
+/// feet_tradeoff.csv and the feet_tradeoff_* metrics: for the reported walker (its trials
+/// reused) and each variant of `f`, on both slopes, the thesis's pipeline's and the true state's
+/// largest eigenvalue and how many of `f.releases` releases at rest still walk at the end
+/// (RestingStart's walks: >= 4 clear steps in the last 5 s). The thesis's 0.88 through the
+/// pipeline from a gait that is slowly coming to a stand is not the thesis's result: this shows
+/// whether any variant has both.
+void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<SlopeTrials>& slopes,
+                   const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
+                   double initial_roll, double thesis) {
+  if (f.torsional_friction.empty()) return;
+  const auto fixed_effects = [&] {
+    analysis::ReturnMapFitOptions o;
+    o.skip = spec.skip;
+    return o;
+  }();
+  io::CsvTable csv{
+      {"torsional_friction", "sole_impedance", "reported", "slope", "largest_eigenvalue",
+       "true_state_largest_eigenvalue", "trials_fell", "releases", "releases_walking"},
+      {}};
+  int agreeing = 0, walking_on = 0, both = 0;
+  double closest_walking_on = -1;  // the least, over variants that walk on, of the worst slope's
+  std::string closest_name;        // |largest - thesis|
+  const std::size_t variants = f.torsional_friction.size() + 1;  // the reported walker first
+  for (std::size_t v = 0; v < variants; ++v) {
+    const bool reported = v == 0;
+    bool agrees = true, walks_on = true;
+    double worst = 0;
+    for (std::size_t k = 0; k < slopes.size(); ++k) {
+      w3::Params p = *slopes[k].walker;
+      if (!reported) {
+        p.torsional_friction = f.torsional_friction[v - 1];
+        p.sole_impedance = f.sole_impedance[v - 1];
+      }
+      const std::string label = "fig4-10 feet trade-off " + std::to_string(v) + "/" +
+                                std::to_string(variants - 1) + ", " + slopes[k].key;
+      const auto results =
+          reported ? *slopes[k].results
+                   : w3::run_trials(p, env, spec, w3::servos_at_zero, ctx.seed, slopes[k].stream,
+                                    ctx.threads, label, parallel::MpiWorld{});
+      const double sensed =
+          largest_modulus(w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
+                          w3::thesis_fit_options(spec.skip));
+      const double truth = largest_modulus(
+          w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), fixed_effects);
+      const int fell = static_cast<int>(std::count_if(
+          results.begin(), results.end(), [](const w3::TrialResult& r) { return r.fell; }));
+      // The same release streams for every variant.
+      const std::uint64_t stream = 6000000 + 100000 * k;
+      const auto rows = parallel::distributed_map(
+          static_cast<std::size_t>(f.releases), ctx.threads,
+          [&](std::size_t r) -> parallel::Row {
+            const auto start =
+                w3::release_at_rest(p, env, initial_roll, f.release_duration, ctx.seed, stream + r);
+            return {start.outcome == Outcome::kWalks ? 1.0 : 0.0};
+          },
+          [](std::size_t) {}, parallel::MpiWorld{});
+      int walking = 0;
+      for (const auto& row : rows) walking += row.front() == 1.0 ? 1 : 0;
+      csv.add_row({p.torsional_friction, p.sole_impedance, reported ? 1.0 : 0.0, p.ramp_slope,
+                   sensed, truth, static_cast<double>(fell), static_cast<double>(f.releases),
+                   static_cast<double>(walking)});
+      const double miss = std::abs(sensed - thesis);
+      agrees = agrees && miss <= 0.05;  // false on NaN
+      walks_on = walks_on && walking == f.releases;
+      worst = std::isnan(miss) ? std::numeric_limits<double>::infinity() : std::max(worst, miss);
+    }
+    if (reported) continue;  // the variants are counted; the reported walker is fig4-10's own
+    agreeing += agrees ? 1 : 0;
+    walking_on += walks_on ? 1 : 0;
+    both += agrees && walks_on ? 1 : 0;
+    if (walks_on && (closest_walking_on < 0 || worst < closest_walking_on)) {
+      closest_walking_on = worst;
+      closest_name = short_number(f.torsional_friction[v - 1]) + " m, impedance " +
+                     short_number(f.sole_impedance[v - 1]);
+    }
+  }
+  ctx.writer->write_csv("feet_tradeoff.csv", csv);
+  io::Metrics& m = *ctx.metrics;
+  const std::string n = std::to_string(variants - 1);
+  m.add("feet_tradeoff_variants", static_cast<double>(variants - 1)).note =
+      "walkers differing from [walker] in torsional friction and sole impedance only "
+      "(feet_tradeoff.csv, the reported walker its first rows)";
+  m.add("feet_tradeoff_agreeing", agreeing).note =
+      "of the " + n +
+      ", those whose pipeline gives a largest eigenvalue within 0.05 of the "
+      "thesis's " +
+      short_number(thesis) + " on both slopes";
+  m.add("feet_tradeoff_walking_on", walking_on).note =
+      "of the " + n + ", those that still walk " + short_number(f.release_duration) +
+      " s after each of " + std::to_string(f.releases) + " releases at rest from " +
+      short_number(initial_roll) + " rad on both slopes";
+  m.add("feet_tradeoff_agreeing_and_walking_on", both).note =
+      "of the " + n + ", those that do both (the thesis's robot does)";
+  m.add("feet_tradeoff_closest_walking_on", closest_walking_on).note =
+      "of the variants that walk on, the least over them of the larger |largest eigenvalue − " +
+      short_number(thesis) + "| of the two slopes (" +
+      (closest_name.empty() ? std::string("-1: none walks on") : closest_name) + ")";
+}
+
 }  // namespace
 
 void run_fig4_10(io::Config& config, RunContext& ctx) {
@@ -205,6 +334,7 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   steep_walker.ramp_slope = stability.number("second_slope", io::Range::open(-0.2, 0.2));
   const auto basin = w3::read_domain_of_attraction(config.table("basin"));
   const auto noise_scales = read_noise_sweep(config.table("noise_sweep"));
+  const auto feet = read_feet_tradeoff(config.table("feet_tradeoff"));
   ctx.parameters_read();
 
   // The traces and the roll limit cycle.
@@ -227,10 +357,10 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
                      ctx.threads, "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_035", "noisy trials down the second slope", steep, spec,
                      {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
-  noise_sweep(ctx, noise_scales,
-              {{"slope_0_027", &walker, kShallowStream, &shallow},
-               {"slope_0_035", &steep_walker, kSteepStream, &steep}},
-              env, spec, 0.88);
+  const std::vector<SlopeTrials> slopes = {{"slope_0_027", &walker, kShallowStream, &shallow},
+                                           {"slope_0_035", &steep_walker, kSteepStream, &steep}};
+  noise_sweep(ctx, noise_scales, slopes, env, spec, 0.88);
+  feet_tradeoff(ctx, feet, slopes, env, spec, trajectory.initial_roll, 0.88);
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
   const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads,
