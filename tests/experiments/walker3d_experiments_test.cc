@@ -31,10 +31,12 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   auto run = run_experiment_kept(
       &run_fig4_10, "fig4-10",
       "[trajectory]\nduration = 6.0\n[stability]\ntrials = 3\nduration = 8.0\nresamples = 10\n"
-      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\n");
-  for (const char* f : {"trajectory.csv", "roll_filtered.csv", "basin.csv",
-                        "eigenvalues_slope_0_027.csv", "eigenvalues_slope_0_035.csv",
-                        "section_spread_slope_0_027.csv", "noise_sweep.csv", "animation.json"}) {
+      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\n"
+      "[feet_tradeoff]\ntorsional_friction = [0.01, 0.003]\nsole_impedance = [0.5, 0.7]\n");
+  for (const char* f :
+       {"trajectory.csv", "roll_filtered.csv", "basin.csv", "eigenvalues_slope_0_027.csv",
+        "eigenvalues_slope_0_035.csv", "section_spread_slope_0_027.csv", "noise_sweep.csv",
+        "feet_tradeoff.csv", "animation.json"}) {
     EXPECT_TRUE(std::filesystem::exists(run.dir / f)) << f;
   }
   // The noise sweep ([quick]: scale 0, beside 1) runs the same robots: the sensors act on
@@ -55,6 +57,42 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
     EXPECT_GT(ratio.at({1.0, slope}), 2 * ratio.at({0.0, slope})) << slope;
   }
   EXPECT_DOUBLE_EQ(metric_value(m, "slope_0_027_sensed_spread_ratio_max"), ratio.at({1.0, 0.027}));
+
+  // The feet's trade-off: the reported walker's rows are its reported fits; the first variant is
+  // the reported walker again, measured anew on the same trials and releases (common random
+  // numbers), so its rows are the reported rows exactly; the counts are the table's.
+  const auto feet = read_csv(run.dir / "feet_tradeoff.csv");
+  EXPECT_EQ(feet.header,
+            "torsional_friction,sole_impedance,reported,slope,largest_eigenvalue,"
+            "true_state_largest_eigenvalue,trials_fell,releases,releases_walking");
+  ASSERT_EQ(feet.rows.size(), 6u);  // (the reported walker and 2 variants) × 2 slopes
+  for (std::size_t i = 0; i < feet.rows.size(); ++i) {
+    EXPECT_EQ(feet.rows[i][2], i < 2 ? 1 : 0) << i;
+    EXPECT_DOUBLE_EQ(feet.rows[i][3], i % 2 == 0 ? 0.027 : 0.035) << i;
+  }
+  // (With 3 trials the bootstrap of 0.035 rad's fits finds resamples it cannot fit, and its
+  // metrics are NaN; the table's fits of all trials are still made.)
+  EXPECT_DOUBLE_EQ(feet.rows[0][4], metric_value(m, "slope_0_027_largest_eigenvalue"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][5], metric_value(m, "slope_0_027_true_state_largest_eigenvalue"));
+  for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t c = 0; c < feet.rows[k].size(); ++c) {
+      if (c == 2) continue;  // the "reported" flag
+      EXPECT_EQ(feet.rows[2 + k][c], feet.rows[k][c]) << "slope " << k << ", column " << c;
+    }
+  }
+  EXPECT_EQ(feet.rows[4][0], 0.003);
+  EXPECT_EQ(feet.rows[4][1], 0.7);
+  int agreeing = 0, walking_on = 0;
+  for (std::size_t v = 1; v <= 2; ++v) {
+    const auto& a = feet.rows[2 * v];
+    const auto& b = feet.rows[2 * v + 1];
+    agreeing += std::abs(a[4] - 0.88) <= 0.05 && std::abs(b[4] - 0.88) <= 0.05 ? 1 : 0;
+    walking_on += a[8] == a[7] && b[8] == b[7] ? 1 : 0;
+  }
+  EXPECT_EQ(metric_value(m, "feet_tradeoff_variants"), 2);
+  EXPECT_EQ(metric_value(m, "feet_tradeoff_agreeing"), agreeing);
+  EXPECT_EQ(metric_value(m, "feet_tradeoff_walking_on"), walking_on);
+  EXPECT_GE(feet.rows[0][8], 1);  // fig4-10's walker walks at the end of a short release
   std::filesystem::remove_all(run.dir);
   ASSERT_NE(m.find("trajectory_fell"), nullptr);
   EXPECT_EQ(m.find("trajectory_fell")->value, 0);
@@ -66,6 +104,21 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   EXPECT_GT(m.find("basin_stand_boundary")->value, 0.0);
   EXPECT_LT(m.find("basin_stand_boundary")->value, 0.15);
   EXPECT_NE(m.find("slope_0_027_largest_eigenvalue"), nullptr);
+}
+
+// The feet's variants pair element i of each list: lists of different lengths are refused
+// before anything runs, naming both keys.
+TEST(Fig410, FeetVariantsOfUnequalListsAreRefusedByName) {
+  try {
+    run_experiment_kept(&run_fig4_10, "fig4-10",
+                        "[feet_tradeoff]\ntorsional_friction = [0.003, 0.004]\n"
+                        "sole_impedance = [0.7]\n");
+    ADD_FAILURE() << "no error";
+  } catch (const io::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("feet_tradeoff.torsional_friction"), std::string::npos) << what;
+    EXPECT_NE(what.find("feet_tradeoff.sole_impedance"), std::string::npos) << what;
+  }
 }
 
 TEST(Fig52, FeedForwardCycleAndAnimation) {

@@ -1,7 +1,9 @@
 """Fig. 4-10: the 3D passive walker in MuJoCo: raw roll/pitch/yaw traces, the roll limit cycle
 low-pass filtered at 8 Hz, the return-map eigenvalues on two slopes with bootstrap intervals,
 and the outcome against the initial roll (domain of attraction); beside it, fig4-10-noise.png:
-the thesis's pipeline on the same trials with their sensor noise scaled ([noise_sweep])."""
+the thesis's pipeline on the same trials with their sensor noise scaled ([noise_sweep]), and
+fig4-10-feet.png: the feet's variants, their eigenvalue on both slopes and whether their gait
+lasts ([feet_tradeoff])."""
 
 from ._source import plt
 from ._walker3d import eigenvalue_bars, limit_cycle, roll_traces, true_state_markers
@@ -44,6 +46,8 @@ def draw(src):
 
     if src.has("noise_sweep.csv"):
         draw_noise_sweep(src)
+    if src.has("feet_tradeoff.csv"):
+        draw_feet_tradeoff(src)
 
 
 def draw_noise_sweep(src):
@@ -64,3 +68,36 @@ def draw_noise_sweep(src):
     ax.set_title("Errors in variables: the fit against the sensor noise")
     ax.legend(fontsize=8)
     src.save(fig, "fig4-10-noise.png")
+
+
+def draw_feet_tradeoff(src):
+    """Each walker of feet_tradeoff.csv at its pipeline's largest eigenvalue down the first slope
+    (x) and the second (y): filled if it still walks at the end of every release, hollow if its
+    gait stops; the star is the reported walker, the box the thesis's 0.88 ± 0.05 on both."""
+    t = src.csv("feet_tradeoff.csv")
+    walkers = {}  # (torsional friction, impedance, reported) -> [(slope, eigenvalue, walks on)]
+    for f, d, rep, slope, eig, rel, walking in zip(
+            t["torsional_friction"], t["sole_impedance"], t["reported"], t["slope"],
+            t["largest_eigenvalue"], t["releases"], t["releases_walking"]):
+        walkers.setdefault((f, d, rep), []).append((slope, eig, walking == rel))
+    fig, ax = plt.subplots(figsize=(6, 5))
+    ax.add_patch(plt.Rectangle((0.83, 0.83), 0.1, 0.1, color="tab:red", alpha=0.1,
+                               label="thesis 0.88 ± 0.05 on both"))
+    for (f, d, rep), rows in walkers.items():
+        rows.sort()
+        if len(rows) != 2:
+            continue
+        walks_on = rows[0][2] and rows[1][2]
+        ax.scatter([rows[0][1]], [rows[1][1]], s=120 if rep else 50,
+                   marker="*" if rep else "o", color="tab:blue",
+                   facecolors="tab:blue" if walks_on else "none")
+        ax.annotate("%g mm, %g" % (1000 * f, d), (rows[0][1], rows[1][1]), fontsize=7,
+                    xytext=(4, 4), textcoords="offset points")
+    ax.scatter([], [], marker="o", color="tab:blue", label="walks on")
+    ax.scatter([], [], marker="o", facecolors="none", color="tab:blue", label="its gait stops")
+    slopes = sorted(set(t["slope"]))
+    ax.set_xlabel("largest |eigenvalue| down %g rad (thesis's pipeline)" % slopes[0])
+    ax.set_ylabel("largest |eigenvalue| down %g rad" % slopes[-1])
+    ax.set_title("Feet: torsional friction, sole impedance")
+    ax.legend(fontsize=8)
+    src.save(fig, "fig4-10-feet.png")
