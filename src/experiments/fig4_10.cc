@@ -111,17 +111,6 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
       "the roll at which the contact reaches the outer edge, rolling on the Rf arc";
 }
 
-/// The largest eigenvalue modulus of the return map fitted to `trials` with `options`; NaN
-/// when there are too few crossings to fit.
-double largest_modulus(const std::vector<analysis::Trial>& trials,
-                       const analysis::ReturnMapFitOptions& options) {
-  try {
-    return std::abs(analysis::fit_linear_return_map(trials, options).eigenvalues[0]);
-  } catch (const std::invalid_argument&) {
-    return std::nan("");
-  }
-}
-
 /// [noise_sweep]: the factors, each in [0, 10], at most 20 (none: no sweep), by which both
 /// slopes' trials are sensed again with all their sensor noise scaled: the white noise on the
 /// angles and rates ([environment] angle_noise, rate_noise) and the leg's vibration
@@ -175,7 +164,7 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
       const auto& results = rerun.empty() ? *slope.results : rerun;
       const auto sensed = w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed);
       // NaN with too few crossings to fit: NaN in the table, and not within the thesis.
-      const double largest = largest_modulus(sensed, w3::thesis_fit_options(spec.skip));
+      const double largest = largest_eigenvalue_modulus(sensed, w3::thesis_fit_options(spec.skip));
       const auto spread = section_spread(
           sensed, w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), spec.skip);
       csv.add_row({scale, slope.walker->ramp_slope, largest, spread.ratio_max});
@@ -262,10 +251,10 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
           reported ? *slopes[k].results
                    : w3::run_trials(p, env, spec, w3::servos_at_zero, ctx.seed, slopes[k].stream,
                                     ctx.threads, label, parallel::MpiWorld{});
-      const double sensed =
-          largest_modulus(w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
-                          w3::thesis_fit_options(spec.skip));
-      const double truth = largest_modulus(
+      const double sensed = largest_eigenvalue_modulus(
+          w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
+          w3::thesis_fit_options(spec.skip));
+      const double truth = largest_eigenvalue_modulus(
           w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), fixed_effects);
       const int fell = static_cast<int>(std::count_if(
           results.begin(), results.end(), [](const w3::TrialResult& r) { return r.fell; }));

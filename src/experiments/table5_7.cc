@@ -1,13 +1,16 @@
 #include "gaitlab/experiments/table5_7.h"
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gaitlab/experiments/walker_reports.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/policy.h"
 #include "gaitlab/parallel/mpi.h"
+#include "gaitlab/util/short_number.h"
 
 namespace gaitlab::experiments {
 
@@ -39,6 +42,80 @@ w3::ControllerFactory make(const P& p) {
   return [p] { return std::unique_ptr<w3::Controller>(new C(p)); };
 }
 
+/// [omega_sweep] (5.3.1: "the best entrainment occurred when the controller was a little
+/// slower than the passive step frequency (ω = 0.55 Hz for our robot stepping at 0.8 Hz)"):
+/// the feed-forward oscillator at each frequency of `omega` (none: no sweep), `trials` trials
+/// each of [trials]' kind, every frequency on the same starts and disturbances.
+struct OmegaSweep {
+  std::vector<double> omega;  // [Hz], each in (0, 3), at most 20
+  int trials = 30;            // per frequency, in [2, 1000]
+};
+
+OmegaSweep read_omega_sweep(io::Config& t) {
+  OmegaSweep s;
+  s.omega = t.numbers("omega", {}, io::Range::open(0, 3), 0, 20);
+  s.trials = static_cast<int>(t.integer("trials", s.trials, 2, 1000));
+  return s;
+}
+
+/// omega_sweep.csv and the omega_sweep_* metrics: per frequency, the trials that fell and the
+/// largest eigenvalue through the thesis's pipeline and of the true state (fixed effects). The
+/// best entrainment is taken as the fastest convergence: the frequency of the smallest
+/// true-state largest eigenvalue among those at which no trial fell.
+void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& flat,
+                 const w3::EnvironmentOptions& env, w3::TrialSpec spec,
+                 const control::FeedForwardController::Params& ff) {
+  if (sweep.omega.empty()) return;
+  spec.trials = sweep.trials;
+  analysis::ReturnMapFitOptions fixed_effects;
+  fixed_effects.skip = spec.skip;
+  io::CsvTable csv{{"omega", "trials", "trials_fell", "crossings", "largest_eigenvalue",
+                    "true_state_largest_eigenvalue"},
+                   {}};
+  int best = -1;
+  std::vector<double> sensed(sweep.omega.size()), truth(sweep.omega.size());
+  for (std::size_t i = 0; i < sweep.omega.size(); ++i) {
+    control::FeedForwardController::Params at = ff;
+    at.omega = sweep.omega[i];
+    const auto results = w3::run_trials(
+        flat, env, spec, make<control::FeedForwardController>(at), ctx.seed, 6000000, ctx.threads,
+        "table5-7 omega sweep " + short_number(at.omega) + " Hz", parallel::MpiWorld{});
+    int fell = 0, crossings = 0;
+    for (const auto& r : results) {
+      fell += r.fell ? 1 : 0;
+      crossings += static_cast<int>(r.crossings.size());
+    }
+    sensed[i] = largest_eigenvalue_modulus(
+        w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
+        w3::thesis_fit_options(spec.skip));
+    truth[i] = largest_eigenvalue_modulus(
+        w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), fixed_effects);
+    csv.add_row({at.omega, static_cast<double>(results.size()), static_cast<double>(fell),
+                 static_cast<double>(crossings), sensed[i], truth[i]});
+    if (fell == 0 && std::isfinite(truth[i]) && (best < 0 || truth[i] < truth[best])) {
+      best = static_cast<int>(i);
+    }
+  }
+  ctx.writer->write_csv("omega_sweep.csv", csv);
+  io::Metrics& m = *ctx.metrics;
+  const std::string rule = "of " + std::to_string(sweep.omega.size()) +
+                           " frequencies, the one whose trials converge fastest (the smallest "
+                           "true-state largest eigenvalue) among those at which none of " +
+                           std::to_string(sweep.trials) + " trials fell";
+  auto& w = m.add("omega_sweep_best_omega", best < 0 ? -1.0 : sweep.omega[best], "Hz");
+  w.thesis = 0.55;
+  w.tolerance = 0.05;  // the committed sweep's step
+  w.note = rule +
+           " (-1: none; thesis 5.3.1: best near 0.55 Hz, a little slower than its "
+           "robot's 0.8 Hz)";
+  auto& e = m.add("omega_sweep_best_largest_eigenvalue", best < 0 ? std::nan("") : sensed[best]);
+  e.thesis = 0.80;
+  e.tolerance = 0.05;  // issue 13's agreement for the largest eigenvalue
+  e.note = "the thesis's pipeline at omega_sweep_best_omega (no bootstrap)";
+  m.add("omega_sweep_best_true_state_largest_eigenvalue", best < 0 ? std::nan("") : truth[best])
+      .note = "the true state's fit at omega_sweep_best_omega";
+}
+
 }  // namespace
 
 void run_table5_7(io::Config& config, RunContext& ctx) {
@@ -52,6 +129,7 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const auto fb = w3::read_feedback(config.table("feedback"));
   std::string learned;
   const auto policy = read_learned_policy(config.table("learned"), learned);
+  const auto sweep = read_omega_sweep(config.table("omega_sweep"));
   ctx.parameters_read();
 
   const auto passive = w3::run_trials(ramp, env, spec, w3::servos_at_zero, ctx.seed, 1000000,
@@ -64,6 +142,7 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   report_eigenvalues(ctx, "feed_forward", "Toddler, feed-forward oscillator, flat ground",
                      feed_forward, spec, {0.80, 0.60, 0.49, 0.49, 0.36, 0.25, 0.20, 0.20, 0.01},
                      22);
+  omega_sweep(ctx, sweep, flat, env, spec, ff);
   const auto feedback =
       w3::run_trials(flat, env, spec, make<control::FeedbackController>(fb), ctx.seed, 3000000,
                      ctx.threads, "table5-7 feedback", parallel::MpiWorld{});

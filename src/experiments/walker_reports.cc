@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/models/toddler/config.h"
@@ -115,6 +116,15 @@ SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
     }
   }
   return out;
+}
+
+double largest_eigenvalue_modulus(const std::vector<analysis::Trial>& trials,
+                                  const analysis::ReturnMapFitOptions& options) {
+  try {
+    return std::abs(analysis::fit_linear_return_map(trials, options).eigenvalues[0]);
+  } catch (const std::invalid_argument&) {
+    return std::nan("");
+  }
 }
 
 void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,

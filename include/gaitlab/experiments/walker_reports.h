@@ -32,6 +32,11 @@ struct SectionSpread {
 SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
                              const std::vector<analysis::Trial>& truth, int skip);
 
+/// The largest eigenvalue modulus of the return map fitted to `trials` with `options` (no
+/// bootstrap); NaN when there are too few crossings to fit.
+double largest_eigenvalue_modulus(const std::vector<analysis::Trial>& trials,
+                                  const analysis::ReturnMapFitOptions& options);
+
 /// Fits the return map of `results` with bootstrap intervals (thesis 4.5); writes
 /// eigenvalues_<key>.csv and the metrics <key>_*. `thesis` are the thesis's eigenvalue moduli
 /// (largest first); `stream` seeds the bootstrap.
