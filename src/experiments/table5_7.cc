@@ -1,5 +1,6 @@
 #include "gaitlab/experiments/table5_7.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -44,24 +45,39 @@ w3::ControllerFactory make(const P& p) {
 
 /// [omega_sweep] (5.3.1: "the best entrainment occurred when the controller was a little
 /// slower than the passive step frequency (ω = 0.55 Hz for our robot stepping at 0.8 Hz)"):
-/// the feed-forward oscillator at each frequency of `omega` (none: no sweep), `trials` trials
-/// each of [trials]' kind, every frequency on the same starts and disturbances.
+/// the feed-forward oscillator at each frequency of `omega` (none: no sweep), in `replicates`
+/// independent sets of `trials` trials of [trials]' kind; within a set every frequency runs on
+/// the same starts and disturbances.
 struct OmegaSweep {
   std::vector<double> omega;  // [Hz], each in (0, 3), at most 20
-  int trials = 30;            // per frequency, in [2, 1000]
+  int trials = 60;            // per frequency and set, in [2, 1000]
+  int replicates = 3;         // sets, in [1, 10]
 };
 
 OmegaSweep read_omega_sweep(io::Config& t) {
   OmegaSweep s;
   s.omega = t.numbers("omega", {}, io::Range::open(0, 3), 0, 20);
   s.trials = static_cast<int>(t.integer("trials", s.trials, 2, 1000));
+  s.replicates = static_cast<int>(t.integer("replicates", s.replicates, 1, 10));
   return s;
 }
 
-/// omega_sweep.csv and the omega_sweep_* metrics: per frequency, the trials that fell and the
-/// largest eigenvalue through the thesis's pipeline and of the true state (fixed effects). The
-/// best entrainment is taken as the fastest convergence: the frequency of the smallest
-/// true-state largest eigenvalue among those at which no trial fell.
+/// The index of the smallest finite `value[i]` with `allowed[i]`, or -1.
+int smallest_allowed(const std::vector<double>& value, const std::vector<bool>& allowed) {
+  int best = -1;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    if (allowed[i] && std::isfinite(value[i]) && (best < 0 || value[i] < value[best])) {
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+/// omega_sweep.csv and the omega_sweep_* metrics: per set and frequency, the trials that fell
+/// and the largest eigenvalue through the thesis's pipeline and of the true state (fixed
+/// effects). The best entrainment is taken as the fastest convergence: the frequency of the
+/// smallest true-state largest eigenvalue, averaged over the sets, among those at which no trial
+/// of any set fell; each set's own best says how well the trials determine it.
 void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& flat,
                  const w3::EnvironmentOptions& env, w3::TrialSpec spec,
                  const control::FeedForwardController::Params& ff) {
@@ -69,51 +85,84 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
   spec.trials = sweep.trials;
   analysis::ReturnMapFitOptions fixed_effects;
   fixed_effects.skip = spec.skip;
-  io::CsvTable csv{{"omega", "trials", "trials_fell", "crossings", "largest_eigenvalue",
-                    "true_state_largest_eigenvalue"},
+  io::CsvTable csv{{"omega", "replicate", "trials", "trials_fell", "crossings",
+                    "largest_eigenvalue", "true_state_largest_eigenvalue"},
                    {}};
-  int best = -1;
-  std::vector<double> sensed(sweep.omega.size()), truth(sweep.omega.size());
-  for (std::size_t i = 0; i < sweep.omega.size(); ++i) {
-    control::FeedForwardController::Params at = ff;
-    at.omega = sweep.omega[i];
-    const auto results = w3::run_trials(
-        flat, env, spec, make<control::FeedForwardController>(at), ctx.seed, 6000000, ctx.threads,
-        "table5-7 omega sweep " + short_number(at.omega) + " Hz", parallel::MpiWorld{});
-    int fell = 0, crossings = 0;
-    for (const auto& r : results) {
-      fell += r.fell ? 1 : 0;
-      crossings += static_cast<int>(r.crossings.size());
+  const std::size_t n = sweep.omega.size();
+  std::vector<double> mean_truth(n, 0.0), sensed_sum(n, 0.0);
+  std::vector<bool> no_falls(n, true);
+  std::vector<int> set_best(static_cast<std::size_t>(sweep.replicates), -1);
+  for (int r = 0; r < sweep.replicates; ++r) {
+    std::vector<double> truth(n);
+    std::vector<bool> steady(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      control::FeedForwardController::Params at = ff;
+      at.omega = sweep.omega[i];
+      const auto results = w3::run_trials(
+          flat, env, spec, make<control::FeedForwardController>(at), ctx.seed,
+          6000000 + 100000 * static_cast<std::uint64_t>(r), ctx.threads,
+          "table5-7 omega sweep " + short_number(at.omega) + " Hz, set " + std::to_string(r + 1),
+          parallel::MpiWorld{});
+      int fell = 0, crossings = 0;
+      for (const auto& t : results) {
+        fell += t.fell ? 1 : 0;
+        crossings += static_cast<int>(t.crossings.size());
+      }
+      const double sensed = largest_eigenvalue_modulus(
+          w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
+          w3::thesis_fit_options(spec.skip));
+      truth[i] = largest_eigenvalue_modulus(
+          w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), fixed_effects);
+      steady[i] = fell == 0;
+      no_falls[i] = no_falls[i] && fell == 0;
+      mean_truth[i] += truth[i] / sweep.replicates;  // NaN if a set could not be fitted
+      sensed_sum[i] += sensed / sweep.replicates;
+      csv.add_row({at.omega, static_cast<double>(r), static_cast<double>(results.size()),
+                   static_cast<double>(fell), static_cast<double>(crossings), sensed, truth[i]});
     }
-    sensed[i] = largest_eigenvalue_modulus(
-        w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
-        w3::thesis_fit_options(spec.skip));
-    truth[i] = largest_eigenvalue_modulus(
-        w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), fixed_effects);
-    csv.add_row({at.omega, static_cast<double>(results.size()), static_cast<double>(fell),
-                 static_cast<double>(crossings), sensed[i], truth[i]});
-    if (fell == 0 && std::isfinite(truth[i]) && (best < 0 || truth[i] < truth[best])) {
-      best = static_cast<int>(i);
-    }
+    set_best[static_cast<std::size_t>(r)] = smallest_allowed(truth, steady);
   }
   ctx.writer->write_csv("omega_sweep.csv", csv);
+  const int best = smallest_allowed(mean_truth, no_falls);
+  int agreeing = 0;
+  double lowest = -1, highest = -1;  // the sets' own bests [Hz]
+  for (const int b : set_best) {
+    agreeing += b >= 0 && b == best ? 1 : 0;
+    if (b < 0) continue;
+    const double w = sweep.omega[static_cast<std::size_t>(b)];
+    lowest = lowest < 0 ? w : std::min(lowest, w);
+    highest = std::max(highest, w);
+  }
   io::Metrics& m = *ctx.metrics;
-  const std::string rule = "of " + std::to_string(sweep.omega.size()) +
-                           " frequencies, the one whose trials converge fastest (the smallest "
-                           "true-state largest eigenvalue) among those at which none of " +
-                           std::to_string(sweep.trials) + " trials fell";
+  const std::string of = "of " + std::to_string(n) + " frequencies";
+  const std::string sets =
+      std::to_string(sweep.replicates) + " sets of " + std::to_string(sweep.trials) + " trials";
   auto& w = m.add("omega_sweep_best_omega", best < 0 ? -1.0 : sweep.omega[best], "Hz");
   w.thesis = 0.55;
-  w.tolerance = 0.05;  // the committed sweep's step
-  w.note = rule +
-           " (-1: none; thesis 5.3.1: best near 0.55 Hz, a little slower than its "
-           "robot's 0.8 Hz)";
-  auto& e = m.add("omega_sweep_best_largest_eigenvalue", best < 0 ? std::nan("") : sensed[best]);
+  w.note = of +
+           ", the one whose trials converge fastest (the smallest true-state largest "
+           "eigenvalue, the mean over " +
+           sets +
+           ") among those at which no trial fell (-1: none); thesis 5.3.1: best near "
+           "0.55 Hz, a little slower than its robot's 0.8 Hz";
+  m.add("omega_sweep_best_omega_sets_agreeing", static_cast<double>(agreeing)).note =
+      "of the " + std::to_string(sweep.replicates) +
+      " sets, those whose own fastest frequency without falls is omega_sweep_best_omega";
+  m.add("omega_sweep_set_best_omega_low", lowest, "Hz").note =
+      "the lowest of the sets' own fastest frequencies (-1: none)";
+  m.add("omega_sweep_set_best_omega_high", highest, "Hz").note = "the highest of them";
+  auto& e =
+      m.add("omega_sweep_best_largest_eigenvalue", best < 0 ? std::nan("") : sensed_sum[best]);
   e.thesis = 0.80;
   e.tolerance = 0.05;  // issue 13's agreement for the largest eigenvalue
-  e.note = "the thesis's pipeline at omega_sweep_best_omega (no bootstrap)";
-  m.add("omega_sweep_best_true_state_largest_eigenvalue", best < 0 ? std::nan("") : truth[best])
-      .note = "the true state's fit at omega_sweep_best_omega";
+  e.note = "the thesis's pipeline at omega_sweep_best_omega, the mean over the sets";
+  m.add("omega_sweep_best_true_state_largest_eigenvalue",
+        best < 0 ? std::nan("") : mean_truth[best])
+      .note = "the true state's fit at omega_sweep_best_omega, the mean over the sets";
+  int falling = 0;
+  for (const bool steady : no_falls) falling += steady ? 0 : 1;
+  m.add("omega_sweep_frequencies_with_falls", static_cast<double>(falling)).note =
+      of + ", those at which a trial of some set fell";
 }
 
 }  // namespace

@@ -187,5 +187,53 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   }
 }
 
+// The oscillator's frequency sweep: within a set every frequency runs on the same trials (a
+// frequency given twice gives the same rows), the sets on their own; the best is the frequency
+// of the smallest mean true-state eigenvalue without falls, and the sets' own bests are counted.
+TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFastest) {
+  auto run = run_experiment_kept(&run_table5_7, "table5-7",
+                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
+                                 "[learned]\npolicy = \"\"\n"
+                                 "[omega_sweep]\nomega = [0.55, 0.7, 0.55]\ntrials = 5\n"
+                                 "replicates = 2\n");
+  const auto sweep = read_csv(run.dir / "omega_sweep.csv");
+  std::filesystem::remove_all(run.dir);
+  EXPECT_EQ(sweep.header,
+            "omega,replicate,trials,trials_fell,crossings,largest_eigenvalue,"
+            "true_state_largest_eigenvalue");
+  ASSERT_EQ(sweep.rows.size(), 6u);  // 2 sets × 3 frequencies
+  for (std::size_t set = 0; set < 2; ++set) {
+    const auto& first = sweep.rows[3 * set];
+    const auto& again = sweep.rows[3 * set + 2];
+    EXPECT_EQ(first[1], static_cast<double>(set));
+    EXPECT_EQ(first[2], 5);
+    for (std::size_t c = 0; c < first.size(); ++c) {
+      EXPECT_EQ(again[c], first[c]) << "set " << set << ", column " << c;
+    }
+  }
+  EXPECT_NE(sweep.rows[3][6], sweep.rows[0][6]);  // the second set has trials of its own
+  // The best: the smallest mean over the sets, among frequencies with no fall in any.
+  std::vector<double> mean(3, 0.0);
+  std::vector<bool> steady(3, true);
+  for (const auto& r : sweep.rows) {
+    ASSERT_TRUE(std::isfinite(r[6])) << "frequency " << r[0] << ": too few crossings to fit";
+    const auto i = static_cast<std::size_t>(&r - sweep.rows.data()) % 3;
+    mean[i] += r[6] / 2;
+    steady[i] = steady[i] && r[3] == 0;
+  }
+  int best = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (steady[i] && (best < 0 || mean[i] < mean[best])) best = i;
+  }
+  const io::Metrics& m = run.metrics;
+  ASSERT_GE(best, 0);
+  EXPECT_EQ(metric_value(m, "omega_sweep_best_omega"), sweep.rows[best][0]);
+  EXPECT_DOUBLE_EQ(metric_value(m, "omega_sweep_best_true_state_largest_eigenvalue"), mean[best]);
+  EXPECT_GE(metric_value(m, "omega_sweep_best_omega_sets_agreeing"), 0);
+  EXPECT_LE(metric_value(m, "omega_sweep_best_omega_sets_agreeing"), 2);
+  EXPECT_LE(metric_value(m, "omega_sweep_set_best_omega_low"),
+            metric_value(m, "omega_sweep_set_best_omega_high"));
+}
+
 }  // namespace
 }  // namespace gaitlab::experiments
