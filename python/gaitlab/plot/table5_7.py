@@ -1,4 +1,5 @@
-"""Table 5.7: return-map eigenvalue moduli with 95% bootstrap intervals, per controller."""
+"""Table 5.7: return-map eigenvalue moduli with 95% bootstrap intervals, per controller; beside
+it, table5-7-omega.png: the feed-forward oscillator against its frequency ([omega_sweep])."""
 
 from ._source import plt
 from ._walker3d import eigenvalue_bars, true_state_markers
@@ -26,3 +27,31 @@ def draw(src):
                  "(squares: true state, fixed effects)")
     ax.legend(fontsize=8)
     src.save(fig, "table5-7.png")
+    if src.has("omega_sweep.csv"):
+        draw_omega_sweep(src)
+
+
+def draw_omega_sweep(src):
+    """The feed-forward oscillator's largest eigenvalue against its frequency, one line per set
+    of trials (omega_sweep.csv): the true state's fit solid, the thesis's pipeline dashed; a
+    cross where a trial of the set fell."""
+    t = src.csv("omega_sweep.csv")
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    sets = sorted(set(t["replicate"]))
+    for k, r in enumerate(sets):
+        rows = sorted((w, e, s, f) for w, rep, e, s, f in zip(
+            t["omega"], t["replicate"], t["true_state_largest_eigenvalue"],
+            t["largest_eigenvalue"], t["trials_fell"]) if rep == r)
+        color = "C%d" % k
+        ax.plot([x[0] for x in rows], [x[1] for x in rows], "o-", color=color,
+                label="set %d, true state" % (int(r) + 1))
+        ax.plot([x[0] for x in rows], [x[2] for x in rows], "--", color=color, lw=0.8)
+        fell = [x for x in rows if x[3] > 0]
+        ax.scatter([x[0] for x in fell], [x[1] for x in fell], marker="x", s=80, color="k")
+    ax.axvline(0.55, color="tab:red", ls=":", lw=0.8, label="thesis: best near 0.55 Hz")
+    ax.set_xlabel("oscillator frequency ω [Hz]")
+    ax.set_ylabel("largest |eigenvalue| (dashed: thesis's pipeline)")
+    ax.set_title("Feed-forward oscillator against its frequency (x: a trial fell)")
+    ax.legend(fontsize=8)
+    src.save(fig, "table5-7-omega.png")
+
