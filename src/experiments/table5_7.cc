@@ -89,7 +89,7 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
                     "largest_eigenvalue", "true_state_largest_eigenvalue"},
                    {}};
   const std::size_t n = sweep.omega.size();
-  std::vector<double> mean_truth(n, 0.0), sensed_sum(n, 0.0);
+  std::vector<double> mean_truth(n, 0.0), mean_sensed(n, 0.0);
   std::vector<bool> no_falls(n, true);
   std::vector<int> set_best(static_cast<std::size_t>(sweep.replicates), -1);
   for (int r = 0; r < sweep.replicates; ++r) {
@@ -116,7 +116,7 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
       steady[i] = fell == 0;
       no_falls[i] = no_falls[i] && fell == 0;
       mean_truth[i] += truth[i] / sweep.replicates;  // NaN if a set could not be fitted
-      sensed_sum[i] += sensed / sweep.replicates;
+      mean_sensed[i] += sensed / sweep.replicates;
       csv.add_row({at.omega, static_cast<double>(r), static_cast<double>(results.size()),
                    static_cast<double>(fell), static_cast<double>(crossings), sensed, truth[i]});
     }
@@ -152,7 +152,7 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
       "the lowest of the sets' own fastest frequencies (-1: none)";
   m.add("omega_sweep_set_best_omega_high", highest, "Hz").note = "the highest of them";
   auto& e =
-      m.add("omega_sweep_best_largest_eigenvalue", best < 0 ? std::nan("") : sensed_sum[best]);
+      m.add("omega_sweep_best_largest_eigenvalue", best < 0 ? std::nan("") : mean_sensed[best]);
   e.thesis = 0.80;
   e.tolerance = 0.05;  // issue 13's agreement for the largest eigenvalue
   e.note = "the thesis's pipeline at omega_sweep_best_omega, the mean over the sets";
