@@ -222,11 +222,6 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
                    const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
                    double initial_roll, double thesis) {
   if (f.torsional_friction.empty()) return;
-  const auto fixed_effects = [&] {
-    analysis::ReturnMapFitOptions o;
-    o.skip = spec.skip;
-    return o;
-  }();
   io::CsvTable csv{
       {"torsional_friction", "sole_impedance", "reported", "slope", "largest_eigenvalue",
        "true_state_largest_eigenvalue", "trials_fell", "releases", "releases_walking"},
@@ -247,17 +242,13 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
       }
       const std::string label = "fig4-10 feet trade-off " + std::to_string(v) + "/" +
                                 std::to_string(variants - 1) + ", " + slopes[k].key;
-      const auto results =
-          reported ? *slopes[k].results
-                   : w3::run_trials(p, env, spec, w3::servos_at_zero, ctx.seed, slopes[k].stream,
-                                    ctx.threads, label, parallel::MpiWorld{});
-      const double sensed = largest_eigenvalue_modulus(
-          w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
-          w3::thesis_fit_options(spec.skip));
-      const double truth = largest_eigenvalue_modulus(
-          w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), fixed_effects);
-      const int fell = static_cast<int>(std::count_if(
-          results.begin(), results.end(), [](const w3::TrialResult& r) { return r.fell; }));
+      std::vector<w3::TrialResult> rerun;
+      if (!reported) {
+        rerun = w3::run_trials(p, env, spec, w3::servos_at_zero, ctx.seed, slopes[k].stream,
+                               ctx.threads, label, parallel::MpiWorld{});
+      }
+      const TrialsSummary trials =
+          summarize_trials(reported ? *slopes[k].results : rerun, spec.skip);
       // The same release streams for every variant.
       const std::uint64_t stream = 6000000 + 100000 * k;
       const auto rows = parallel::distributed_map(
@@ -271,9 +262,10 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
       int walking = 0;
       for (const auto& row : rows) walking += row.front() == 1.0 ? 1 : 0;
       csv.add_row({p.torsional_friction, p.sole_impedance, reported ? 1.0 : 0.0, p.ramp_slope,
-                   sensed, truth, static_cast<double>(fell), static_cast<double>(f.releases),
+                   trials.largest_eigenvalue, trials.true_state_largest_eigenvalue,
+                   static_cast<double>(trials.fell), static_cast<double>(f.releases),
                    static_cast<double>(walking)});
-      const double miss = std::abs(sensed - thesis);
+      const double miss = std::abs(trials.largest_eigenvalue - thesis);
       agrees = agrees && miss <= 0.05;  // false on NaN
       walks_on = walks_on && walking == f.releases;
       worst = std::isnan(miss) ? std::numeric_limits<double>::infinity() : std::max(worst, miss);

@@ -83,8 +83,6 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
                  const control::FeedForwardController::Params& ff) {
   if (sweep.omega.empty()) return;
   spec.trials = sweep.trials;
-  analysis::ReturnMapFitOptions fixed_effects;
-  fixed_effects.skip = spec.skip;
   io::CsvTable csv{{"omega", "replicate", "trials", "trials_fell", "crossings",
                     "largest_eigenvalue", "true_state_largest_eigenvalue"},
                    {}};
@@ -103,22 +101,15 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
           6000000 + 100000 * static_cast<std::uint64_t>(r), ctx.threads,
           "table5-7 omega sweep " + short_number(at.omega) + " Hz, set " + std::to_string(r + 1),
           parallel::MpiWorld{});
-      int fell = 0, crossings = 0;
-      for (const auto& t : results) {
-        fell += t.fell ? 1 : 0;
-        crossings += static_cast<int>(t.crossings.size());
-      }
-      const double sensed = largest_eigenvalue_modulus(
-          w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed),
-          w3::thesis_fit_options(spec.skip));
-      truth[i] = largest_eigenvalue_modulus(
-          w3::fittable_trials(results, spec.skip, &w3::TrialResult::crossings), fixed_effects);
-      steady[i] = fell == 0;
-      no_falls[i] = no_falls[i] && fell == 0;
+      const TrialsSummary trials = summarize_trials(results, spec.skip);
+      truth[i] = trials.true_state_largest_eigenvalue;
+      steady[i] = trials.fell == 0;
+      no_falls[i] = no_falls[i] && trials.fell == 0;
       mean_truth[i] += truth[i] / sweep.replicates;  // NaN if a set could not be fitted
-      mean_sensed[i] += sensed / sweep.replicates;
+      mean_sensed[i] += trials.largest_eigenvalue / sweep.replicates;
       csv.add_row({at.omega, static_cast<double>(r), static_cast<double>(results.size()),
-                   static_cast<double>(fell), static_cast<double>(crossings), sensed, truth[i]});
+                   static_cast<double>(trials.fell), static_cast<double>(trials.crossings),
+                   trials.largest_eigenvalue, truth[i]});
     }
     set_best[static_cast<std::size_t>(r)] = smallest_allowed(truth, steady);
   }

@@ -127,6 +127,21 @@ double largest_eigenvalue_modulus(const std::vector<analysis::Trial>& trials,
   }
 }
 
+TrialsSummary summarize_trials(const std::vector<TrialResult>& results, int skip) {
+  TrialsSummary out;
+  for (const auto& r : results) {
+    out.fell += r.fell ? 1 : 0;
+    out.crossings += static_cast<int>(r.crossings.size());
+  }
+  out.largest_eigenvalue = largest_eigenvalue_modulus(
+      models::walker3d::fittable_trials(results, skip, &TrialResult::sensed),
+      models::walker3d::thesis_fit_options(skip));
+  out.true_state_largest_eigenvalue = largest_eigenvalue_modulus(
+      models::walker3d::fittable_trials(results, skip, &TrialResult::crossings),
+      models::walker3d::true_state_fit_options(skip));
+  return out;
+}
+
 void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,
                         const std::vector<TrialResult>& results, const TrialSpec& s,
                         const std::vector<double>& thesis, std::uint64_t stream) {
@@ -160,8 +175,8 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
                                   "the thesis's pipeline: " + filter, thesis_largest);
 
   // Beside it: the true simulated state, fixed effects (unbiased for converging trials).
-  analysis::ReturnMapFitOptions fixed_effects;
-  fixed_effects.skip = s.skip;
+  const analysis::ReturnMapFitOptions fixed_effects =
+      models::walker3d::true_state_fit_options(s.skip);
   const auto true_trials =
       models::walker3d::fittable_trials(results, s.skip, &TrialResult::crossings);
   fit_and_report(ctx, key + "_true_state", true_trials, fixed_effects, s, seed,

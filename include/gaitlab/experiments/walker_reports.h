@@ -37,6 +37,20 @@ SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
 double largest_eigenvalue_modulus(const std::vector<analysis::Trial>& trials,
                                   const analysis::ReturnMapFitOptions& options);
 
+/// A set of trials in brief, without bootstrap: how many fell, their true-state section
+/// crossings, and the largest eigenvalue modulus through the thesis's pipeline
+/// (thesis_fit_options) and of the true state (true_state_fit_options), each NaN when there
+/// are too few crossings to fit.
+struct TrialsSummary {
+  int fell = 0;
+  int crossings = 0;
+  double largest_eigenvalue = std::numeric_limits<double>::quiet_NaN();
+  double true_state_largest_eigenvalue = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The TrialsSummary of `results`, the first `skip` crossings of each left out of the fits.
+TrialsSummary summarize_trials(const std::vector<models::walker3d::TrialResult>& results, int skip);
+
 /// Fits the return map of `results` with bootstrap intervals (thesis 4.5); writes
 /// eigenvalues_<key>.csv and the metrics <key>_*. `thesis` are the thesis's eigenvalue moduli
 /// (largest first); `stream` seeds the bootstrap.

@@ -180,4 +180,10 @@ analysis::ReturnMapFitOptions thesis_fit_options(int skip) {
   return o;
 }
 
+analysis::ReturnMapFitOptions true_state_fit_options(int skip) {
+  analysis::ReturnMapFitOptions o;
+  o.skip = skip;
+  return o;
+}
+
 }  // namespace gaitlab::models::walker3d

@@ -55,6 +55,10 @@ std::vector<analysis::Trial> fittable_trials(const std::vector<TrialResult>& res
 /// first `skip` crossings left out.
 analysis::ReturnMapFitOptions thesis_fit_options(int skip);
 
+/// The fit reported beside it on the true state: fixed effects (one equilibrium per trial,
+/// fitted jointly with A), the first `skip` crossings left out.
+analysis::ReturnMapFitOptions true_state_fit_options(int skip);
+
 /// Makes a fresh controller for each trial (nullptr: the servos at zero).
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
