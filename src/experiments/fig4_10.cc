@@ -24,6 +24,9 @@ namespace {
 
 // The trials' streams on the two slopes.
 constexpr std::uint64_t kShallowStream = 1000000, kSteepStream = 2000000;
+// The basin's starts and the bisections of its two boundaries.
+constexpr std::uint64_t kBasinStream = 3000000, kStandBoundaryStream = 4000000,
+                        kFallBoundaryStream = 5000000;
 
 using Outcome = w3::RestingStart::Outcome;
 
@@ -189,13 +192,15 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
 }
 
 /// [feet_tradeoff] (issue 13): walkers that differ from [walker] only in the feet's torsional
-/// friction and the soles' impedance, variant i taking element i of each list (equal lengths,
-/// at most 12; none: no trade-off). Each is measured as the reported walker is, on the same
-/// trials (common random numbers), and released at rest from [trajectory]'s initial roll for
-/// `release_duration` to see whether its gait lasts.
+/// friction, the soles' impedance and (optionally) the soles' damping ratio, variant i taking
+/// element i of each list (equal lengths, at most 12; none: no trade-off; no damping ratios:
+/// [walker]'s for every variant). Each is measured as the reported walker is, on the same
+/// trials, releases and basin starts (common random numbers), and released at rest from
+/// [trajectory]'s initial roll for `release_duration` to see whether its gait lasts.
 struct FeetTradeoff {
   std::vector<double> torsional_friction;  // [m], each in [0, 1]
   std::vector<double> sole_impedance;      // MuJoCo solimp d of the soles, each in (0, 1)
+  std::vector<double> sole_damping_ratio;  // MuJoCo solref damping ratio, each in (0, 10]
   double release_duration = 60;            // [s], > 5 (the outcome looks at the last 5 s)
   int releases = 2;                        // per slope, each in its own stream, in [1, 20]
 };
@@ -204,41 +209,61 @@ FeetTradeoff read_feet_tradeoff(io::Config& t) {
   FeetTradeoff f;
   f.torsional_friction = t.numbers("torsional_friction", {}, io::Range::closed(0, 1), 0, 12);
   f.sole_impedance = t.numbers("sole_impedance", {}, io::Range::open(0, 1), 0, 12);
+  f.sole_damping_ratio = t.numbers("sole_damping_ratio", {}, io::Range{0, 10, false, true}, 0, 12);
   t.require(f.torsional_friction.size() == f.sole_impedance.size(),
             "one sole impedance for each torsional friction",
             {"torsional_friction", "sole_impedance"});
+  t.require(
+      f.sole_damping_ratio.empty() || f.sole_damping_ratio.size() == f.torsional_friction.size(),
+      "no sole damping ratios, or one for each torsional friction",
+      {"torsional_friction", "sole_damping_ratio"});
   f.release_duration = t.number("release_duration", f.release_duration, io::Range::greater_than(5));
   f.releases = static_cast<int>(t.integer("releases", f.releases, 1, 20));
   return f;
 }
 
-/// feet_tradeoff.csv and the feet_tradeoff_* metrics: for the reported walker (its trials
-/// reused) and each variant of `f`, on both slopes, the thesis's pipeline's and the true state's
-/// largest eigenvalue and how many of `f.releases` releases at rest still walk at the end
-/// (RestingStart's walks: >= 4 clear steps in the last 5 s). The thesis's 0.88 through the
-/// pipeline from a gait that is slowly coming to a stand is not the thesis's result: this shows
-/// whether any variant has both.
+/// The stand threshold of a release at rest down `p`'s slope, measured as basin_stand_boundary
+/// is: the sampled starts of `spec`, then the median of the bisections of their first change
+/// from standing to walking (-1 when there is none).
+double stand_boundary(const RunContext& ctx, const w3::Params& p, const w3::EnvironmentOptions& env,
+                      const w3::DomainOfAttractionSpec& spec) {
+  const auto starts = w3::domain_of_attraction(p, env, spec, ctx.seed, kBasinStream, ctx.threads,
+                                               parallel::MpiWorld{});
+  return median(bisect_boundary(ctx, starts, p, env, spec, Outcome::kStands, Outcome::kWalks,
+                                kStandBoundaryStream));
+}
+
+/// feet_tradeoff.csv and the feet_tradeoff_* metrics: for the reported walker (its trials and
+/// basin reused) and each variant of `f`, on both slopes, the thesis's pipeline's and the true
+/// state's largest eigenvalue, the trials that fell and how many of `f.releases` releases at
+/// rest still walk at the end (RestingStart's walks: >= 4 clear steps in the last 5 s); and down
+/// the first slope (the basin's) the stand threshold. The thesis's 0.88 through the pipeline from
+/// a gait that is slowly coming to a stand is not the thesis's result: this shows whether any
+/// variant has it with a gait that lasts and the thesis's stand threshold.
 void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<SlopeTrials>& slopes,
                    const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
+                   const w3::DomainOfAttractionSpec& basin, double reported_stand_boundary,
                    double initial_roll, double thesis) {
   if (f.torsional_friction.empty()) return;
-  io::CsvTable csv{
-      {"torsional_friction", "sole_impedance", "reported", "slope", "largest_eigenvalue",
-       "true_state_largest_eigenvalue", "trials_fell", "releases", "releases_walking"},
-      {}};
-  int agreeing = 0, walking_on = 0, both = 0;
+  io::CsvTable csv{{"torsional_friction", "sole_impedance", "sole_damping_ratio", "reported",
+                    "slope", "largest_eigenvalue", "true_state_largest_eigenvalue", "trials_fell",
+                    "releases", "releases_walking", "stand_boundary"},
+                   {}};
+  const double stand_thesis = 1.25 * slopes.front().walker->inner_edge_angle;
+  int agreeing = 0, walking_on = 0, both = 0, all = 0;
   double closest_walking_on = -1;  // the least, over variants that walk on, of the worst slope's
   std::string closest_name;        // |largest - thesis|
   const std::size_t variants = f.torsional_friction.size() + 1;  // the reported walker first
   for (std::size_t v = 0; v < variants; ++v) {
     const bool reported = v == 0;
-    bool agrees = true, walks_on = true;
+    bool agrees = true, walks_on = true, none_fell = true, stands = true;
     double worst = 0;
     for (std::size_t k = 0; k < slopes.size(); ++k) {
       w3::Params p = *slopes[k].walker;
       if (!reported) {
         p.torsional_friction = f.torsional_friction[v - 1];
         p.sole_impedance = f.sole_impedance[v - 1];
+        if (!f.sole_damping_ratio.empty()) p.sole_damping_ratio = f.sole_damping_ratio[v - 1];
       }
       const std::string label = "fig4-10 feet trade-off " + std::to_string(v) + "/" +
                                 std::to_string(variants - 1) + ", " + slopes[k].key;
@@ -261,31 +286,42 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
           [](std::size_t) {}, parallel::MpiWorld{});
       int walking = 0;
       for (const auto& row : rows) walking += row.front() == 1.0 ? 1 : 0;
-      csv.add_row({p.torsional_friction, p.sole_impedance, reported ? 1.0 : 0.0, p.ramp_slope,
-                   trials.largest_eigenvalue, trials.true_state_largest_eigenvalue,
-                   static_cast<double>(trials.fell), static_cast<double>(f.releases),
-                   static_cast<double>(walking)});
+      // The stand threshold down the first slope only, as the basin is measured.
+      double stand = std::numeric_limits<double>::quiet_NaN();
+      if (k == 0) {
+        stand = reported ? reported_stand_boundary : stand_boundary(ctx, p, env, basin);
+        stands = std::abs(stand - stand_thesis) <= 0.01;  // issue 13's tolerance
+      }
+      csv.add_row({p.torsional_friction, p.sole_impedance, p.sole_damping_ratio,
+                   reported ? 1.0 : 0.0, p.ramp_slope, trials.largest_eigenvalue,
+                   trials.true_state_largest_eigenvalue, static_cast<double>(trials.fell),
+                   static_cast<double>(f.releases), static_cast<double>(walking), stand});
       const double miss = std::abs(trials.largest_eigenvalue - thesis);
       agrees = agrees && miss <= 0.05;  // false on NaN
       walks_on = walks_on && walking == f.releases;
+      none_fell = none_fell && trials.fell == 0;
       worst = std::isnan(miss) ? std::numeric_limits<double>::infinity() : std::max(worst, miss);
     }
     if (reported) continue;  // the variants are counted; the reported walker is fig4-10's own
     agreeing += agrees ? 1 : 0;
     walking_on += walks_on ? 1 : 0;
     both += agrees && walks_on ? 1 : 0;
+    all += agrees && walks_on && none_fell && stands ? 1 : 0;
     if (walks_on && (closest_walking_on < 0 || worst < closest_walking_on)) {
       closest_walking_on = worst;
       closest_name = short_number(f.torsional_friction[v - 1]) + " m, impedance " +
                      short_number(f.sole_impedance[v - 1]);
+      if (!f.sole_damping_ratio.empty()) {
+        closest_name += ", damping ratio " + short_number(f.sole_damping_ratio[v - 1]);
+      }
     }
   }
   ctx.writer->write_csv("feet_tradeoff.csv", csv);
   io::Metrics& m = *ctx.metrics;
   const std::string n = std::to_string(variants - 1);
   m.add("feet_tradeoff_variants", static_cast<double>(variants - 1)).note =
-      "walkers differing from [walker] in torsional friction and sole impedance only "
-      "(feet_tradeoff.csv, the reported walker its first rows)";
+      "walkers differing from [walker] in torsional friction, sole impedance and sole damping "
+      "ratio only (feet_tradeoff.csv, the reported walker its first rows)";
   m.add("feet_tradeoff_agreeing", agreeing).note =
       "of the " + n +
       ", those whose pipeline gives a largest eigenvalue within 0.05 of the "
@@ -297,6 +333,10 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
       short_number(initial_roll) + " rad on both slopes";
   m.add("feet_tradeoff_agreeing_and_walking_on", both).note =
       "of the " + n + ", those that do both (the thesis's robot does)";
+  m.add("feet_tradeoff_meeting_all", all).note =
+      "of the " + n +
+      ", those that do both with no trial fallen on either slope and a stand threshold "
+      "(stand_boundary, down the first slope) within 0.01 rad of the thesis's 1.25φ";
   m.add("feet_tradeoff_closest_walking_on", closest_walking_on).note =
       "of the variants that walk on, the least over them of the larger |largest eigenvalue − " +
       short_number(thesis) + "| of the two slopes (" +
@@ -341,16 +381,17 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   const std::vector<SlopeTrials> slopes = {{"slope_0_027", &walker, kShallowStream, &shallow},
                                            {"slope_0_035", &steep_walker, kSteepStream, &steep}};
   noise_sweep(ctx, noise_scales, slopes, env, spec, 0.88);
-  feet_tradeoff(ctx, feet, slopes, env, spec, trajectory.initial_roll, 0.88);
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
-  const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, 3000000, ctx.threads,
-                                               parallel::MpiWorld{});
-  const auto stand =
-      bisect_boundary(ctx, starts, walker, env, basin, Outcome::kStands, Outcome::kWalks, 4000000);
-  const auto fall =
-      bisect_boundary(ctx, starts, walker, env, basin, Outcome::kWalks, Outcome::kFalls, 5000000);
+  const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, kBasinStream,
+                                               ctx.threads, parallel::MpiWorld{});
+  const auto stand = bisect_boundary(ctx, starts, walker, env, basin, Outcome::kStands,
+                                     Outcome::kWalks, kStandBoundaryStream);
+  const auto fall = bisect_boundary(ctx, starts, walker, env, basin, Outcome::kWalks,
+                                    Outcome::kFalls, kFallBoundaryStream);
   report_domain_of_attraction(ctx, starts, walker, basin, stand, fall);
+
+  feet_tradeoff(ctx, feet, slopes, env, spec, basin, median(stand), trajectory.initial_roll, 0.88);
 }
 
 }  // namespace gaitlab::experiments

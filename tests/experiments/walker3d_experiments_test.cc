@@ -31,8 +31,9 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   auto run = run_experiment_kept(
       &run_fig4_10, "fig4-10",
       "[trajectory]\nduration = 6.0\n[stability]\ntrials = 3\nduration = 8.0\nresamples = 10\n"
-      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\n"
-      "[feet_tradeoff]\ntorsional_friction = [0.01, 0.003]\nsole_impedance = [0.5, 0.7]\n");
+      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\nboundary_repeats = 2\n"
+      "[feet_tradeoff]\ntorsional_friction = [0.01, 0.003]\nsole_impedance = [0.5, 0.7]\n"
+      "sole_damping_ratio = [1.0, 0.6]\n");
   for (const char* f :
        {"trajectory.csv", "roll_filtered.csv", "basin.csv", "eigenvalues_slope_0_027.csv",
         "eigenvalues_slope_0_035.csv", "section_spread_slope_0_027.csv", "noise_sweep.csv",
@@ -58,41 +59,54 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   }
   EXPECT_DOUBLE_EQ(metric_value(m, "slope_0_027_sensed_spread_ratio_max"), ratio.at({1.0, 0.027}));
 
-  // The feet's trade-off: the reported walker's rows are its reported fits; the first variant is
-  // the reported walker again, measured anew on the same trials and releases (common random
-  // numbers), so its rows are the reported rows exactly; the counts are the table's.
+  // The feet's trade-off: the reported walker's rows are its reported fits and basin; the first
+  // variant is the reported walker again, measured anew on the same trials, releases and basin
+  // starts (common random numbers), so its rows are the reported rows exactly; the counts are
+  // the table's.
   const auto feet = read_csv(run.dir / "feet_tradeoff.csv");
   EXPECT_EQ(feet.header,
-            "torsional_friction,sole_impedance,reported,slope,largest_eigenvalue,"
-            "true_state_largest_eigenvalue,trials_fell,releases,releases_walking");
+            "torsional_friction,sole_impedance,sole_damping_ratio,reported,slope,"
+            "largest_eigenvalue,true_state_largest_eigenvalue,trials_fell,releases,"
+            "releases_walking,stand_boundary");
   ASSERT_EQ(feet.rows.size(), 6u);  // (the reported walker and 2 variants) × 2 slopes
   for (std::size_t i = 0; i < feet.rows.size(); ++i) {
-    EXPECT_EQ(feet.rows[i][2], i < 2 ? 1 : 0) << i;
-    EXPECT_DOUBLE_EQ(feet.rows[i][3], i % 2 == 0 ? 0.027 : 0.035) << i;
+    EXPECT_EQ(feet.rows[i][3], i < 2 ? 1 : 0) << i;
+    EXPECT_DOUBLE_EQ(feet.rows[i][4], i % 2 == 0 ? 0.027 : 0.035) << i;
+    // The stand threshold is measured down the first slope only, as the basin is.
+    EXPECT_EQ(std::isnan(feet.rows[i][10]), i % 2 == 1) << i;
   }
   // (With 3 trials the bootstrap of 0.035 rad's fits finds resamples it cannot fit, and its
   // metrics are NaN; the table's fits of all trials are still made.)
-  EXPECT_DOUBLE_EQ(feet.rows[0][4], metric_value(m, "slope_0_027_largest_eigenvalue"));
-  EXPECT_DOUBLE_EQ(feet.rows[0][5], metric_value(m, "slope_0_027_true_state_largest_eigenvalue"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][5], metric_value(m, "slope_0_027_largest_eigenvalue"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][6], metric_value(m, "slope_0_027_true_state_largest_eigenvalue"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][10], metric_value(m, "basin_stand_boundary"));
   for (std::size_t k = 0; k < 2; ++k) {
     for (std::size_t c = 0; c < feet.rows[k].size(); ++c) {
-      if (c == 2) continue;  // the "reported" flag
+      if (c == 3) continue;             // the "reported" flag
+      if (k == 1 && c == 10) continue;  // NaN on both
       EXPECT_EQ(feet.rows[2 + k][c], feet.rows[k][c]) << "slope " << k << ", column " << c;
     }
   }
   EXPECT_EQ(feet.rows[4][0], 0.003);
   EXPECT_EQ(feet.rows[4][1], 0.7);
-  int agreeing = 0, walking_on = 0;
+  EXPECT_EQ(feet.rows[4][2], 0.6);
+  int agreeing = 0, walking_on = 0, meeting_all = 0;
   for (std::size_t v = 1; v <= 2; ++v) {
     const auto& a = feet.rows[2 * v];
     const auto& b = feet.rows[2 * v + 1];
-    agreeing += std::abs(a[4] - 0.88) <= 0.05 && std::abs(b[4] - 0.88) <= 0.05 ? 1 : 0;
-    walking_on += a[8] == a[7] && b[8] == b[7] ? 1 : 0;
+    const bool agrees = std::abs(a[5] - 0.88) <= 0.05 && std::abs(b[5] - 0.88) <= 0.05;
+    const bool walks_on = a[9] == a[8] && b[9] == b[8];
+    agreeing += agrees ? 1 : 0;
+    walking_on += walks_on ? 1 : 0;
+    meeting_all +=
+        agrees && walks_on && a[7] == 0 && b[7] == 0 && std::abs(a[10] - 1.25 * 0.03) <= 0.01 ? 1
+                                                                                              : 0;
   }
   EXPECT_EQ(metric_value(m, "feet_tradeoff_variants"), 2);
   EXPECT_EQ(metric_value(m, "feet_tradeoff_agreeing"), agreeing);
   EXPECT_EQ(metric_value(m, "feet_tradeoff_walking_on"), walking_on);
-  EXPECT_GE(feet.rows[0][8], 1);  // fig4-10's walker walks at the end of a short release
+  EXPECT_EQ(metric_value(m, "feet_tradeoff_meeting_all"), meeting_all);
+  EXPECT_GE(feet.rows[0][9], 1);  // fig4-10's walker walks at the end of a short release
   std::filesystem::remove_all(run.dir);
   ASSERT_NE(m.find("trajectory_fell"), nullptr);
   EXPECT_EQ(m.find("trajectory_fell")->value, 0);
@@ -109,15 +123,20 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
 // The feet's variants pair element i of each list: lists of different lengths are refused
 // before anything runs, naming both keys.
 TEST(Fig410, FeetVariantsOfUnequalListsAreRefusedByName) {
-  try {
-    run_experiment_kept(&run_fig4_10, "fig4-10",
-                        "[feet_tradeoff]\ntorsional_friction = [0.003, 0.004]\n"
-                        "sole_impedance = [0.7]\n");
-    ADD_FAILURE() << "no error";
-  } catch (const io::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("feet_tradeoff.torsional_friction"), std::string::npos) << what;
-    EXPECT_NE(what.find("feet_tradeoff.sole_impedance"), std::string::npos) << what;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"torsional_friction = [0.003, 0.004]\nsole_impedance = [0.7]\n", "sole_impedance"},
+      {"torsional_friction = [0.003, 0.004]\nsole_impedance = [0.7, 0.7]\n"
+       "sole_damping_ratio = [0.6]\n",
+       "sole_damping_ratio"}};
+  for (const auto& [lists, other] : cases) {
+    try {
+      run_experiment_kept(&run_fig4_10, "fig4-10", "[feet_tradeoff]\n" + lists);
+      ADD_FAILURE() << "no error: " << lists;
+    } catch (const io::ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("feet_tradeoff.torsional_friction"), std::string::npos) << what;
+      EXPECT_NE(what.find("feet_tradeoff." + other), std::string::npos) << what;
+    }
   }
 }
 

@@ -75,15 +75,16 @@ def draw_feet_tradeoff(src):
     (x) and the second (y): filled if it still walks at the end of every release, hollow if its
     gait stops; the star is the reported walker, the box the thesis's 0.88 ± 0.05 on both."""
     t = src.csv("feet_tradeoff.csv")
-    walkers = {}  # (torsional friction, impedance, reported) -> [(slope, eigenvalue, walks on)]
-    for f, d, rep, slope, eig, rel, walking in zip(
-            t["torsional_friction"], t["sole_impedance"], t["reported"], t["slope"],
-            t["largest_eigenvalue"], t["releases"], t["releases_walking"]):
-        walkers.setdefault((f, d, rep), []).append((slope, eig, walking == rel))
+    # (torsional friction, impedance, damping ratio, reported) -> [(slope, eigenvalue, walks on)]
+    walkers = {}
+    for f, d, z, rep, slope, eig, rel, walking in zip(
+            t["torsional_friction"], t["sole_impedance"], t["sole_damping_ratio"], t["reported"],
+            t["slope"], t["largest_eigenvalue"], t["releases"], t["releases_walking"]):
+        walkers.setdefault((f, d, z, rep), []).append((slope, eig, walking == rel))
     fig, ax = plt.subplots(figsize=(6, 5))
     ax.add_patch(plt.Rectangle((0.83, 0.83), 0.1, 0.1, color="tab:red", alpha=0.1,
                                label="thesis 0.88 ± 0.05 on both"))
-    for (f, d, rep), rows in walkers.items():
+    for (f, d, z, rep), rows in walkers.items():
         rows.sort()
         if len(rows) != 2:
             continue
@@ -91,13 +92,13 @@ def draw_feet_tradeoff(src):
         ax.scatter([rows[0][1]], [rows[1][1]], s=120 if rep else 50,
                    marker="*" if rep else "o", color="tab:blue",
                    facecolors="tab:blue" if walks_on else "none")
-        ax.annotate("%g mm, %g" % (1000 * f, d), (rows[0][1], rows[1][1]), fontsize=7,
+        ax.annotate("%g mm, %g, ζ %g" % (1000 * f, d, z), (rows[0][1], rows[1][1]), fontsize=7,
                     xytext=(4, 4), textcoords="offset points")
     ax.scatter([], [], marker="o", color="tab:blue", label="walks on")
     ax.scatter([], [], marker="o", facecolors="none", color="tab:blue", label="its gait stops")
     slopes = sorted(set(t["slope"]))
     ax.set_xlabel("largest |eigenvalue| down %g rad (thesis's pipeline)" % slopes[0])
     ax.set_ylabel("largest |eigenvalue| down %g rad" % slopes[-1])
-    ax.set_title("Feet: torsional friction, sole impedance")
+    ax.set_title("Feet: torsional friction, sole impedance, damping ratio ζ")
     ax.legend(fontsize=8)
     src.save(fig, "fig4-10-feet.png")
