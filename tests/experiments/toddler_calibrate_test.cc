@@ -1,6 +1,6 @@
-// toddler-calibrate end to end through the `gaitlab` program: a small stage 1 lowers the cost,
-// writes a [walker] table that the walker reader accepts, and resumes from a stopped run to the
-// uninterrupted result at another thread count.
+// toddler-calibrate end to end through the `gaitlab` program: a small fit lowers each stage's
+// cost, writes a [walker] table that the walker reader accepts, and resumes from a stopped run to
+// the uninterrupted result at another thread count.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -62,13 +62,6 @@ double metric(const fs::path& run, const std::string& key) {
   return nlohmann::json::parse(read_file(run / "metrics.json"))["metrics"][key]["value"];
 }
 
-// kConfig with no profile (stage 2's profile follows the fit; the first test checks it).
-std::string without_profile() {
-  std::string text = kConfig;
-  text.replace(text.find("profile_points = 2"), 18, "profile_points = 0");
-  return text;
-}
-
 // kConfig stopped as if killed after `evaluations` (stage1.stop_after_evaluations).
 std::string stopping_after(int evaluations, std::string text = kConfig) {
   text.replace(
@@ -77,7 +70,12 @@ std::string stopping_after(int evaluations, std::string text = kConfig) {
   return text;
 }
 
-TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
+// One fit, checked as it runs whole, then stopped inside stage 2 (after 14 + 14 + 3
+// evaluations) and resumed at another thread count: the resumed run replays stage 1, its
+// restart and the start of stage 2 from their checkpoints and ends with the whole run's files,
+// the profile's included. (One test, since each ctest test is its own process and the whole
+// run is the costly part of both.)
+TEST(ToddlerCalibrate, EachStageLowersItsCostAndAStoppedFitResumesToTheWholeRun) {
   TempDir dir;
   const fs::path out = dir.path() / "run";
   const auto r = run(write(dir, "c.toml", kConfig), out, "--threads 2");
@@ -125,35 +123,24 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndTheRunWritesAWalkerTable) {
     cheaper += row[3] < metric(out, "stage2_final_cost") ? 1 : 0;
   }
   EXPECT_EQ(cheaper, metric(out, "stage2_profile_cheaper_points"));
-}
 
-// Stopped inside stage 2 (after 14 + 14 + 3 evaluations): the resumed run replays stage 1, its
-// restart and the start of stage 2 from their checkpoints and ends with the uninterrupted run's
-// files.
-TEST(ToddlerCalibrate, AStoppedFitResumesToTheUninterruptedResult) {
-  TempDir dir;
-  const auto config = write(dir, "c.toml", without_profile());
-  const auto whole = run(config, dir.path() / "whole", "--threads 2");
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  const fs::path out = dir.path() / "resumed";
-  const auto stopped =
-      run(write(dir, "stop.toml", stopping_after(31, without_profile())), out, "--threads 2");
+  const fs::path resumed_out = dir.path() / "resumed";
+  const auto stopped = run(write(dir, "stop.toml", stopping_after(31)), resumed_out, "--threads 2");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_NE(stopped.output.find("--resume"), std::string::npos) << stopped.output;
-  ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
-  ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage1-restart1.json"));
-  ASSERT_TRUE(fs::exists(out.string() + ".checkpoint/stage2.json"));
-  const auto resumed = run(config, out, "--threads 1 --resume");
+  ASSERT_TRUE(fs::exists(resumed_out.string() + ".checkpoint/stage1.json"));
+  ASSERT_TRUE(fs::exists(resumed_out.string() + ".checkpoint/stage1-restart1.json"));
+  ASSERT_TRUE(fs::exists(resumed_out.string() + ".checkpoint/stage2.json"));
+  const auto resumed = run(dir.path() / "c.toml", resumed_out, "--threads 1 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   // A completed fit leaves no checkpoints behind, resumed or not.
+  EXPECT_FALSE(fs::exists(resumed_out.string() + ".checkpoint"));
   EXPECT_FALSE(fs::exists(out.string() + ".checkpoint"));
-  EXPECT_FALSE(fs::exists(dir.path().string() + "/whole.checkpoint"));
-  EXPECT_EQ(read_file(out / "calibrated_walker.toml"),
-            read_file(dir.path() / "whole" / "calibrated_walker.toml"));
-  EXPECT_EQ(read_file(out / "convergence.csv"),
-            read_file(dir.path() / "whole" / "convergence.csv"));
-  EXPECT_GT(metric(out, "stage1_replayed"), 0);
-  EXPECT_GT(metric(out, "stage2_replayed"), 0);
+  for (const char* f : {"calibrated_walker.toml", "convergence.csv", "profile.csv"}) {
+    EXPECT_EQ(read_file(resumed_out / f), read_file(out / f)) << f;
+  }
+  EXPECT_GT(metric(resumed_out, "stage1_replayed"), 0);
+  EXPECT_GT(metric(resumed_out, "stage2_replayed"), 0);
 }
 
 // Stopped where stage 1's first simplex ends, the run stops there and says so, rather than
