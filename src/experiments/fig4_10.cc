@@ -27,6 +27,8 @@ constexpr std::uint64_t kShallowStream = 1000000, kSteepStream = 2000000;
 // The basin's starts and the bisections of its two boundaries.
 constexpr std::uint64_t kBasinStream = 3000000, kStandBoundaryStream = 4000000,
                         kFallBoundaryStream = 5000000;
+// The basin's further releases from each sampled roll: repeat r in kOutcomeStream + 100000 r.
+constexpr std::uint64_t kOutcomeStream = 7000000;
 
 using Outcome = w3::RestingStart::Outcome;
 
@@ -90,21 +92,23 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
                                " bisections to " + std::to_string(spec.boundary_tolerance) +
                                " rad (_low, _high: their range)";
   const auto add_boundary = [&](const std::string& name, const std::vector<double>& b,
-                                double thesis, const std::string& what) {
+                                double thesis, bool judged, const std::string& what) {
     auto& mid = m.add(name, median(b), "rad");
     mid.thesis = thesis;
-    mid.tolerance = 0.01;  // issue 13's agreement for the stand threshold and walking range
+    // issue 13's agreement for the stand threshold and walking range
+    if (judged) mid.tolerance = 0.01;
     mid.note = what + ", " + bisected;
     const auto [low, high] = std::minmax_element(b.begin(), b.end());
     m.add(name + "_low", *low, "rad");
     m.add(name + "_high", *high, "rad");
   };
-  add_boundary("basin_stand_boundary", stand_boundary, 1.25 * phi,
+  add_boundary("basin_stand_boundary", stand_boundary, 1.25 * phi, true,
                "the first sampled change from standing to walking (thesis: stands below about "
                "1.25φ, walks from 2φ; -1: no such change)");
-  add_boundary("basin_fall_boundary", fall_boundary, 0.49,
+  add_boundary("basin_fall_boundary", fall_boundary, 0.49, false,
                "the first sampled change from walking to falling (thesis: walks up to ψ = 0.49 "
-               "rad; -1: no such change)");
+               "rad; -1: no such change); from one release per sampled roll it moves with the "
+               "seed, and basin_fall_roll is judged instead");
   m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
   auto& psi = m.add("psi", p.tipping_roll(), "rad");
   psi.thesis = 0.49;
@@ -189,6 +193,63 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
         "thesis's pipeline gives a largest eigenvalue within 0.05 of the thesis's " +
         short_number(thesis) + " (-1: none)";
   }
+}
+
+/// basin_outcomes.csv, basin_fall_roll and basin_walked_in_thesis_range: the share of releases
+/// at rest from each sampled roll that stood, walked and fell, over `repeats` (each a full sweep
+/// of the sampled rolls in its own streams); the roll at which the share that fell first reaches
+/// one half, linearly interpolated from the sampled roll before (-1: it never does); and the
+/// share of the releases from the sampled rolls in the thesis's walking range [2φ, ψ] that
+/// walked. Under D(t) the outcome near the top of the walking range is random, and a single
+/// release per roll (the bisected basin_fall_boundary) finds its first fall at 0.39 to 0.49 rad
+/// with the seed.
+void report_outcome_shares(RunContext& ctx,
+                           const std::vector<std::vector<w3::RestingStart>>& repeats,
+                           const w3::Params& p) {
+  io::CsvTable csv{{"initial_roll", "releases", "stood", "walked", "fell"}, {}};
+  const std::size_t points = repeats.front().size();
+  const double n = static_cast<double>(repeats.size());
+  const double walk_from = 2 * p.inner_edge_angle, walk_to = p.tipping_roll();
+  double fall_roll = -1, previous_roll = 0, previous_share = 0;
+  double in_range = 0, walked_in_range = 0;
+  for (std::size_t i = 0; i < points; ++i) {
+    double stood = 0, walked = 0, fell = 0;
+    for (const auto& starts : repeats) {
+      stood += starts[i].outcome == Outcome::kStands ? 1 : 0;
+      walked += starts[i].outcome == Outcome::kWalks ? 1 : 0;
+      fell += starts[i].outcome == Outcome::kFalls ? 1 : 0;
+    }
+    const double roll = repeats.front()[i].initial_roll;
+    csv.add_row({roll, n, stood / n, walked / n, fell / n});
+    const double share = fell / n;
+    if (fall_roll < 0 && share >= 0.5) {
+      fall_roll = i == 0 ? roll
+                         : previous_roll + (0.5 - previous_share) / (share - previous_share) *
+                                               (roll - previous_roll);
+    }
+    previous_roll = roll;
+    previous_share = share;
+    if (roll >= walk_from && roll <= walk_to) {
+      in_range += n;
+      walked_in_range += walked;
+    }
+  }
+  ctx.writer->write_csv("basin_outcomes.csv", csv);
+  io::Metrics& m = *ctx.metrics;
+  const std::string releases = std::to_string(repeats.size());
+  auto& f = m.add("basin_fall_roll", fall_roll, "rad");
+  f.thesis = 0.49;
+  f.tolerance = 0.01;  // issue 13's agreement for the walking range
+  f.note =
+      "the initial roll at rest from which half the releases fall, interpolated between "
+      "the sampled rolls, each released " +
+      releases +
+      " times (basin_outcomes.csv; thesis: walks up to ψ = 0.49 rad; -1: never "
+      "half)";
+  m.add("basin_walked_in_thesis_range", in_range > 0 ? walked_in_range / in_range : -1).note =
+      "the share of the releases from the sampled rolls in [2φ, ψ] (" + short_number(walk_from) +
+      " to " + short_number(walk_to) + " rad), each released " + releases +
+      " times, that walked (thesis: walks from rolls in that range; -1: no roll sampled there)";
 }
 
 /// [feet_tradeoff] (issue 13): walkers that differ from [walker] only in the feet's torsional
@@ -390,6 +451,13 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   const auto fall = bisect_boundary(ctx, starts, walker, env, basin, Outcome::kWalks,
                                     Outcome::kFalls, kFallBoundaryStream);
   report_domain_of_attraction(ctx, starts, walker, basin, stand, fall);
+  std::vector<std::vector<w3::RestingStart>> repeats = {starts};
+  for (int r = 1; r < basin.outcome_repeats; ++r) {
+    repeats.push_back(w3::domain_of_attraction(
+        walker, env, basin, ctx.seed, kOutcomeStream + 100000 * static_cast<std::uint64_t>(r),
+        ctx.threads, parallel::MpiWorld{}));
+  }
+  report_outcome_shares(ctx, repeats, walker);
 
   feet_tradeoff(ctx, feet, slopes, env, spec, basin, median(stand), trajectory.initial_roll, 0.88);
 }

@@ -31,13 +31,13 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   auto run = run_experiment_kept(
       &run_fig4_10, "fig4-10",
       "[trajectory]\nduration = 6.0\n[stability]\ntrials = 3\nduration = 8.0\nresamples = 10\n"
-      "[basin]\nroll_max = 0.3\npoints = 3\nduration = 8.0\nboundary_repeats = 2\n"
+      "[basin]\nroll_max = 0.6\npoints = 4\nduration = 8.0\nboundary_repeats = 2\n"
       "[feet_tradeoff]\ntorsional_friction = [0.01, 0.003]\nsole_impedance = [0.5, 0.7]\n"
       "sole_damping_ratio = [1.0, 0.6]\n");
-  for (const char* f :
-       {"trajectory.csv", "roll_filtered.csv", "basin.csv", "eigenvalues_slope_0_027.csv",
-        "eigenvalues_slope_0_035.csv", "section_spread_slope_0_027.csv", "noise_sweep.csv",
-        "feet_tradeoff.csv", "animation.json"}) {
+  for (const char* f : {"trajectory.csv", "roll_filtered.csv", "basin.csv", "basin_outcomes.csv",
+                        "eigenvalues_slope_0_027.csv", "eigenvalues_slope_0_035.csv",
+                        "section_spread_slope_0_027.csv", "noise_sweep.csv", "feet_tradeoff.csv",
+                        "animation.json"}) {
     EXPECT_TRUE(std::filesystem::exists(run.dir / f)) << f;
   }
   // The noise sweep ([quick]: scale 0, beside 1) runs the same robots: the sensors act on
@@ -107,16 +107,44 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   EXPECT_EQ(metric_value(m, "feet_tradeoff_walking_on"), walking_on);
   EXPECT_EQ(metric_value(m, "feet_tradeoff_meeting_all"), meeting_all);
   EXPECT_GE(feet.rows[0][9], 1);  // fig4-10's walker walks at the end of a short release
+
+  // The outcomes' shares ([quick]: 2 releases from each sampled roll, the first the basin's own
+  // starts): they add up to 1, the basin's outcome has at least half a share at its roll, and
+  // basin_fall_roll is where the share that fell first reaches a half, between two sampled rolls.
+  // Beyond ψ (0.6 rad) every release falls.
+  const auto basin = read_csv(run.dir / "basin.csv");
+  const auto shares = read_csv(run.dir / "basin_outcomes.csv");
+  EXPECT_EQ(shares.header, "initial_roll,releases,stood,walked,fell");
+  ASSERT_EQ(shares.rows.size(), 4u);
+  ASSERT_EQ(basin.rows.size(), 4u);
+  double fall_roll = -1;
+  for (std::size_t i = 0; i < shares.rows.size(); ++i) {
+    const auto& row = shares.rows[i];
+    EXPECT_EQ(row[0], basin.rows[i][0]) << i;
+    EXPECT_EQ(row[1], 2) << i;
+    EXPECT_NEAR(row[2] + row[3] + row[4], 1.0, 1e-12) << i;
+    EXPECT_GE(row[2 + static_cast<std::size_t>(basin.rows[i][1])], 0.5) << i;
+    if (fall_roll < 0 && row[4] >= 0.5) {
+      const auto& before = shares.rows[i - 1];  // at rest upright, nothing falls
+      fall_roll = before[0] + (0.5 - before[4]) / (row[4] - before[4]) * (row[0] - before[0]);
+    }
+  }
+  EXPECT_EQ(shares.rows.back()[4], 1.0);
+  EXPECT_DOUBLE_EQ(metric_value(m, "basin_fall_roll"), fall_roll);
+  EXPECT_GT(fall_roll, 0.2);
+  // [2φ, ψ] holds the sampled rolls 0.2 and 0.4.
+  EXPECT_DOUBLE_EQ(metric_value(m, "basin_walked_in_thesis_range"),
+                   (shares.rows[1][3] + shares.rows[2][3]) / 2);
   std::filesystem::remove_all(run.dir);
   ASSERT_NE(m.find("trajectory_fell"), nullptr);
   EXPECT_EQ(m.find("trajectory_fell")->value, 0);
   EXPECT_GE(m.find("trajectory_footfalls")->value, 6);
   EXPECT_EQ(m.find("basin_stands_below")->value, 0);  // at rest upright, it stays
   EXPECT_EQ(m.find("basin_stands_below")->thesis, std::optional<double>(1.25 * 0.03));
-  // Stands at 0, walks at 0.15: the boundary is bisected between them.
+  // Stands at 0, walks at 0.2: the boundary is bisected between them.
   ASSERT_NE(m.find("basin_stand_boundary"), nullptr);
   EXPECT_GT(m.find("basin_stand_boundary")->value, 0.0);
-  EXPECT_LT(m.find("basin_stand_boundary")->value, 0.15);
+  EXPECT_LT(m.find("basin_stand_boundary")->value, 0.2);
   EXPECT_NE(m.find("slope_0_027_largest_eigenvalue"), nullptr);
 }
 

@@ -112,6 +112,7 @@ DomainOfAttractionSpec read_domain_of_attraction(io::Config& t) {
   s.boundary_tolerance =
       t.number("boundary_tolerance", s.boundary_tolerance, io::Range::open(0, 0.1));
   s.boundary_repeats = static_cast<int>(t.integer("boundary_repeats", s.boundary_repeats, 1, 1000));
+  s.outcome_repeats = static_cast<int>(t.integer("outcome_repeats", s.outcome_repeats, 1, 50));
   return s;
 }
 

@@ -157,9 +157,10 @@ Params passive_walker() {
   // the swing sole scuffs instead of clearing, and the robot comes to a stand (4.5). On
   // quasi-rigid soles (impedance 0.999, 5 ms) it walks from any release of 0.0125 rad or more.
   // The feet's outer edge at 8.15 cm puts ψ at the thesis's 0.49 rad; with these soles and
-  // edges, Rf 0.32 and Rs 0.60 walk down 0.027 and 0.035 rad under D(t), stand below about
-  // 0.028 rad and walk up to about 0.49 rad (fig4-10's basin_*_boundary). Chosen by a scan of
-  // fig4-10's Rf, Rs and soles (issue 13's closing note of 2026-12-23), not fitted.
+  // edges, Rf 0.32 and Rs 0.60 walk down 0.027 and 0.035 rad under D(t) and stand below about
+  // 0.028 rad (fig4-10's basin_stand_boundary); released from above about 0.42 rad, more than
+  // half fall (basin_fall_roll), short of ψ. Chosen by a scan of fig4-10's Rf, Rs and soles
+  // (issue 13's closing note of 2026-12-23), not fitted.
   p.frontal_radius = 0.32;
   p.sagittal_radius = 0.60;
   p.foot_outer_lateral = 0.0815;

@@ -94,6 +94,9 @@ struct DomainOfAttractionSpec {
   double duration = 20;               // [s], > 5 (the outcome looks at the last 5 s)
   double boundary_tolerance = 0.001;  // outcome_boundary's bracket width [rad], in (0, 0.1)
   int boundary_repeats = 5;           // bisections of each boundary, each in its own stream, >= 1
+  int outcome_repeats = 1;            // releases from each sampled roll for the outcomes' shares
+                                      // (the first: the starts above), each in its own streams,
+                                      // in [1, 50]
 };
 
 /// What became of one start: it walked (>= 4 steps with foot clearance, Environment::
