@@ -54,6 +54,25 @@ std::vector<double> bisect_boundary(const RunContext& ctx,
   return b;
 }
 
+/// The basin's sampled starts of `p` (the rolls of `spec`, in kBasinStream): every walker's
+/// basin on the same releases.
+std::vector<w3::RestingStart> basin_starts(const RunContext& ctx, const w3::Params& p,
+                                           const w3::EnvironmentOptions& env,
+                                           const w3::DomainOfAttractionSpec& spec) {
+  return w3::domain_of_attraction(p, env, spec, ctx.seed, kBasinStream, ctx.threads,
+                                  parallel::MpiWorld{});
+}
+
+/// The bisections of the first change from standing to walking along `starts` (in
+/// kStandBoundaryStream): basin_stand_boundary is their median.
+std::vector<double> stand_bisections(const RunContext& ctx,
+                                     const std::vector<w3::RestingStart>& starts,
+                                     const w3::Params& p, const w3::EnvironmentOptions& env,
+                                     const w3::DomainOfAttractionSpec& spec) {
+  return bisect_boundary(ctx, starts, p, env, spec, Outcome::kStands, Outcome::kWalks,
+                         kStandBoundaryStream);
+}
+
 // basin.csv and the basin_* metrics: where the robot started at rest stands, walks and falls,
 // and the bisected boundaries (bisect_boundary) from standing to walking and walking to falling.
 void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingStart>& starts,
@@ -95,8 +114,7 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
                                 double thesis, bool judged, const std::string& what) {
     auto& mid = m.add(name, median(b), "rad");
     mid.thesis = thesis;
-    // issue 13's agreement for the stand threshold and walking range
-    if (judged) mid.tolerance = 0.01;
+    if (judged) mid.tolerance = 0.01;  // issue 13's agreement for the stand threshold
     mid.note = what + ", " + bisected;
     const auto [low, high] = std::minmax_element(b.begin(), b.end());
     m.add(name + "_low", *low, "rad");
@@ -283,17 +301,6 @@ FeetTradeoff read_feet_tradeoff(io::Config& t) {
   return f;
 }
 
-/// The stand threshold of a release at rest down `p`'s slope, measured as basin_stand_boundary
-/// is: the sampled starts of `spec`, then the median of the bisections of their first change
-/// from standing to walking (-1 when there is none).
-double stand_boundary(const RunContext& ctx, const w3::Params& p, const w3::EnvironmentOptions& env,
-                      const w3::DomainOfAttractionSpec& spec) {
-  const auto starts = w3::domain_of_attraction(p, env, spec, ctx.seed, kBasinStream, ctx.threads,
-                                               parallel::MpiWorld{});
-  return median(bisect_boundary(ctx, starts, p, env, spec, Outcome::kStands, Outcome::kWalks,
-                                kStandBoundaryStream));
-}
-
 /// feet_tradeoff.csv and the feet_tradeoff_* metrics: for the reported walker (its trials and
 /// basin reused) and each variant of `f`, on both slopes, the thesis's pipeline's and the true
 /// state's largest eigenvalue, the trials that fell and how many of `f.releases` releases at
@@ -350,7 +357,11 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
       // The stand threshold down the first slope only, as the basin is measured.
       double stand = std::numeric_limits<double>::quiet_NaN();
       if (k == 0) {
-        stand = reported ? reported_stand_boundary : stand_boundary(ctx, p, env, basin);
+        // As basin_stand_boundary is measured: on the basin's starts and bisection streams.
+        stand =
+            reported
+                ? reported_stand_boundary
+                : median(stand_bisections(ctx, basin_starts(ctx, p, env, basin), p, env, basin));
         stands = std::abs(stand - stand_thesis) <= 0.01;  // issue 13's tolerance
       }
       csv.add_row({p.torsional_friction, p.sole_impedance, p.sole_damping_ratio,
@@ -444,10 +455,8 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   noise_sweep(ctx, noise_scales, slopes, env, spec, 0.88);
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
-  const auto starts = w3::domain_of_attraction(walker, env, basin, ctx.seed, kBasinStream,
-                                               ctx.threads, parallel::MpiWorld{});
-  const auto stand = bisect_boundary(ctx, starts, walker, env, basin, Outcome::kStands,
-                                     Outcome::kWalks, kStandBoundaryStream);
+  const auto starts = basin_starts(ctx, walker, env, basin);
+  const auto stand = stand_bisections(ctx, starts, walker, env, basin);
   const auto fall = bisect_boundary(ctx, starts, walker, env, basin, Outcome::kWalks,
                                     Outcome::kFalls, kFallBoundaryStream);
   report_domain_of_attraction(ctx, starts, walker, basin, stand, fall);
