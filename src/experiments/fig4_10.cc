@@ -63,6 +63,47 @@ std::vector<w3::RestingStart> basin_starts(const RunContext& ctx, const w3::Para
                                   parallel::MpiWorld{});
 }
 
+/// The releases from each of the basin's sampled rolls: `starts` (the basin's own) and
+/// spec.outcome_repeats - 1 further sweeps of the sampled rolls, sweep r in kOutcomeStream +
+/// 100000 r: every walker's shares on the same releases.
+std::vector<std::vector<w3::RestingStart>> outcome_repeats(
+    const RunContext& ctx, const std::vector<w3::RestingStart>& starts, const w3::Params& p,
+    const w3::EnvironmentOptions& env, const w3::DomainOfAttractionSpec& spec) {
+  std::vector<std::vector<w3::RestingStart>> repeats = {starts};
+  for (int r = 1; r < spec.outcome_repeats; ++r) {
+    repeats.push_back(w3::domain_of_attraction(
+        p, env, spec, ctx.seed, kOutcomeStream + 100000 * static_cast<std::uint64_t>(r),
+        ctx.threads, parallel::MpiWorld{}));
+  }
+  return repeats;
+}
+
+/// The share of `repeats`' releases from sampled roll i whose outcome is `o`.
+double outcome_share(const std::vector<std::vector<w3::RestingStart>>& repeats, std::size_t i,
+                     Outcome o) {
+  double n = 0;
+  for (const auto& starts : repeats) n += starts[i].outcome == o ? 1 : 0;
+  return n / static_cast<double>(repeats.size());
+}
+
+/// The roll at which the share of `repeats`' releases that fell first reaches one half,
+/// linearly interpolated from the sampled roll before (-1: it never does): basin_fall_roll.
+double fall_roll(const std::vector<std::vector<w3::RestingStart>>& repeats) {
+  double previous_roll = 0, previous_share = 0;
+  for (std::size_t i = 0; i < repeats.front().size(); ++i) {
+    const double roll = repeats.front()[i].initial_roll;
+    const double share = outcome_share(repeats, i, Outcome::kFalls);
+    if (share >= 0.5) {
+      return i == 0 ? roll
+                    : previous_roll + (0.5 - previous_share) / (share - previous_share) *
+                                          (roll - previous_roll);
+    }
+    previous_roll = roll;
+    previous_share = share;
+  }
+  return -1;
+}
+
 /// The bisections of the first change from standing to walking along `starts` (in
 /// kStandBoundaryStream): basin_stand_boundary is their median.
 std::vector<double> stand_bisections(const RunContext& ctx,
@@ -225,37 +266,23 @@ void report_outcome_shares(RunContext& ctx,
                            const std::vector<std::vector<w3::RestingStart>>& repeats,
                            const w3::Params& p) {
   io::CsvTable csv{{"initial_roll", "releases", "stood", "walked", "fell"}, {}};
-  const std::size_t points = repeats.front().size();
   const double n = static_cast<double>(repeats.size());
   const double walk_from = 2 * p.inner_edge_angle, walk_to = p.tipping_roll();
-  double fall_roll = -1, previous_roll = 0, previous_share = 0;
   double in_range = 0, walked_in_range = 0;
-  for (std::size_t i = 0; i < points; ++i) {
-    double stood = 0, walked = 0, fell = 0;
-    for (const auto& starts : repeats) {
-      stood += starts[i].outcome == Outcome::kStands ? 1 : 0;
-      walked += starts[i].outcome == Outcome::kWalks ? 1 : 0;
-      fell += starts[i].outcome == Outcome::kFalls ? 1 : 0;
-    }
+  for (std::size_t i = 0; i < repeats.front().size(); ++i) {
     const double roll = repeats.front()[i].initial_roll;
-    csv.add_row({roll, n, stood / n, walked / n, fell / n});
-    const double share = fell / n;
-    if (fall_roll < 0 && share >= 0.5) {
-      fall_roll = i == 0 ? roll
-                         : previous_roll + (0.5 - previous_share) / (share - previous_share) *
-                                               (roll - previous_roll);
-    }
-    previous_roll = roll;
-    previous_share = share;
+    const double walked = outcome_share(repeats, i, Outcome::kWalks);
+    csv.add_row({roll, n, outcome_share(repeats, i, Outcome::kStands), walked,
+                 outcome_share(repeats, i, Outcome::kFalls)});
     if (roll >= walk_from && roll <= walk_to) {
-      in_range += n;
+      in_range += 1;
       walked_in_range += walked;
     }
   }
   ctx.writer->write_csv("basin_outcomes.csv", csv);
   io::Metrics& m = *ctx.metrics;
   const std::string releases = std::to_string(repeats.size());
-  auto& f = m.add("basin_fall_roll", fall_roll, "rad");
+  auto& f = m.add("basin_fall_roll", fall_roll(repeats), "rad");
   f.thesis = 0.49;
   f.tolerance = 0.01;  // issue 13's agreement for the walking range
   f.note =
@@ -271,24 +298,29 @@ void report_outcome_shares(RunContext& ctx,
 }
 
 /// [feet_tradeoff] (issue 13): walkers that differ from [walker] only in the feet's torsional
-/// friction, the soles' impedance and (optionally) the soles' damping ratio, variant i taking
-/// element i of each list (equal lengths, at most 12; none: no trade-off; no damping ratios:
-/// [walker]'s for every variant). Each is measured as the reported walker is, on the same
-/// trials, releases and basin starts (common random numbers), and released at rest from
-/// [trajectory]'s initial roll for `release_duration` to see whether its gait lasts.
+/// friction, the soles' impedance and (optionally) the soles' damping ratio and the hip's
+/// damping, variant i taking element i of each list (equal lengths, at most 16; none: no
+/// trade-off; an optional list left out: [walker]'s value for every variant). Each is measured
+/// as the reported walker is, on the same trials, releases and basin starts (common random
+/// numbers), and released at rest from [trajectory]'s initial roll for `release_duration` to
+/// see whether its gait lasts.
 struct FeetTradeoff {
   std::vector<double> torsional_friction;  // [m], each in [0, 1]
   std::vector<double> sole_impedance;      // MuJoCo solimp d of the soles, each in (0, 1)
   std::vector<double> sole_damping_ratio;  // MuJoCo solref damping ratio, each in (0, 10]
+  std::vector<double> hip_damping;         // [N m s/rad], each in [0, 1]
   double release_duration = 60;            // [s], > 5 (the outcome looks at the last 5 s)
   int releases = 2;                        // per slope, each in its own stream, in [1, 20]
 };
 
 FeetTradeoff read_feet_tradeoff(io::Config& t) {
   FeetTradeoff f;
-  f.torsional_friction = t.numbers("torsional_friction", {}, io::Range::closed(0, 1), 0, 12);
-  f.sole_impedance = t.numbers("sole_impedance", {}, io::Range::open(0, 1), 0, 12);
-  f.sole_damping_ratio = t.numbers("sole_damping_ratio", {}, io::Range{0, 10, false, true}, 0, 12);
+  constexpr std::size_t kMost = 16;
+  f.torsional_friction = t.numbers("torsional_friction", {}, io::Range::closed(0, 1), 0, kMost);
+  f.sole_impedance = t.numbers("sole_impedance", {}, io::Range::open(0, 1), 0, kMost);
+  f.sole_damping_ratio =
+      t.numbers("sole_damping_ratio", {}, io::Range{0, 10, false, true}, 0, kMost);
+  f.hip_damping = t.numbers("hip_damping", {}, io::Range::closed(0, 1), 0, kMost);
   t.require(f.torsional_friction.size() == f.sole_impedance.size(),
             "one sole impedance for each torsional friction",
             {"torsional_friction", "sole_impedance"});
@@ -296,35 +328,46 @@ FeetTradeoff read_feet_tradeoff(io::Config& t) {
       f.sole_damping_ratio.empty() || f.sole_damping_ratio.size() == f.torsional_friction.size(),
       "no sole damping ratios, or one for each torsional friction",
       {"torsional_friction", "sole_damping_ratio"});
+  t.require(f.hip_damping.empty() || f.hip_damping.size() == f.torsional_friction.size(),
+            "no hip dampings, or one for each torsional friction",
+            {"torsional_friction", "hip_damping"});
   f.release_duration = t.number("release_duration", f.release_duration, io::Range::greater_than(5));
   f.releases = static_cast<int>(t.integer("releases", f.releases, 1, 20));
   return f;
 }
 
+/// The reported walker's basin measurements, which its rows of the trade-off reuse.
+struct ReportedBasin {
+  double stand_boundary;  // basin_stand_boundary [rad]
+  double fall_roll;       // basin_fall_roll [rad]
+};
+
 /// feet_tradeoff.csv and the feet_tradeoff_* metrics: for the reported walker (its trials and
 /// basin reused) and each variant of `f`, on both slopes, the thesis's pipeline's and the true
 /// state's largest eigenvalue, the trials that fell and how many of `f.releases` releases at
 /// rest still walk at the end (RestingStart's walks: >= 4 clear steps in the last 5 s); and down
-/// the first slope (the basin's) the stand threshold. The thesis's 0.88 through the pipeline from
-/// a gait that is slowly coming to a stand is not the thesis's result: this shows whether any
-/// variant has it with a gait that lasts and the thesis's stand threshold.
+/// the first slope (the basin's) the stand threshold and the roll from which half the releases
+/// fall, each measured as the basin's is. The thesis's 0.88 through the pipeline from a gait
+/// that is slowly coming to a stand is not the thesis's result: this shows whether any variant
+/// has it with a gait that lasts and the thesis's walking range.
 void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<SlopeTrials>& slopes,
                    const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
-                   const w3::DomainOfAttractionSpec& basin, double reported_stand_boundary,
+                   const w3::DomainOfAttractionSpec& basin, const ReportedBasin& reported_basin,
                    double initial_roll, double thesis) {
   if (f.torsional_friction.empty()) return;
-  io::CsvTable csv{{"torsional_friction", "sole_impedance", "sole_damping_ratio", "reported",
-                    "slope", "largest_eigenvalue", "true_state_largest_eigenvalue", "trials_fell",
-                    "releases", "releases_walking", "stand_boundary"},
+  io::CsvTable csv{{"torsional_friction", "sole_impedance", "sole_damping_ratio", "hip_damping",
+                    "reported", "slope", "largest_eigenvalue", "true_state_largest_eigenvalue",
+                    "trials_fell", "releases", "releases_walking", "stand_boundary", "fall_roll"},
                    {}};
   const double stand_thesis = 1.25 * slopes.front().walker->inner_edge_angle;
-  int agreeing = 0, walking_on = 0, both = 0, all = 0;
+  constexpr double kFallThesis = 0.49;  // ψ (4.5): walks up to it
+  int agreeing = 0, walking_on = 0, both = 0, ranging = 0, all = 0;
   double closest_walking_on = -1;  // the least, over variants that walk on, of the worst slope's
   std::string closest_name;        // |largest - thesis|
   const std::size_t variants = f.torsional_friction.size() + 1;  // the reported walker first
   for (std::size_t v = 0; v < variants; ++v) {
     const bool reported = v == 0;
-    bool agrees = true, walks_on = true, none_fell = true, stands = true;
+    bool agrees = true, walks_on = true, none_fell = true, in_range = true;
     double worst = 0;
     for (std::size_t k = 0; k < slopes.size(); ++k) {
       w3::Params p = *slopes[k].walker;
@@ -332,6 +375,7 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
         p.torsional_friction = f.torsional_friction[v - 1];
         p.sole_impedance = f.sole_impedance[v - 1];
         if (!f.sole_damping_ratio.empty()) p.sole_damping_ratio = f.sole_damping_ratio[v - 1];
+        if (!f.hip_damping.empty()) p.hip_damping = f.hip_damping[v - 1];
       }
       const std::string label = "fig4-10 feet trade-off " + std::to_string(v) + "/" +
                                 std::to_string(variants - 1) + ", " + slopes[k].key;
@@ -354,20 +398,27 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
           [](std::size_t) {}, parallel::MpiWorld{});
       int walking = 0;
       for (const auto& row : rows) walking += row.front() == 1.0 ? 1 : 0;
-      // The stand threshold down the first slope only, as the basin is measured.
-      double stand = std::numeric_limits<double>::quiet_NaN();
+      // The basin's measurements down the first slope only, as the basin is measured: on the
+      // basin's starts, bisection streams and further releases.
+      double stand = std::numeric_limits<double>::quiet_NaN(), falls_from = stand;
       if (k == 0) {
-        // As basin_stand_boundary is measured: on the basin's starts and bisection streams.
-        stand =
-            reported
-                ? reported_stand_boundary
-                : median(stand_bisections(ctx, basin_starts(ctx, p, env, basin), p, env, basin));
-        stands = std::abs(stand - stand_thesis) <= 0.01;  // issue 13's tolerance
+        if (reported) {
+          stand = reported_basin.stand_boundary;
+          falls_from = reported_basin.fall_roll;
+        } else {
+          const auto starts = basin_starts(ctx, p, env, basin);
+          stand = median(stand_bisections(ctx, starts, p, env, basin));
+          falls_from = fall_roll(outcome_repeats(ctx, starts, p, env, basin));
+        }
+        // issue 13's tolerance for the stand threshold and the walking range
+        in_range =
+            std::abs(stand - stand_thesis) <= 0.01 && std::abs(falls_from - kFallThesis) <= 0.01;
       }
-      csv.add_row({p.torsional_friction, p.sole_impedance, p.sole_damping_ratio,
+      csv.add_row({p.torsional_friction, p.sole_impedance, p.sole_damping_ratio, p.hip_damping,
                    reported ? 1.0 : 0.0, p.ramp_slope, trials.largest_eigenvalue,
                    trials.true_state_largest_eigenvalue, static_cast<double>(trials.fell),
-                   static_cast<double>(f.releases), static_cast<double>(walking), stand});
+                   static_cast<double>(f.releases), static_cast<double>(walking), stand,
+                   falls_from});
       const double miss = std::abs(trials.largest_eigenvalue - thesis);
       agrees = agrees && miss <= 0.05;  // false on NaN
       walks_on = walks_on && walking == f.releases;
@@ -378,7 +429,8 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
     agreeing += agrees ? 1 : 0;
     walking_on += walks_on ? 1 : 0;
     both += agrees && walks_on ? 1 : 0;
-    all += agrees && walks_on && none_fell && stands ? 1 : 0;
+    ranging += in_range ? 1 : 0;
+    all += agrees && walks_on && none_fell && in_range ? 1 : 0;
     if (walks_on && (closest_walking_on < 0 || worst < closest_walking_on)) {
       closest_walking_on = worst;
       closest_name = short_number(f.torsional_friction[v - 1]) + " m, impedance " +
@@ -386,14 +438,17 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
       if (!f.sole_damping_ratio.empty()) {
         closest_name += ", damping ratio " + short_number(f.sole_damping_ratio[v - 1]);
       }
+      if (!f.hip_damping.empty()) {
+        closest_name += ", hip damping " + short_number(f.hip_damping[v - 1]) + " N m s/rad";
+      }
     }
   }
   ctx.writer->write_csv("feet_tradeoff.csv", csv);
   io::Metrics& m = *ctx.metrics;
   const std::string n = std::to_string(variants - 1);
   m.add("feet_tradeoff_variants", static_cast<double>(variants - 1)).note =
-      "walkers differing from [walker] in torsional friction, sole impedance and sole damping "
-      "ratio only (feet_tradeoff.csv, the reported walker its first rows)";
+      "walkers differing from [walker] in torsional friction, sole impedance, sole damping "
+      "ratio and hip damping only (feet_tradeoff.csv, the reported walker its first rows)";
   m.add("feet_tradeoff_agreeing", agreeing).note =
       "of the " + n +
       ", those whose pipeline gives a largest eigenvalue within 0.05 of the "
@@ -405,10 +460,15 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
       short_number(initial_roll) + " rad on both slopes";
   m.add("feet_tradeoff_agreeing_and_walking_on", both).note =
       "of the " + n + ", those that do both (the thesis's robot does)";
+  m.add("feet_tradeoff_in_walking_range", ranging).note =
+      "of the " + n +
+      ", those whose stand threshold and fall roll (down the first slope) are both within 0.01 "
+      "rad of the thesis's 1.25φ and ψ = 0.49";
   m.add("feet_tradeoff_meeting_all", all).note =
       "of the " + n +
-      ", those that do both with no trial fallen on either slope and a stand threshold "
-      "(stand_boundary, down the first slope) within 0.01 rad of the thesis's 1.25φ";
+      ", those that do both with no trial fallen on either slope, a stand threshold "
+      "(stand_boundary, down the first slope) within 0.01 rad of the thesis's 1.25φ and a fall "
+      "roll (fall_roll, as basin_fall_roll) within 0.01 rad of its ψ = 0.49";
   m.add("feet_tradeoff_closest_walking_on", closest_walking_on).note =
       "of the variants that walk on, the least over them of the larger |largest eigenvalue − " +
       short_number(thesis) + "| of the two slopes (" +
@@ -460,15 +520,11 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   const auto fall = bisect_boundary(ctx, starts, walker, env, basin, Outcome::kWalks,
                                     Outcome::kFalls, kFallBoundaryStream);
   report_domain_of_attraction(ctx, starts, walker, basin, stand, fall);
-  std::vector<std::vector<w3::RestingStart>> repeats = {starts};
-  for (int r = 1; r < basin.outcome_repeats; ++r) {
-    repeats.push_back(w3::domain_of_attraction(
-        walker, env, basin, ctx.seed, kOutcomeStream + 100000 * static_cast<std::uint64_t>(r),
-        ctx.threads, parallel::MpiWorld{}));
-  }
+  const auto repeats = outcome_repeats(ctx, starts, walker, env, basin);
   report_outcome_shares(ctx, repeats, walker);
 
-  feet_tradeoff(ctx, feet, slopes, env, spec, basin, median(stand), trajectory.initial_roll, 0.88);
+  feet_tradeoff(ctx, feet, slopes, env, spec, basin,
+                ReportedBasin{median(stand), fall_roll(repeats)}, trajectory.initial_roll, 0.88);
 }
 
 }  // namespace gaitlab::experiments

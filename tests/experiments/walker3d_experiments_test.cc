@@ -15,6 +15,8 @@
 #include "gaitlab/experiments/fig5_2.h"
 #include "gaitlab/experiments/fig5_3.h"
 #include "gaitlab/experiments/table5_7.h"
+#include "gaitlab/io/config.h"
+#include "gaitlab/models/toddler/params.h"
 
 #include "../support/test_support.h"
 
@@ -33,7 +35,7 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
       "[trajectory]\nduration = 6.0\n[stability]\ntrials = 3\nduration = 8.0\nresamples = 10\n"
       "[basin]\nroll_max = 0.6\npoints = 4\nduration = 8.0\nboundary_repeats = 2\n"
       "[feet_tradeoff]\ntorsional_friction = [0.01, 0.003]\nsole_impedance = [0.5, 0.7]\n"
-      "sole_damping_ratio = [1.0, 0.6]\n");
+      "sole_damping_ratio = [1.0, 0.6]\nhip_damping = [0.0, 0.02]\n");
   for (const char* f : {"trajectory.csv", "roll_filtered.csv", "basin.csv", "basin_outcomes.csv",
                         "eigenvalues_slope_0_027.csv", "eigenvalues_slope_0_035.csv",
                         "section_spread_slope_0_027.csv", "noise_sweep.csv", "feet_tradeoff.csv",
@@ -60,53 +62,75 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   EXPECT_DOUBLE_EQ(metric_value(m, "slope_0_027_sensed_spread_ratio_max"), ratio.at({1.0, 0.027}));
 
   // The feet's trade-off: the reported walker's rows are its reported fits and basin; the first
-  // variant is the reported walker again, measured anew on the same trials, releases and basin
-  // starts (common random numbers), so its rows are the reported rows exactly; the counts are
-  // the table's.
+  // variant is the reported walker again, measured anew on the same trials, releases, basin
+  // starts and further releases (common random numbers), so its rows are the reported rows
+  // exactly; the counts are the table's.
   const auto feet = read_csv(run.dir / "feet_tradeoff.csv");
   EXPECT_EQ(feet.header,
-            "torsional_friction,sole_impedance,sole_damping_ratio,reported,slope,"
+            "torsional_friction,sole_impedance,sole_damping_ratio,hip_damping,reported,slope,"
             "largest_eigenvalue,true_state_largest_eigenvalue,trials_fell,releases,"
-            "releases_walking,stand_boundary");
+            "releases_walking,stand_boundary,fall_roll");
+  enum Column {
+    kFriction,
+    kImpedance,
+    kDampingRatio,
+    kHip,
+    kReported,
+    kSlope,
+    kLargest,
+    kTrueState,
+    kFell,
+    kReleases,
+    kWalking,
+    kStand,
+    kFallRoll
+  };
   ASSERT_EQ(feet.rows.size(), 6u);  // (the reported walker and 2 variants) × 2 slopes
   for (std::size_t i = 0; i < feet.rows.size(); ++i) {
-    EXPECT_EQ(feet.rows[i][3], i < 2 ? 1 : 0) << i;
-    EXPECT_DOUBLE_EQ(feet.rows[i][4], i % 2 == 0 ? 0.027 : 0.035) << i;
-    // The stand threshold is measured down the first slope only, as the basin is.
-    EXPECT_EQ(std::isnan(feet.rows[i][10]), i % 2 == 1) << i;
+    EXPECT_EQ(feet.rows[i][kReported], i < 2 ? 1 : 0) << i;
+    EXPECT_DOUBLE_EQ(feet.rows[i][kSlope], i % 2 == 0 ? 0.027 : 0.035) << i;
+    // The basin's measurements are made down the first slope only, as the basin's are.
+    EXPECT_EQ(std::isnan(feet.rows[i][kStand]), i % 2 == 1) << i;
+    EXPECT_EQ(std::isnan(feet.rows[i][kFallRoll]), i % 2 == 1) << i;
   }
   // (With 3 trials the bootstrap of 0.035 rad's fits finds resamples it cannot fit, and its
   // metrics are NaN; the table's fits of all trials are still made.)
-  EXPECT_DOUBLE_EQ(feet.rows[0][5], metric_value(m, "slope_0_027_largest_eigenvalue"));
-  EXPECT_DOUBLE_EQ(feet.rows[0][6], metric_value(m, "slope_0_027_true_state_largest_eigenvalue"));
-  EXPECT_DOUBLE_EQ(feet.rows[0][10], metric_value(m, "basin_stand_boundary"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][kLargest], metric_value(m, "slope_0_027_largest_eigenvalue"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][kTrueState],
+                   metric_value(m, "slope_0_027_true_state_largest_eigenvalue"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][kStand], metric_value(m, "basin_stand_boundary"));
+  EXPECT_DOUBLE_EQ(feet.rows[0][kFallRoll], metric_value(m, "basin_fall_roll"));
   for (std::size_t k = 0; k < 2; ++k) {
     for (std::size_t c = 0; c < feet.rows[k].size(); ++c) {
-      if (c == 3) continue;             // the "reported" flag
-      if (k == 1 && c == 10) continue;  // NaN on both
+      if (c == kReported) continue;
+      if (k == 1 && (c == kStand || c == kFallRoll)) continue;  // NaN on both
       EXPECT_EQ(feet.rows[2 + k][c], feet.rows[k][c]) << "slope " << k << ", column " << c;
     }
   }
-  EXPECT_EQ(feet.rows[4][0], 0.003);
-  EXPECT_EQ(feet.rows[4][1], 0.7);
-  EXPECT_EQ(feet.rows[4][2], 0.6);
-  int agreeing = 0, walking_on = 0, meeting_all = 0;
+  EXPECT_EQ(feet.rows[4][kFriction], 0.003);
+  EXPECT_EQ(feet.rows[4][kImpedance], 0.7);
+  EXPECT_EQ(feet.rows[4][kDampingRatio], 0.6);
+  EXPECT_EQ(feet.rows[4][kHip], 0.02);
+  int agreeing = 0, walking_on = 0, in_range = 0, meeting_all = 0;
   for (std::size_t v = 1; v <= 2; ++v) {
     const auto& a = feet.rows[2 * v];
     const auto& b = feet.rows[2 * v + 1];
-    const bool agrees = std::abs(a[5] - 0.88) <= 0.05 && std::abs(b[5] - 0.88) <= 0.05;
-    const bool walks_on = a[9] == a[8] && b[9] == b[8];
+    const bool agrees =
+        std::abs(a[kLargest] - 0.88) <= 0.05 && std::abs(b[kLargest] - 0.88) <= 0.05;
+    const bool walks_on = a[kWalking] == a[kReleases] && b[kWalking] == b[kReleases];
+    const bool ranges =
+        std::abs(a[kStand] - 1.25 * 0.03) <= 0.01 && std::abs(a[kFallRoll] - 0.49) <= 0.01;
     agreeing += agrees ? 1 : 0;
     walking_on += walks_on ? 1 : 0;
-    meeting_all +=
-        agrees && walks_on && a[7] == 0 && b[7] == 0 && std::abs(a[10] - 1.25 * 0.03) <= 0.01 ? 1
-                                                                                              : 0;
+    in_range += ranges ? 1 : 0;
+    meeting_all += agrees && walks_on && a[kFell] == 0 && b[kFell] == 0 && ranges ? 1 : 0;
   }
   EXPECT_EQ(metric_value(m, "feet_tradeoff_variants"), 2);
   EXPECT_EQ(metric_value(m, "feet_tradeoff_agreeing"), agreeing);
   EXPECT_EQ(metric_value(m, "feet_tradeoff_walking_on"), walking_on);
+  EXPECT_EQ(metric_value(m, "feet_tradeoff_in_walking_range"), in_range);
   EXPECT_EQ(metric_value(m, "feet_tradeoff_meeting_all"), meeting_all);
-  EXPECT_GE(feet.rows[0][9], 1);  // fig4-10's walker walks at the end of a short release
+  EXPECT_GE(feet.rows[0][kWalking], 1);  // fig4-10's walker walks at the end of a short release
 
   // The outcomes' shares ([quick]: 2 releases from each sampled roll, the first the basin's own
   // starts): they add up to 1, the basin's outcome has at least half a share at its roll, and
@@ -148,6 +172,26 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   EXPECT_NE(m.find("slope_0_027_largest_eigenvalue"), nullptr);
 }
 
+// The trade-off's hip variants carry the calibrated Toddler's own hip (the passive walker is
+// Toddler with its ankles locked, thesis 4.5): fig4-10.toml's copies, in the committed run and
+// in [quick], follow the calibration.
+TEST(Fig410, TheHipVariantsHaveTheCalibratedToddlersHip) {
+  const double calibrated = models::walker3d::toddler().hip_damping;
+  for (const bool quick : {false, true}) {
+    io::Config config =
+        io::Config::load_file(GAITLAB_SOURCE_DIR "/experiments/fig4-10.toml", quick);
+    const auto hips =
+        config.table("feet_tradeoff").numbers("hip_damping", {}, io::Range::closed(0, 1), 1, 16);
+    int damped = 0;
+    for (const double h : hips) {
+      if (h == 0) continue;
+      EXPECT_EQ(h, calibrated) << (quick ? "[quick]" : "the committed run");
+      ++damped;
+    }
+    EXPECT_GE(damped, 1) << quick;
+  }
+}
+
 // The feet's variants pair element i of each list: lists of different lengths are refused
 // before anything runs, naming both keys.
 TEST(Fig410, FeetVariantsOfUnequalListsAreRefusedByName) {
@@ -155,7 +199,10 @@ TEST(Fig410, FeetVariantsOfUnequalListsAreRefusedByName) {
       {"torsional_friction = [0.003, 0.004]\nsole_impedance = [0.7]\n", "sole_impedance"},
       {"torsional_friction = [0.003, 0.004]\nsole_impedance = [0.7, 0.7]\n"
        "sole_damping_ratio = [0.6]\n",
-       "sole_damping_ratio"}};
+       "sole_damping_ratio"},
+      {"torsional_friction = [0.003, 0.004]\nsole_impedance = [0.7, 0.7]\n"
+       "sole_damping_ratio = [0.6, 0.6]\nhip_damping = [0.02, 0.02, 0.02]\n",
+       "hip_damping"}};
   for (const auto& [lists, other] : cases) {
     try {
       run_experiment_kept(&run_fig4_10, "fig4-10", "[feet_tradeoff]\n" + lists);

@@ -2,8 +2,8 @@
 low-pass filtered at 8 Hz, the return-map eigenvalues on two slopes with bootstrap intervals,
 and the outcome against the initial roll (domain of attraction); beside it, fig4-10-noise.png:
 the thesis's pipeline on the same trials with their sensor noise scaled ([noise_sweep]), and
-fig4-10-feet.png: the feet's variants, their eigenvalue on both slopes and whether their gait
-lasts ([feet_tradeoff])."""
+fig4-10-feet.png: the feet's (and hip's) variants, their eigenvalue on both slopes and whether
+their gait lasts ([feet_tradeoff])."""
 
 from ._source import plt
 from ._walker3d import eigenvalue_bars, limit_cycle, roll_traces, true_state_markers
@@ -75,16 +75,18 @@ def draw_feet_tradeoff(src):
     (x) and the second (y): filled if it still walks at the end of every release, hollow if its
     gait stops; the star is the reported walker, the box the thesis's 0.88 ± 0.05 on both."""
     t = src.csv("feet_tradeoff.csv")
-    # (torsional friction, impedance, damping ratio, reported) -> [(slope, eigenvalue, walks on)]
+    # (torsional friction, impedance, damping ratio, hip damping, reported)
+    #   -> [(slope, eigenvalue, walks on)]
     walkers = {}
-    for f, d, z, rep, slope, eig, rel, walking in zip(
-            t["torsional_friction"], t["sole_impedance"], t["sole_damping_ratio"], t["reported"],
-            t["slope"], t["largest_eigenvalue"], t["releases"], t["releases_walking"]):
-        walkers.setdefault((f, d, z, rep), []).append((slope, eig, walking == rel))
+    for f, d, z, h, rep, slope, eig, rel, walking in zip(
+            t["torsional_friction"], t["sole_impedance"], t["sole_damping_ratio"],
+            t["hip_damping"], t["reported"], t["slope"], t["largest_eigenvalue"], t["releases"],
+            t["releases_walking"]):
+        walkers.setdefault((f, d, z, h, rep), []).append((slope, eig, walking == rel))
     fig, ax = plt.subplots(figsize=(6, 5))
     ax.add_patch(plt.Rectangle((0.83, 0.83), 0.1, 0.1, color="tab:red", alpha=0.1,
                                label="thesis 0.88 ± 0.05 on both"))
-    for (f, d, z, rep), rows in walkers.items():
+    for (f, d, z, h, rep), rows in walkers.items():
         rows.sort()
         if len(rows) != 2:
             continue
@@ -92,13 +94,16 @@ def draw_feet_tradeoff(src):
         ax.scatter([rows[0][1]], [rows[1][1]], s=120 if rep else 50,
                    marker="*" if rep else "o", color="tab:blue",
                    facecolors="tab:blue" if walks_on else "none")
-        ax.annotate("%g mm, %g, ζ %g" % (1000 * f, d, z), (rows[0][1], rows[1][1]), fontsize=7,
-                    xytext=(4, 4), textcoords="offset points")
+        label = "%g mm, %g, ζ %g" % (1000 * f, d, z)
+        if h > 0:
+            label += ", hip %.3g" % h
+        ax.annotate(label, (rows[0][1], rows[1][1]), fontsize=7, xytext=(4, 4),
+                    textcoords="offset points")
     ax.scatter([], [], marker="o", color="tab:blue", label="walks on")
     ax.scatter([], [], marker="o", facecolors="none", color="tab:blue", label="its gait stops")
     slopes = sorted(set(t["slope"]))
     ax.set_xlabel("largest |eigenvalue| down %g rad (thesis's pipeline)" % slopes[0])
     ax.set_ylabel("largest |eigenvalue| down %g rad" % slopes[-1])
-    ax.set_title("Feet: torsional friction, sole impedance, damping ratio ζ")
+    ax.set_title("Feet: torsional friction, sole impedance, damping ratio ζ; hip damping")
     ax.legend(fontsize=8)
     src.save(fig, "fig4-10-feet.png")
