@@ -34,7 +34,7 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
       &run_fig4_10, "fig4-10",
       "[trajectory]\nduration = 6.0\n[stability]\ntrials = 3\nduration = 8.0\nresamples = 10\n"
       "[basin]\nroll_max = 0.6\npoints = 4\nduration = 8.0\nboundary_repeats = 2\n"
-      "[feet_tradeoff]\ntorsional_friction = [0.01, 0.003]\nsole_impedance = [0.5, 0.7]\n"
+      "[feet_tradeoff]\ntorsional_friction = [0.005, 0.003]\nsole_impedance = [0.5, 0.7]\n"
       "sole_damping_ratio = [1.0, 0.6]\nhip_damping = [0.0, 0.02]\n");
   for (const char* f : {"trajectory.csv", "roll_filtered.csv", "basin.csv", "basin_outcomes.csv",
                         "eigenvalues_slope_0_027.csv", "eigenvalues_slope_0_035.csv",
@@ -103,8 +103,12 @@ TEST(Fig410, PassiveWalkerTracesEigenvaluesAndBasin) {
   for (std::size_t k = 0; k < 2; ++k) {
     for (std::size_t c = 0; c < feet.rows[k].size(); ++c) {
       if (c == kReported) continue;
-      if (k == 1 && (c == kStand || c == kFallRoll)) continue;  // NaN on both
-      EXPECT_EQ(feet.rows[2 + k][c], feet.rows[k][c]) << "slope " << k << ", column " << c;
+      const double again = feet.rows[2 + k][c], reported = feet.rows[k][c];
+      if (std::isnan(reported)) {  // the basin's columns on the second slope, a fit of 3 trials
+        EXPECT_TRUE(std::isnan(again)) << "slope " << k << ", column " << c;
+      } else {
+        EXPECT_EQ(again, reported) << "slope " << k << ", column " << c;
+      }
     }
   }
   EXPECT_EQ(feet.rows[4][kFriction], 0.003);

@@ -158,15 +158,21 @@ Params passive_walker() {
   // quasi-rigid soles (impedance 0.999, 5 ms) it walks from any release of 0.0125 rad or more.
   // The feet's outer edge at 8.15 cm puts ψ at the thesis's 0.49 rad; with these soles and
   // edges, Rf 0.32 and Rs 0.60 walk down 0.027 and 0.035 rad under D(t) and stand below about
-  // 0.028 rad (fig4-10's basin_stand_boundary); released from above about 0.42 rad, more than
-  // half fall (basin_fall_roll), short of ψ. Chosen by a scan of fig4-10's Rf, Rs and soles
+  // 0.028 rad (fig4-10's basin_stand_boundary). Chosen by a scan of fig4-10's Rf, Rs and soles
   // (issue 13's closing note of 2026-12-23), not fitted.
+  //
+  // Feet that slip in yaw (torsional friction 5 mm; 4.5: the robot "will twist and turn
+  // whenever the point contact of the foot slips"): with 10 mm, more than half the releases
+  // from 0.415 rad on fell, short of ψ; with 5 mm the walker walks from releases up to 0.475 rad
+  // and falls from 0.5 (fig4-10's basin_fall_roll; the 10 mm walker is a row of its feet
+  // trade-off). Chosen from that trade-off as the variant that meets the most of 4.5's targets.
   p.frontal_radius = 0.32;
   p.sagittal_radius = 0.60;
   p.foot_outer_lateral = 0.0815;
   p.ramp_slope = 0.027;
   p.sole_impedance = 0.5;
   p.sole_time_constant = 0.008;
+  p.torsional_friction = 0.005;
   return p;
 }
 

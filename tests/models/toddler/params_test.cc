@@ -137,7 +137,8 @@ TEST(ToddlerDefaults, ThePassiveWalkerIsTheDesignRobotWithItsAnklesLocked) {
   EXPECT_EQ(w.foot_outer_lateral, 0.0815);
   EXPECT_NEAR(w.tipping_roll(), 0.49, 0.01);  // ψ, thesis 4.5
   EXPECT_EQ(w.sole_impedance, 0.5);
-  EXPECT_EQ(w.ramp_slope, 0.027);  // Fig. 4-10's ramp
+  EXPECT_EQ(w.torsional_friction, 0.005);  // feet that slip in yaw
+  EXPECT_EQ(w.ramp_slope, 0.027);          // Fig. 4-10's ramp
 }
 
 }  // namespace
