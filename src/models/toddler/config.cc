@@ -57,6 +57,14 @@ Params read_walker(io::Config& t, Params p) {
   hobby_key("servo_proportional_band", h.proportional_band, io::Range{0, 1, false, true});
   hobby_key("servo_no_load_speed", h.no_load_speed, io::Range::open(0, 1e3));
   hobby_key("servo_stall_torque", h.stall_torque, io::Range::open(0, 100));
+  // The arms (4.6: coupled to the opposite leg, they take out part of the swing leg's yaw
+  // moment) are read when given: the experiments' tables need not list them.
+  const auto arm_key = [&](const char* key, double& field, const io::Range& range) {
+    if (t.has(key)) field = t.number(key, field, range);
+  };
+  arm_key("arm_mass", p.arm_mass, io::Range::closed(0, 10));
+  arm_key("arm_com_below_hip", p.arm_com_below_hip, io::Range::open(0, 1));
+  arm_key("arm_lateral_offset", p.arm_lateral_offset, io::Range::half_open(0, 1));
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {

@@ -52,6 +52,19 @@ TEST(Walker3dConfig, ReadsTheHobbyServoAndTheLosses) {
   EXPECT_EQ(read("").servo_model, ServoModel::ideal_pd);  // the default
 }
 
+// The arms' keys are read when given and keep Params' defaults otherwise.
+TEST(Walker3dConfig, ReadsTheArmsWhenGiven) {
+  const Params p = read("arm_mass = 0.1\narm_com_below_hip = 0.12\narm_lateral_offset = 0.05\n");
+  EXPECT_EQ(p.arm_mass, 0.1);
+  EXPECT_EQ(p.arm_com_below_hip, 0.12);
+  EXPECT_EQ(p.arm_lateral_offset, 0.05);
+  const Params d = read("");
+  EXPECT_EQ(d.arm_mass, Params{}.arm_mass);
+  EXPECT_EQ(d.arm_com_below_hip, Params{}.arm_com_below_hip);
+  const std::string e = error_of("arm_mass = -0.1\n");
+  EXPECT_NE(e.find("arm_mass"), std::string::npos) << e;
+}
+
 TEST(Walker3dConfig, OutOfRangeValuesNameTheKeyAndTheRange) {
   std::string e = error_of("contact_condim = 5\n");
   EXPECT_NE(e.find("contact_condim"), std::string::npos) << e;
