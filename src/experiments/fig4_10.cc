@@ -32,6 +32,9 @@ constexpr std::uint64_t kOutcomeStream = 7000000;
 
 using Outcome = w3::RestingStart::Outcome;
 
+// ψ on the thesis's robot (4.5): the passive walker walks from rolls up to it [rad].
+constexpr double kThesisPsi = 0.49;
+
 /// The outcome's first change from `from` to `to` along the sampled starts, located between
 /// the two samples by `boundary_repeats` bisections, each in its own stream (under D(t) the
 /// outcome near a boundary is random); all -1 when there is no such change.
@@ -143,7 +146,7 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   wmin.thesis = 2 * phi;
   wmin.note = "smallest sampled initial roll that walked (thesis: from 2φ)";
   auto& wmax = m.add("basin_walks_to", walk_max, "rad");
-  wmax.thesis = 0.49;
+  wmax.thesis = kThesisPsi;
   wmax.note = "largest sampled initial roll that walked (thesis: up to ψ = 0.49 rad)";
   m.add("basin_falls_from", fall_min, "rad").note =
       "smallest sampled initial roll that fell (-1: none fell)";
@@ -164,13 +167,13 @@ void report_domain_of_attraction(RunContext& ctx, const std::vector<w3::RestingS
   add_boundary("basin_stand_boundary", stand_boundary, 1.25 * phi, true,
                "the first sampled change from standing to walking (thesis: stands below about "
                "1.25φ, walks from 2φ; -1: no such change)");
-  add_boundary("basin_fall_boundary", fall_boundary, 0.49, false,
+  add_boundary("basin_fall_boundary", fall_boundary, kThesisPsi, false,
                "the first sampled change from walking to falling (thesis: walks up to ψ = 0.49 "
                "rad; -1: no such change); from one release per sampled roll it moves with the "
                "seed, and basin_fall_roll is judged instead");
   m.add("phi", phi, "rad").note = "inner-edge angle φ of the feet";
   auto& psi = m.add("psi", p.tipping_roll(), "rad");
-  psi.thesis = 0.49;
+  psi.thesis = kThesisPsi;
   psi.tolerance = 0.02;  // issue 13's agreement for ψ
   psi.note = "ψ: the roll with the centre of mass above the feet's outer edge (geometry)";
   m.add("outer_edge_roll", p.outer_edge_roll(), "rad").note =
@@ -260,11 +263,11 @@ void noise_sweep(RunContext& ctx, const std::vector<double>& scales,
 /// one half, linearly interpolated from the sampled roll before (-1: it never does); and the
 /// share of the releases from the sampled rolls in the thesis's walking range [2φ, ψ] that
 /// walked. Under D(t) the outcome near the top of the walking range is random, and a single
-/// release per roll (the bisected basin_fall_boundary) finds its first fall at 0.39 to 0.49 rad
-/// with the seed.
-void report_outcome_shares(RunContext& ctx,
-                           const std::vector<std::vector<w3::RestingStart>>& repeats,
-                           const w3::Params& p) {
+/// release per roll (the bisected basin_fall_boundary) found its first fall at 0.39 to 0.49 rad
+/// with the seed on the 10 mm feet. Returns basin_fall_roll.
+double report_outcome_shares(RunContext& ctx,
+                             const std::vector<std::vector<w3::RestingStart>>& repeats,
+                             const w3::Params& p) {
   io::CsvTable csv{{"initial_roll", "releases", "stood", "walked", "fell"}, {}};
   const double n = static_cast<double>(repeats.size());
   const double walk_from = 2 * p.inner_edge_angle, walk_to = p.tipping_roll();
@@ -282,8 +285,9 @@ void report_outcome_shares(RunContext& ctx,
   ctx.writer->write_csv("basin_outcomes.csv", csv);
   io::Metrics& m = *ctx.metrics;
   const std::string releases = std::to_string(repeats.size());
-  auto& f = m.add("basin_fall_roll", fall_roll(repeats), "rad");
-  f.thesis = 0.49;
+  const double falls_from = fall_roll(repeats);
+  auto& f = m.add("basin_fall_roll", falls_from, "rad");
+  f.thesis = kThesisPsi;
   f.tolerance = 0.01;  // issue 13's agreement for the walking range
   f.note =
       "the initial roll at rest from which half the releases fall, interpolated between "
@@ -295,6 +299,7 @@ void report_outcome_shares(RunContext& ctx,
       "the share of the releases from the sampled rolls in [2φ, ψ] (" + short_number(walk_from) +
       " to " + short_number(walk_to) + " rad), each released " + releases +
       " times, that walked (thesis: walks from rolls in that range; -1: no roll sampled there)";
+  return falls_from;
 }
 
 /// [feet_tradeoff] (issue 13): walkers that differ from [walker] only in the feet's torsional
@@ -360,7 +365,6 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
                     "trials_fell", "releases", "releases_walking", "stand_boundary", "fall_roll"},
                    {}};
   const double stand_thesis = 1.25 * slopes.front().walker->inner_edge_angle;
-  constexpr double kFallThesis = 0.49;  // ψ (4.5): walks up to it
   int agreeing = 0, walking_on = 0, both = 0, ranging = 0, all = 0;
   double closest_walking_on = -1;  // the least, over variants that walk on, of the worst slope's
   std::string closest_name;        // |largest - thesis|
@@ -412,7 +416,7 @@ void feet_tradeoff(RunContext& ctx, const FeetTradeoff& f, const std::vector<Slo
         }
         // issue 13's tolerance for the stand threshold and the walking range
         in_range =
-            std::abs(stand - stand_thesis) <= 0.01 && std::abs(falls_from - kFallThesis) <= 0.01;
+            std::abs(stand - stand_thesis) <= 0.01 && std::abs(falls_from - kThesisPsi) <= 0.01;
       }
       csv.add_row({p.torsional_friction, p.sole_impedance, p.sole_damping_ratio, p.hip_damping,
                    reported ? 1.0 : 0.0, p.ramp_slope, trials.largest_eigenvalue,
@@ -520,11 +524,11 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
   const auto fall = bisect_boundary(ctx, starts, walker, env, basin, Outcome::kWalks,
                                     Outcome::kFalls, kFallBoundaryStream);
   report_domain_of_attraction(ctx, starts, walker, basin, stand, fall);
-  const auto repeats = outcome_repeats(ctx, starts, walker, env, basin);
-  report_outcome_shares(ctx, repeats, walker);
+  const double falls_from =
+      report_outcome_shares(ctx, outcome_repeats(ctx, starts, walker, env, basin), walker);
 
-  feet_tradeoff(ctx, feet, slopes, env, spec, basin,
-                ReportedBasin{median(stand), fall_roll(repeats)}, trajectory.initial_roll, 0.88);
+  feet_tradeoff(ctx, feet, slopes, env, spec, basin, ReportedBasin{median(stand), falls_from},
+                trajectory.initial_roll, 0.88);
 }
 
 }  // namespace gaitlab::experiments

@@ -47,8 +47,13 @@ Params read_walker(io::Config& t, Params p) {
   // keep them while it runs the PD): a PD robot's file need not list them.
   HobbyServoParams& h = p.hobby_servo;
   const bool hobby = p.servo_model == ServoModel::hobby;
+  // A key read only when given (or when `needed`): a file need not list it.
+  const auto given_key = [&](const char* key, double& field, const io::Range& range,
+                             bool needed = false) {
+    if (needed || t.has(key)) field = t.number(key, field, range);
+  };
   const auto hobby_key = [&](const char* key, double& field, const io::Range& range) {
-    if (hobby || t.has(key)) field = t.number(key, field, range);
+    given_key(key, field, range, hobby);
   };
   hobby_key("servo_frame_period", h.frame_period, io::Range::closed(0, 0.05));
   hobby_key("servo_latency", h.latency, io::Range::closed(0, h.frame_period));
@@ -59,12 +64,9 @@ Params read_walker(io::Config& t, Params p) {
   hobby_key("servo_stall_torque", h.stall_torque, io::Range::open(0, 100));
   // The arms (4.6: coupled to the opposite leg, they take out part of the swing leg's yaw
   // moment) are read when given: the experiments' tables need not list them.
-  const auto arm_key = [&](const char* key, double& field, const io::Range& range) {
-    if (t.has(key)) field = t.number(key, field, range);
-  };
-  arm_key("arm_mass", p.arm_mass, io::Range::closed(0, 10));
-  arm_key("arm_com_below_hip", p.arm_com_below_hip, io::Range::open(0, 1));
-  arm_key("arm_lateral_offset", p.arm_lateral_offset, io::Range::half_open(0, 1));
+  given_key("arm_mass", p.arm_mass, io::Range::closed(0, 10));
+  given_key("arm_com_below_hip", p.arm_com_below_hip, io::Range::open(0, 1));
+  given_key("arm_lateral_offset", p.arm_lateral_offset, io::Range::half_open(0, 1));
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
