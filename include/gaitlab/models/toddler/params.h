@@ -70,14 +70,14 @@ struct Params {
   // friction, the soles' softness and the hip's damping, and leaves the others at none.
   int contact_condim = 6;                  // MuJoCo contact dimension: 3 sliding, 4 + torsional,
                                            // 6 + rolling friction; in {3, 4, 6}
-  double rolling_friction = 0.000384243;   // fit: acts with condim 6 only [m], >= 0
-  double sole_time_constant = 0.00838095;  // fit: contact softness of the rubber soles, MuJoCo
+  double rolling_friction = 9.60387e-06;   // fit: acts with condim 6 only [m], >= 0
+  double sole_time_constant = 0.00723544;  // fit: contact softness of the rubber soles, MuJoCo
                                            // solref time constant [s], in (0, 0.1]; MuJoCo
                                            // takes at least 2·timestep
   double sole_damping_ratio = 1.0;         // the contact's damping ratio (solref), in (0, 10]
   double sole_impedance = 0.999;           // MuJoCo solimp d of the soles' contact, in (0, 1):
                                            // lower lets the rubber compress under load
-  double hip_damping = 0.0232461;          // fit: viscous friction at the hip [N m s/rad], >= 0
+  double hip_damping = 0.0413515;          // fit: viscous friction at the hip [N m s/rad], >= 0
   double hip_friction = 0;                 // dry (Coulomb) friction at the hip [N m], >= 0
   double computer_pivot_damping = 0;       // at the computer's pivot (Toddler) [N m s/rad], >= 0
   double computer_pivot_friction = 0;      // [N m], >= 0
@@ -87,7 +87,7 @@ struct Params {
   // kp = stall_torque/proportional_band, kd = stall_torque/no_load_speed (hobby_servo.h).
   ServoModel servo_model = ServoModel::ideal_pd;
   double servo_kp = 40;           // ideal PD [N m/rad], > 0
-  double servo_kd = 0.274386;     // fit: ideal PD [N m s/rad], >= 0
+  double servo_kd = 0.3088;       // fit: ideal PD [N m s/rad], >= 0
   double servo_torque_limit = 2;  // ideal PD [N m], > 0
   HobbyServoParams hobby_servo;   // the hobby servo's (servo_model = hobby)
   double ankle_range = 0.5;       // joint limit ± [rad], > 0
