@@ -25,8 +25,8 @@ enum class ServoModel {
 /// Every physical and numerical parameter of a 3D walker (SI units). validate() checks them.
 ///
 /// The values marked "fit" are Toddler as calibrated to the thesis's measurements (issue 13):
-/// `gaitlab run experiments/toddler-calibrate.toml` at commit 25d77dfcc063, seed 1, from the
-/// design values in that file; final costs 3.77 (geometry and masses) and 51.4 (losses); each
+/// `gaitlab run experiments/toddler-calibrate.toml` at commit f743171d6fc5, seed 1, from the
+/// design values in that file; final costs 3.77 (geometry and masses) and 50.3 (losses); each
 /// target's residual is in docs/results.md#toddler-calibrate. The test
 /// `ToddlerDefaults.AreTheStoredCalibration` keeps them equal to the stored run.
 struct Params {
