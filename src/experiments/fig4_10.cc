@@ -34,6 +34,8 @@ using Outcome = w3::RestingStart::Outcome;
 
 // ψ on the thesis's robot (4.5): the passive walker walks from rolls up to it [rad].
 constexpr double kThesisPsi = 0.49;
+// The largest eigenvalue of the thesis's passive return map on both slopes (4.5).
+constexpr double kThesisLargestEigenvalue = 0.88;
 
 /// The outcome's first change from `from` to `to` along the sampled starts, located between
 /// the two samples by `boundary_repeats` bisections, each in its own stream (under D(t) the
@@ -508,15 +510,15 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
       w3::run_trials(walker, env, spec, w3::servos_at_zero, ctx.seed, kShallowStream, ctx.threads,
                      "fig4-10 trials, ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_027", "noisy trials down the first slope", shallow, spec,
-                     {0.88, 0.87, 0.75, 0.70, 0.34}, 11);
+                     {kThesisLargestEigenvalue, 0.87, 0.75, 0.70, 0.34}, 11);
   const auto steep =
       w3::run_trials(steep_walker, env, spec, w3::servos_at_zero, ctx.seed, kSteepStream,
                      ctx.threads, "fig4-10 trials, steeper ramp", parallel::MpiWorld{});
   report_eigenvalues(ctx, "slope_0_035", "noisy trials down the second slope", steep, spec,
-                     {0.88, 0.70, 0.43, 0.36, 0.21}, 12);
+                     {kThesisLargestEigenvalue, 0.70, 0.43, 0.36, 0.21}, 12);
   const std::vector<SlopeTrials> slopes = {{"slope_0_027", &walker, kShallowStream, &shallow},
                                            {"slope_0_035", &steep_walker, kSteepStream, &steep}};
-  noise_sweep(ctx, noise_scales, slopes, env, spec, 0.88);
+  noise_sweep(ctx, noise_scales, slopes, env, spec, kThesisLargestEigenvalue);
 
   // The domain of attraction in initial roll: at rest, every other coordinate zero.
   const auto starts = basin_starts(ctx, walker, env, basin);
@@ -528,7 +530,7 @@ void run_fig4_10(io::Config& config, RunContext& ctx) {
       report_outcome_shares(ctx, outcome_repeats(ctx, starts, walker, env, basin), walker);
 
   feet_tradeoff(ctx, feet, slopes, env, spec, basin, ReportedBasin{median(stand), falls_from},
-                trajectory.initial_roll, 0.88);
+                trajectory.initial_roll, kThesisLargestEigenvalue);
 }
 
 }  // namespace gaitlab::experiments
