@@ -16,6 +16,7 @@
 #include "gaitlab/experiments/fig5_3.h"
 #include "gaitlab/experiments/table5_7.h"
 #include "gaitlab/io/config.h"
+#include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/params.h"
 
 #include "../support/test_support.h"
@@ -193,6 +194,83 @@ TEST(Fig410, TheHipVariantsHaveTheCalibratedToddlersHip) {
       ++damped;
     }
     EXPECT_GE(damped, 1) << quick;
+  }
+}
+
+// The parameters a [walker] table can set (read_walker) on which two robots differ.
+std::vector<std::string> differences(const models::walker3d::Params& a,
+                                     const models::walker3d::Params& b) {
+  using P = models::walker3d::Params;
+  using H = models::walker3d::HobbyServoParams;
+  const std::vector<std::pair<const char*, double P::*>> numbers = {
+      {"ramp_slope", &P::ramp_slope},
+      {"frontal_radius", &P::frontal_radius},
+      {"sagittal_radius", &P::sagittal_radius},
+      {"sole_friction", &P::sole_friction},
+      {"timestep", &P::timestep},
+      {"foot_outer_lateral", &P::foot_outer_lateral},
+      {"leg_mass", &P::leg_mass},
+      {"computer_mass", &P::computer_mass},
+      {"leg_com_below_hip", &P::leg_com_below_hip},
+      {"computer_com_below_hip", &P::computer_com_below_hip},
+      {"leg_inertia_roll", &P::leg_inertia_roll},
+      {"leg_inertia_pitch", &P::leg_inertia_pitch},
+      {"leg_inertia_yaw", &P::leg_inertia_yaw},
+      {"torsional_friction", &P::torsional_friction},
+      {"rolling_friction", &P::rolling_friction},
+      {"sole_time_constant", &P::sole_time_constant},
+      {"sole_damping_ratio", &P::sole_damping_ratio},
+      {"sole_impedance", &P::sole_impedance},
+      {"hip_damping", &P::hip_damping},
+      {"hip_friction", &P::hip_friction},
+      {"computer_pivot_damping", &P::computer_pivot_damping},
+      {"computer_pivot_friction", &P::computer_pivot_friction},
+      {"arm_damping", &P::arm_damping},
+      {"servo_kp", &P::servo_kp},
+      {"servo_kd", &P::servo_kd},
+      {"servo_torque_limit", &P::servo_torque_limit}};
+  const std::vector<std::pair<const char*, double H::*>> servo = {
+      {"servo_frame_period", &H::frame_period},
+      {"servo_latency", &H::latency},
+      {"servo_deadband", &H::deadband},
+      {"servo_backlash", &H::backlash},
+      {"servo_proportional_band", &H::proportional_band},
+      {"servo_no_load_speed", &H::no_load_speed},
+      {"servo_stall_torque", &H::stall_torque}};
+  std::vector<std::string> out;
+  for (const auto& [name, m] : numbers) {
+    if (a.*m != b.*m) out.push_back(name);
+  }
+  for (const auto& [name, m] : servo) {
+    if (a.hobby_servo.*m != b.hobby_servo.*m) out.push_back(name);
+  }
+  if (a.contact_condim != b.contact_condim) out.push_back("contact_condim");
+  if (a.servo_model != b.servo_model) out.push_back("servo_model");
+  return out;
+}
+
+// The chapter-5 experiments run the calibrated Toddler. Their [walker] tables spell out its
+// parameters, so that a stored run's config says which robot it ran; this keeps those copies
+// equal to toddler(), the committed calibration, in the committed runs and in [quick]. Only
+// the slope is their own.
+TEST(Chapter5Experiments, TheirWalkerTablesAreTheCalibratedToddler) {
+  namespace w3 = models::walker3d;
+  struct Copy {
+    const char* file;
+    const char* table;
+    double slope;  // [rad]
+  };
+  for (const Copy& c : {Copy{"fig5-2", "walker", 0.0}, Copy{"fig5-3", "walker", 0.0},
+                        Copy{"table5-7", "passive", 0.027}, Copy{"table5-7", "flat", 0.0}}) {
+    for (const bool quick : {false, true}) {
+      io::Config config = io::Config::load_file(
+          std::string(GAITLAB_SOURCE_DIR "/experiments/") + c.file + ".toml", quick);
+      w3::Params calibrated = w3::toddler();
+      calibrated.ramp_slope = c.slope;
+      const w3::Params read = w3::read_walker(config.table(c.table), calibrated);
+      EXPECT_EQ(differences(read, calibrated), std::vector<std::string>{})
+          << c.file << " [" << c.table << "]" << (quick ? " [quick]" : "");
+    }
   }
 }
 

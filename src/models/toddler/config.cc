@@ -195,6 +195,7 @@ void read_run(io::Config& r, LearningParams& p) {
 // The [placing] table: the placing controller of thesis 5.6 (placing_controller.h).
 void read_placing(io::Config& c, io::Config& t, PlacingParams& p) {
   p.gain = t.number("gain", p.gain, io::Range::greater_than(0));
+  p.proportional_gain = t.number("proportional_gain", p.proportional_gain, io::Range::at_least(0));
   p.max_thrust = t.number("max_thrust", p.max_thrust, io::Range{0, 0.5, false, true});
   p.start_thrust = t.number("start_thrust", p.start_thrust, io::Range::closed(-0.5, 0.5));
   p.roll_threshold = t.number("roll_threshold", p.roll_threshold, io::Range::closed(0, 0.3));

@@ -12,6 +12,8 @@ namespace gaitlab::models::walker3d {
 void PlacingParams::validate() const {
   constexpr const char* kModel = "placing controller";
   require_finite_parameter(gain > 0, kModel, "gain", gain, "(0, inf) rad s/rad");
+  require_finite_parameter(proportional_gain >= 0, kModel, "proportional_gain", proportional_gain,
+                           "[0, inf) rad s/rad");
   require_finite_parameter(max_thrust > 0 && max_thrust <= 0.5, kModel, "max_thrust", max_thrust,
                            "(0, 0.5] rad");
   require_finite_parameter(std::abs(start_thrust) <= max_thrust, kModel, "start_thrust",
@@ -40,6 +42,7 @@ void PlacingController::begin(double t, double target) {
   target_ = std::min(target, p_.max_rate);
   start_ = t;
   thrust_ = p_.start_thrust;
+  integral_ = p_.start_thrust;
   last_outside_ = t;
   kicking_ = false;
   kick_start_ = t;
@@ -54,7 +57,8 @@ AnkleCommand PlacingController::command(double t, double roll, double roll_rate)
       placed_ = crossing;
       return {};
     }
-    thrust_ = std::clamp(thrust_ + p_.gain * error, -p_.max_thrust, p_.max_thrust);
+    integral_ = std::clamp(integral_ + p_.gain * error, -p_.max_thrust, p_.max_thrust);
+    thrust_ = std::clamp(integral_ + p_.proportional_gain * error, -p_.max_thrust, p_.max_thrust);
   }
   if (std::abs(roll) > p_.roll_threshold) {
     last_outside_ = t;

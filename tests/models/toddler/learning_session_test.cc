@@ -54,10 +54,10 @@ TEST(RunPlacedPolicy, WalksFromStandingToThePushThenHandsTheRobotToThePolicy) {
       static_cast<std::size_t>(p.learner.learner.roll_tiles * p.learner.learner.rate_tiles),
       0.0);  // a blank policy
   Environment env(p.robot, plain_options(p.robot), 1, 1);
-  // A slow push and a fast one. Not 1.2 rad/s: on the calibration since 2026-12-25 the placing
-  // controller pumps through it and falls in 6 of 10 streams (three attempts each) at 1.2,
-  // none at 1.0, 1.4 or 1.6 (README, "Placing").
-  for (const double rate : {0.5, 1.4}) {
+  // A slow push and fast ones. 1.2 rad/s is near the calibrated robot's unstable rate: with the
+  // integral law alone (proportional_gain 0) placing pumped through it and fell in 6 of 10
+  // streams, three attempts each (README, "Placing").
+  for (const double rate : {0.5, 1.2, 1.4}) {
     const PolicyRun r = run_placed_policy(env, p, w, rate, 6.0, 1, 3);
     ASSERT_FALSE(r.fell) << rate;
     // Placing took simulated time before the policy's walk, which lasts the asked 6 s.

@@ -81,8 +81,9 @@ TEST(PlacingController, BrakesOnTheStanceAnkleWhileRollingBack) {
   EXPECT_DOUBLE_EQ(u.left_roll, 0);
   u = c.command(0.02, -0.05, 0.3);
   EXPECT_DOUBLE_EQ(u.left_roll, 0.04);
-  // ... and not on the way out.
-  u = c.command(0.03, 0.05, 0.3);
+  // ... and not on the way out (rolling out onto the left foot: no section crossing, which
+  // would change a).
+  u = c.command(0.03, -0.06, -0.3);
   EXPECT_DOUBLE_EQ(u.right_roll, 0);
   EXPECT_DOUBLE_EQ(u.left_roll, 0);
 }
@@ -90,6 +91,7 @@ TEST(PlacingController, BrakesOnTheStanceAnkleWhileRollingBack) {
 TEST(PlacingController, AdaptsTheThrustAtEachCrossingAndHandsOverWithinTolerance) {
   PlacingParams p;
   p.gain = 0.1;
+  p.proportional_gain = 0;  // the integral alone
   p.start_thrust = 0.05;
   PlacingController c(p, {});
   c.begin(0, 1.0);
@@ -103,6 +105,41 @@ TEST(PlacingController, AdaptsTheThrustAtEachCrossingAndHandsOverWithinTolerance
   c.command(1.01, 0.01, 0.95);
   ASSERT_TRUE(c.placed());
   EXPECT_NEAR(c.placed()->rate, 0.95, 1e-12);
+}
+
+// One crossing of the section at roll rate `rate`, ending at time t [s].
+void cross(PlacingController& c, double t, double rate) {
+  c.command(t - 0.01, -0.05, rate);
+  c.command(t, 0.01, rate);
+}
+
+TEST(PlacingController, AddsAPartProportionalToTheLastErrorToItsIntegral) {
+  PlacingParams p;
+  p.gain = 0.05;
+  p.proportional_gain = 0.1;
+  p.tolerance = 0.05;
+  PlacingController c(p, {});
+  c.begin(0, 1.0);
+  cross(c, 1.0, 0.6);  // e = 0.4: I = 0.02, a = I + 0.1 · 0.4
+  EXPECT_NEAR(c.thrust(), 0.06, 1e-15);
+  cross(c, 2.0, 0.8);  // e = 0.2: I = 0.03
+  EXPECT_NEAR(c.thrust(), 0.05, 1e-15);
+  cross(c, 3.0, 1.2);  // overshot, e = −0.2: the proportional part takes back what it added
+  EXPECT_NEAR(c.thrust(), 0.0, 1e-15);
+  EXPECT_FALSE(c.placed());
+}
+
+TEST(PlacingController, KeepsItsIntegralWithinMaxThrust) {
+  PlacingParams p;
+  p.gain = 0.1;
+  p.proportional_gain = 0.1;
+  p.start_thrust = 0.15;  // = max_thrust
+  PlacingController c(p, {});
+  c.begin(0, 1.0);
+  for (int k = 1; k <= 5; ++k) cross(c, k, 0.0);  // far short: the integral would wind up
+  EXPECT_DOUBLE_EQ(c.thrust(), 0.15);
+  cross(c, 6.0, 1.5);  // e = −0.5: I = 0.15 − 0.05, a = I − 0.05; not 0.25 wound-up first
+  EXPECT_NEAR(c.thrust(), 0.05, 1e-15);
 }
 
 TEST(PlacingController, RocksAStandingRobotWithTheOscillatorAfterKickWait) {
@@ -133,6 +170,14 @@ TEST(PlacingController, RejectsParametersOutOfRangeNamingThem) {
   p = {};
   p.tolerance = 0;
   EXPECT_THROW(PlacingController(p, {}), std::invalid_argument);
+  p = {};
+  p.proportional_gain = -0.01;
+  try {
+    PlacingController c(p, {});
+    FAIL() << "accepted proportional_gain -0.01";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("proportional_gain"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PlacingController, WalksTheStandingToddlerToEachChosenRate) {
@@ -147,9 +192,9 @@ TEST(PlacingController, WalksTheStandingToddlerToEachChosenRate) {
 }
 
 TEST(PlacingController, SlowsAFastGaitDownToALowRate) {
-  // Not 0.4 to 0.6 rad/s: on the calibration since 2026-12-25 the braking there outlasts the
-  // timeout (from 1.6 to 0.4 it is handed over at 20.9 s at 0.50 rad/s; README, "Placing").
-  for (double target : {0.2, 0.3}) {
+  // With the integral law alone (proportional_gain 0) the braking to 0.4 and 0.6 rad/s outlasted
+  // the timeout on the calibrated robot (README, "Placing").
+  for (double target : {0.2, 0.4, 0.6}) {
     const Placed r = place(1.6, target);
     ASSERT_TRUE(r.placed) << target;
     std::cout << "from 1.6 to " << target << " rad/s: " << r.after << " s, true rate "
