@@ -43,20 +43,19 @@ w3::ControllerFactory make(const P& p) {
   return [p] { return std::unique_ptr<w3::Controller>(new C(p)); };
 }
 
-/// [omega_sweep] (5.3.1: "the best entrainment occurred when the controller was a little
-/// slower than the passive step frequency (ω = 0.55 Hz for our robot stepping at 0.8 Hz)"):
-/// the feed-forward oscillator at each frequency of `omega` (none: no sweep), in `replicates`
-/// independent sets of `trials` trials of [trials]' kind; within a set every frequency runs on
-/// the same starts and disturbances.
-struct OmegaSweep {
-  std::vector<double> omega;  // [Hz], each in (0, 3), at most 20
-  int trials = 60;            // per frequency and set, in [2, 1000]
-  int replicates = 3;         // sets, in [1, 10]
+/// A sweep of one of the feed-forward oscillator's parameters ([omega_sweep], [alpha_sweep]):
+/// the oscillator at each of `values` (none: no sweep), in `replicates` independent sets of
+/// `trials` trials of [trials]' kind; within a set every value runs on the same starts and
+/// disturbances (common random numbers).
+struct OscillatorSweep {
+  std::vector<double> values;  // each in the key's range, at most 20
+  int trials = 60;             // per value and set, in [2, 1000]
+  int replicates = 3;          // sets, in [1, 10]
 };
 
-OmegaSweep read_omega_sweep(io::Config& t) {
-  OmegaSweep s;
-  s.omega = t.numbers("omega", {}, io::Range::open(0, 3), 0, 20);
+OscillatorSweep read_sweep(io::Config& t, const char* key, io::Range range) {
+  OscillatorSweep s;
+  s.values = t.numbers(key, {}, range, 0, 20);
   s.trials = static_cast<int>(t.integer("trials", s.trials, 2, 1000));
   s.replicates = static_cast<int>(t.integer("replicates", s.replicates, 1, 10));
   return s;
@@ -73,54 +72,78 @@ int smallest_allowed(const std::vector<double>& value, const std::vector<bool>& 
   return best;
 }
 
-/// omega_sweep.csv and the omega_sweep_* metrics: per set and frequency, the trials that fell
-/// and the largest eigenvalue through the thesis's pipeline and of the true state (fixed
-/// effects). The best entrainment is taken as the fastest convergence: the frequency of the
-/// smallest true-state largest eigenvalue, averaged over the sets, among those at which no trial
-/// of any set fell; each set's own best says how well the trials determine it.
-void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& flat,
-                 const w3::EnvironmentOptions& env, w3::TrialSpec spec,
-                 const control::FeedForwardController::Params& ff) {
-  if (sweep.omega.empty()) return;
+/// What a sweep measured at each value: the largest eigenvalue through the thesis's pipeline
+/// and of the true state (fixed effects), each the mean over the sets (NaN if a set could not
+/// be fitted), whether no trial of any set fell, and each set's own value of the smallest
+/// true-state eigenvalue among its values without falls (-1: none).
+struct SweepResult {
+  std::vector<double> sensed, truth;
+  std::vector<bool> no_falls;
+  std::vector<int> set_best;
+};
+
+/// Runs `sweep`, the oscillator's `key` ("omega" [Hz] or "alpha" [rad]) set to each value over
+/// `ff`, on trial streams from `stream`; writes <key>_sweep.csv (per set and value: the trials,
+/// those that fell, the crossings and both eigenvalues).
+SweepResult run_sweep(RunContext& ctx, const OscillatorSweep& sweep, const std::string& key,
+                      std::uint64_t stream, const w3::Params& flat,
+                      const w3::EnvironmentOptions& env, w3::TrialSpec spec,
+                      const control::FeedForwardController::Params& ff) {
   spec.trials = sweep.trials;
-  io::CsvTable csv{{"omega", "replicate", "trials", "trials_fell", "crossings",
-                    "largest_eigenvalue", "true_state_largest_eigenvalue"},
+  io::CsvTable csv{{key, "replicate", "trials", "trials_fell", "crossings", "largest_eigenvalue",
+                    "true_state_largest_eigenvalue"},
                    {}};
-  const std::size_t n = sweep.omega.size();
-  std::vector<double> mean_truth(n, 0.0), mean_sensed(n, 0.0);
-  std::vector<bool> no_falls(n, true);
-  std::vector<int> set_best(static_cast<std::size_t>(sweep.replicates), -1);
+  const std::size_t n = sweep.values.size();
+  SweepResult out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0),
+                  std::vector<bool>(n, true), std::vector<int>()};
+  const std::string unit = key == "omega" ? " Hz" : " rad";
   for (int r = 0; r < sweep.replicates; ++r) {
     std::vector<double> truth(n);
     std::vector<bool> steady(n);
     for (std::size_t i = 0; i < n; ++i) {
       control::FeedForwardController::Params at = ff;
-      at.omega = sweep.omega[i];
+      (key == "omega" ? at.omega : at.alpha) = sweep.values[i];
       const auto results = w3::run_trials(
           flat, env, spec, make<control::FeedForwardController>(at), ctx.seed,
-          6000000 + 100000 * static_cast<std::uint64_t>(r), ctx.threads,
-          "table5-7 omega sweep " + short_number(at.omega) + " Hz, set " + std::to_string(r + 1),
+          stream + 100000 * static_cast<std::uint64_t>(r), ctx.threads,
+          "table5-7 " + key + " sweep " + short_number(sweep.values[i]) + unit + ", set " +
+              std::to_string(r + 1),
           parallel::MpiWorld{});
       const TrialsSummary trials = summarize_trials(results, spec.skip);
       truth[i] = trials.true_state_largest_eigenvalue;
       steady[i] = trials.fell == 0;
-      no_falls[i] = no_falls[i] && trials.fell == 0;
-      mean_truth[i] += truth[i] / sweep.replicates;  // NaN if a set could not be fitted
-      mean_sensed[i] += trials.largest_eigenvalue / sweep.replicates;
-      csv.add_row({at.omega, static_cast<double>(r), static_cast<double>(results.size()),
+      out.no_falls[i] = out.no_falls[i] && trials.fell == 0;
+      out.truth[i] += truth[i] / sweep.replicates;
+      out.sensed[i] += trials.largest_eigenvalue / sweep.replicates;
+      csv.add_row({sweep.values[i], static_cast<double>(r), static_cast<double>(results.size()),
                    static_cast<double>(trials.fell), static_cast<double>(trials.crossings),
                    trials.largest_eigenvalue, truth[i]});
     }
-    set_best[static_cast<std::size_t>(r)] = smallest_allowed(truth, steady);
+    out.set_best.push_back(smallest_allowed(truth, steady));
   }
-  ctx.writer->write_csv("omega_sweep.csv", csv);
-  const int best = smallest_allowed(mean_truth, no_falls);
+  ctx.writer->write_csv(key + "_sweep.csv", csv);
+  return out;
+}
+
+/// [omega_sweep] (5.3.1: "the best entrainment occurred when the controller was a little
+/// slower than the passive step frequency (ω = 0.55 Hz for our robot stepping at 0.8 Hz)"):
+/// omega_sweep.csv and the omega_sweep_* metrics. The best entrainment is taken as the fastest
+/// convergence: the frequency of the smallest true-state largest eigenvalue, averaged over the
+/// sets, among those at which no trial of any set fell; each set's own best says how well the
+/// trials determine it.
+void omega_sweep(RunContext& ctx, const OscillatorSweep& sweep, const w3::Params& flat,
+                 const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
+                 const control::FeedForwardController::Params& ff) {
+  if (sweep.values.empty()) return;
+  const SweepResult r = run_sweep(ctx, sweep, "omega", 6000000, flat, env, spec, ff);
+  const std::size_t n = sweep.values.size();
+  const int best = smallest_allowed(r.truth, r.no_falls);
   int agreeing = 0;
   double lowest = -1, highest = -1;  // the sets' own bests [Hz]
-  for (const int b : set_best) {
+  for (const int b : r.set_best) {
     agreeing += b >= 0 && b == best ? 1 : 0;
     if (b < 0) continue;
-    const double w = sweep.omega[static_cast<std::size_t>(b)];
+    const double w = sweep.values[static_cast<std::size_t>(b)];
     lowest = lowest < 0 ? w : std::min(lowest, w);
     highest = std::max(highest, w);
   }
@@ -128,7 +151,7 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
   const std::string of = "of " + std::to_string(n) + " frequencies";
   const std::string sets =
       std::to_string(sweep.replicates) + " sets of " + std::to_string(sweep.trials) + " trials";
-  auto& w = m.add("omega_sweep_best_omega", best < 0 ? -1.0 : sweep.omega[best], "Hz");
+  auto& w = m.add("omega_sweep_best_omega", best < 0 ? -1.0 : sweep.values[best], "Hz");
   w.thesis = 0.55;
   w.note = of +
            ", the one whose trials converge fastest (the smallest true-state largest "
@@ -142,17 +165,64 @@ void omega_sweep(RunContext& ctx, const OmegaSweep& sweep, const w3::Params& fla
   m.add("omega_sweep_set_best_omega_low", lowest, "Hz").note =
       "the lowest of the sets' own fastest frequencies (-1: none)";
   m.add("omega_sweep_set_best_omega_high", highest, "Hz").note = "the highest of them";
-  auto& e =
-      m.add("omega_sweep_best_largest_eigenvalue", best < 0 ? std::nan("") : mean_sensed[best]);
+  auto& e = m.add("omega_sweep_best_largest_eigenvalue", best < 0 ? std::nan("") : r.sensed[best]);
   e.thesis = 0.80;
   e.tolerance = 0.05;  // issue 13's agreement for the largest eigenvalue
   e.note = "the thesis's pipeline at omega_sweep_best_omega, the mean over the sets";
   m.add("omega_sweep_best_true_state_largest_eigenvalue",
-        best < 0 ? std::nan("") : mean_truth[best])
+        best < 0 ? std::nan("") : r.truth[best])
       .note = "the true state's fit at omega_sweep_best_omega, the mean over the sets";
   int falling = 0;
-  for (const bool steady : no_falls) falling += steady ? 0 : 1;
+  for (const bool steady : r.no_falls) falling += steady ? 0 : 1;
   m.add("omega_sweep_frequencies_with_falls", static_cast<double>(falling)).note =
+      of + ", those at which a trial of some set fell";
+}
+
+/// [alpha_sweep]: the thesis gives the oscillator's frequency (0.55 Hz) but not its gain α, so
+/// the feed-forward row's 0.80 is matched against every α of the sweep at feed_forward's ω:
+/// alpha_sweep.csv and the alpha_sweep_* metrics, among them the α whose pipeline eigenvalue
+/// (the mean over the sets) comes closest to the thesis's 0.80 with no trial fallen, and the
+/// range of that eigenvalue over the sweep (the trade-off when no α meets it).
+void alpha_sweep(RunContext& ctx, const OscillatorSweep& sweep, const w3::Params& flat,
+                 const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
+                 const control::FeedForwardController::Params& ff) {
+  if (sweep.values.empty()) return;
+  constexpr double kThesis = 0.80;  // Table 5.7, the feed-forward row's largest eigenvalue
+  const SweepResult r = run_sweep(ctx, sweep, "alpha", 7000000, flat, env, spec, ff);
+  const std::size_t n = sweep.values.size();
+  int closest = -1, falling = 0;
+  double low = std::nan(""), high = std::nan("");
+  for (std::size_t i = 0; i < n; ++i) {
+    falling += r.no_falls[i] ? 0 : 1;
+    if (!std::isfinite(r.sensed[i])) continue;
+    low = std::isnan(low) ? r.sensed[i] : std::min(low, r.sensed[i]);
+    high = std::isnan(high) ? r.sensed[i] : std::max(high, r.sensed[i]);
+    if (r.no_falls[i] &&
+        (closest < 0 || std::abs(r.sensed[i] - kThesis) < std::abs(r.sensed[closest] - kThesis))) {
+      closest = static_cast<int>(i);
+    }
+  }
+  io::Metrics& m = *ctx.metrics;
+  const std::string of = "of " + std::to_string(n) + " gains";
+  const std::string sets =
+      std::to_string(sweep.replicates) + " sets of " + std::to_string(sweep.trials) + " trials";
+  m.add("alpha_sweep_closest_alpha", closest < 0 ? -1.0 : sweep.values[closest], "rad").note =
+      of + " at ω = " + short_number(ff.omega) +
+      " Hz (the thesis gives no α for the oscillator), the one whose pipeline largest "
+      "eigenvalue, the mean over " +
+      sets + ", is closest to the thesis's 0.80, among those at which no trial fell (-1: none)";
+  auto& e = m.add("alpha_sweep_closest_largest_eigenvalue",
+                  closest < 0 ? std::nan("") : r.sensed[closest]);
+  e.thesis = kThesis;
+  e.tolerance = 0.05;  // issue 13's agreement for the largest eigenvalue
+  e.note = "the thesis's pipeline at alpha_sweep_closest_alpha, the mean over the sets";
+  m.add("alpha_sweep_closest_true_state_largest_eigenvalue",
+        closest < 0 ? std::nan("") : r.truth[closest])
+      .note = "the true state's fit there, the mean over the sets";
+  m.add("alpha_sweep_largest_eigenvalue_low", low).note =
+      "the smallest of the pipeline's largest eigenvalues over the sweep (the mean over the sets)";
+  m.add("alpha_sweep_largest_eigenvalue_high", high).note = "the largest of them";
+  m.add("alpha_sweep_gains_with_falls", static_cast<double>(falling)).note =
       of + ", those at which a trial of some set fell";
 }
 
@@ -169,7 +239,9 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const auto fb = w3::read_feedback(config.table("feedback"));
   std::string learned;
   const auto policy = read_learned_policy(config.table("learned"), learned);
-  const auto sweep = read_omega_sweep(config.table("omega_sweep"));
+  const auto omegas = read_sweep(config.table("omega_sweep"), "omega", io::Range::open(0, 3));
+  const auto alphas =
+      read_sweep(config.table("alpha_sweep"), "alpha", io::Range::closed(0, 0.5));
   ctx.parameters_read();
 
   const auto passive = w3::run_trials(ramp, env, spec, w3::servos_at_zero, ctx.seed, 1000000,
@@ -182,7 +254,8 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   report_eigenvalues(ctx, "feed_forward", "Toddler, feed-forward oscillator, flat ground",
                      feed_forward, spec, {0.80, 0.60, 0.49, 0.49, 0.36, 0.25, 0.20, 0.20, 0.01},
                      22);
-  omega_sweep(ctx, sweep, flat, env, spec, ff);
+  omega_sweep(ctx, omegas, flat, env, spec, ff);
+  alpha_sweep(ctx, alphas, flat, env, spec, ff);
   const auto feedback =
       w3::run_trials(flat, env, spec, make<control::FeedbackController>(fb), ctx.seed, 3000000,
                      ctx.threads, "table5-7 feedback", parallel::MpiWorld{});

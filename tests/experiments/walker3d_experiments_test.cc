@@ -411,5 +411,54 @@ TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFaste
             metric_value(m, "omega_sweep_set_best_omega_high"));
 }
 
+// The oscillator's gain sweep (the thesis gives no α): the same sharing of trials as the
+// frequency sweep; the closest gain is the one whose mean pipeline eigenvalue is nearest the
+// thesis's 0.80 without falls, and the sweep's range of that eigenvalue is reported.
+TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
+  auto run = run_experiment_kept(&run_table5_7, "table5-7",
+                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
+                                 "[learned]\npolicy = \"\"\n"
+                                 "[omega_sweep]\nomega = []\n"
+                                 "[alpha_sweep]\nalpha = [0.08, 0.04, 0.08]\ntrials = 5\n"
+                                 "replicates = 2\n");
+  const auto sweep = read_csv(run.dir / "alpha_sweep.csv");
+  std::filesystem::remove_all(run.dir);
+  EXPECT_EQ(sweep.header,
+            "alpha,replicate,trials,trials_fell,crossings,largest_eigenvalue,"
+            "true_state_largest_eigenvalue");
+  ASSERT_EQ(sweep.rows.size(), 6u);  // 2 sets × 3 gains
+  for (std::size_t set = 0; set < 2; ++set) {
+    const auto& first = sweep.rows[3 * set];
+    const auto& again = sweep.rows[3 * set + 2];
+    for (std::size_t c = 0; c < first.size(); ++c) {
+      EXPECT_EQ(again[c], first[c]) << "set " << set << ", column " << c;
+    }
+  }
+  EXPECT_NE(sweep.rows[1][4], sweep.rows[0][4]);  // α changes the gait's crossings
+  std::vector<double> mean(3, 0.0);
+  std::vector<bool> steady(3, true);
+  for (const auto& r : sweep.rows) {
+    ASSERT_TRUE(std::isfinite(r[5])) << "gain " << r[0] << ": too few crossings to fit";
+    const auto i = static_cast<std::size_t>(&r - sweep.rows.data()) % 3;
+    mean[i] += r[5] / 2;
+    steady[i] = steady[i] && r[3] == 0;
+  }
+  int closest = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (steady[i] && (closest < 0 || std::abs(mean[i] - 0.8) < std::abs(mean[closest] - 0.8))) {
+      closest = i;
+    }
+  }
+  const io::Metrics& m = run.metrics;
+  ASSERT_GE(closest, 0);
+  EXPECT_EQ(metric_value(m, "alpha_sweep_closest_alpha"), sweep.rows[closest][0]);
+  EXPECT_DOUBLE_EQ(metric_value(m, "alpha_sweep_closest_largest_eigenvalue"), mean[closest]);
+  EXPECT_DOUBLE_EQ(metric_value(m, "alpha_sweep_largest_eigenvalue_low"),
+                   std::min(mean[0], mean[1]));
+  EXPECT_DOUBLE_EQ(metric_value(m, "alpha_sweep_largest_eigenvalue_high"),
+                   std::max(mean[0], mean[1]));
+  EXPECT_EQ(m.find("omega_sweep_best_omega"), nullptr);  // an empty sweep runs nothing
+}
+
 }  // namespace
 }  // namespace gaitlab::experiments
