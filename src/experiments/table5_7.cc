@@ -103,12 +103,12 @@ SweepResult run_sweep(RunContext& ctx, const OscillatorSweep& sweep, const std::
     for (std::size_t i = 0; i < n; ++i) {
       control::FeedForwardController::Params at = ff;
       (key == "omega" ? at.omega : at.alpha) = sweep.values[i];
-      const auto results = w3::run_trials(
-          flat, env, spec, make<control::FeedForwardController>(at), ctx.seed,
-          stream + 100000 * static_cast<std::uint64_t>(r), ctx.threads,
-          "table5-7 " + key + " sweep " + short_number(sweep.values[i]) + unit + ", set " +
-              std::to_string(r + 1),
-          parallel::MpiWorld{});
+      const auto results =
+          w3::run_trials(flat, env, spec, make<control::FeedForwardController>(at), ctx.seed,
+                         stream + 100000 * static_cast<std::uint64_t>(r), ctx.threads,
+                         "table5-7 " + key + " sweep " + short_number(sweep.values[i]) + unit +
+                             ", set " + std::to_string(r + 1),
+                         parallel::MpiWorld{});
       const TrialsSummary trials = summarize_trials(results, spec.skip);
       truth[i] = trials.true_state_largest_eigenvalue;
       steady[i] = trials.fell == 0;
@@ -169,8 +169,7 @@ void omega_sweep(RunContext& ctx, const OscillatorSweep& sweep, const w3::Params
   e.thesis = 0.80;
   e.tolerance = 0.05;  // issue 13's agreement for the largest eigenvalue
   e.note = "the thesis's pipeline at omega_sweep_best_omega, the mean over the sets";
-  m.add("omega_sweep_best_true_state_largest_eigenvalue",
-        best < 0 ? std::nan("") : r.truth[best])
+  m.add("omega_sweep_best_true_state_largest_eigenvalue", best < 0 ? std::nan("") : r.truth[best])
       .note = "the true state's fit at omega_sweep_best_omega, the mean over the sets";
   int falling = 0;
   for (const bool steady : r.no_falls) falling += steady ? 0 : 1;
@@ -240,8 +239,7 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   std::string learned;
   const auto policy = read_learned_policy(config.table("learned"), learned);
   const auto omegas = read_sweep(config.table("omega_sweep"), "omega", io::Range::open(0, 3));
-  const auto alphas =
-      read_sweep(config.table("alpha_sweep"), "alpha", io::Range::closed(0, 0.5));
+  const auto alphas = read_sweep(config.table("alpha_sweep"), "alpha", io::Range::closed(0, 0.5));
   ctx.parameters_read();
 
   const auto passive = w3::run_trials(ramp, env, spec, w3::servos_at_zero, ctx.seed, 1000000,

@@ -104,7 +104,7 @@ TEST(Bridge, EachTrialIsPlacedByTheRobotInSimulatedTimeNotTeleported) {
   EXPECT_LT(r.placing, r.simulated);
   EXPECT_EQ(r.robot_time(options), r.simulated + r.pickups * options.placing.pickup_time);
   EXPECT_EQ(r.pickups, r.falls + r.placing_falls);
-  int handovers = 0;
+  int handovers = 0, restarts = 0;
   for (std::size_t k = 1; k < record.states.size(); ++k) {
     const auto& before = record.states[k - 1];
     const auto& first = record.states[k];
@@ -113,9 +113,16 @@ TEST(Bridge, EachTrialIsPlacedByTheRobotInSimulatedTimeNotTeleported) {
     EXPECT_LT(std::abs(first.roll), 0.05) << "trial " << first.trial;  // at the section
     EXPECT_GT(first.roll_rate, 0) << "trial " << first.trial;
     if (before.fallen) continue;  // stood up by a person: the clock restarts
+    // A fall or a timeout while placing also has the robot stood up (no state is sent while
+    // placing, so `before` is the last trial's); each such pickup restarts the clock once.
+    if (first.t < before.t) {
+      ++restarts;
+      continue;
+    }
     EXPECT_GT(first.t, before.t + 0.5) << "trial " << first.trial;  // walked there
     ++handovers;
   }
+  EXPECT_LE(restarts, r.placing_falls + r.placing_timeouts);
   EXPECT_GE(handovers, 1);
   EXPECT_GE(record.requested.size(), static_cast<std::size_t>(r.trials - 1));
 }

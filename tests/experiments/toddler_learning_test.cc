@@ -244,10 +244,10 @@ TEST(Fig54, BadValueNamesTheKey) {
     EXPECT_NE(std::string(e.what()).find("learner.discount"), std::string::npos) << e.what();
   }
   // The placing controller's keys: a range of its own, and one against another key.
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"placing.max_thrust", "0.7"},
-           {"placing.start_thrust", "0.3"},
-           {"placing.proportional_gain", "-0.01"}}) {
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"placing.max_thrust", "0.7"},
+                                                        {"placing.start_thrust", "0.3"},
+                                                        {"placing.proportional_gain", "-0.01"}}) {
     io::Config bad = quick_config("fig5-4.toml", {{key, value}});
     try {
       run_into(tmp.path() / "bad", bad);

@@ -342,7 +342,7 @@ TEST(Fig53, FeedbackTrajectoryAndThrustSweepAreWritten) {
 TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   const auto m = run_experiment_quick(&run_table5_7, "table5-7",
                                       "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n"
-                                      "[learned]\npolicy = \"\"\n",
+                                      "[learned]\npolicy = \"\"\n[alpha_sweep]\nalpha = []\n",
                                       {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv",
                                        "eigenvalues_feedback.csv", "animation.json"});
   for (const char* key : {"passive_trials", "feed_forward_trials", "feedback_trials"}) {
@@ -354,13 +354,48 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   // The same seed on one thread: the same trials, so the same fit (any thread count).
   const auto one = run_experiment_quick(
       &run_table5_7, "table5-7",
-      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n[learned]\npolicy = \"\"\n", {},
+      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n[learned]\npolicy = \"\"\n"
+      "[alpha_sweep]\nalpha = []\n",
+      {},
       /*threads=*/1);
   for (const char* key : {"passive_crossings", "feed_forward_crossings", "feedback_crossings",
                           "feedback_trials_fell"}) {
     ASSERT_NE(one.find(key), nullptr) << key;
     EXPECT_EQ(one.find(key)->value, m.find(key)->value) << key;
   }
+}
+
+// A sweep's CSV (omega_sweep.csv, alpha_sweep.csv) of 2 sets × 3 values, the third value the
+// first again: checks its columns and that within a set a value given twice gives the same rows
+// (every value runs on the same trials); returns per value the mean over the sets of column
+// `col` (5: the pipeline's eigenvalue, 6: the true state's) and whether no trial of any set fell.
+struct SweepMeans {
+  std::vector<double> mean = std::vector<double>(3, 0.0);
+  std::vector<bool> steady = std::vector<bool>(3, true);
+};
+SweepMeans check_sweep(const testing_support::Csv& sweep, const std::string& key, std::size_t col) {
+  SweepMeans out;
+  EXPECT_EQ(sweep.header, key +
+                              ",replicate,trials,trials_fell,crossings,largest_eigenvalue,"
+                              "true_state_largest_eigenvalue");
+  EXPECT_EQ(sweep.rows.size(), 6u);  // 2 sets × 3 values
+  if (sweep.rows.size() != 6u) return out;
+  for (std::size_t set = 0; set < 2; ++set) {
+    const auto& first = sweep.rows[3 * set];
+    const auto& again = sweep.rows[3 * set + 2];
+    EXPECT_EQ(first[1], static_cast<double>(set));
+    EXPECT_EQ(first[2], 5);
+    for (std::size_t c = 0; c < first.size(); ++c) {
+      EXPECT_EQ(again[c], first[c]) << key << ", set " << set << ", column " << c;
+    }
+  }
+  for (std::size_t k = 0; k < sweep.rows.size(); ++k) {
+    const auto& r = sweep.rows[k];
+    EXPECT_TRUE(std::isfinite(r[col])) << key << " " << r[0] << ": too few crossings to fit";
+    out.mean[k % 3] += r[col] / 2;
+    out.steady[k % 3] = out.steady[k % 3] && r[3] == 0;
+  }
+  return out;
 }
 
 // The oscillator's frequency sweep: within a set every frequency runs on the same trials (a
@@ -371,32 +406,13 @@ TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFaste
                                  "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
                                  "[learned]\npolicy = \"\"\n"
                                  "[omega_sweep]\nomega = [0.55, 0.7, 0.55]\ntrials = 5\n"
-                                 "replicates = 2\n");
+                                 "replicates = 2\n[alpha_sweep]\nalpha = []\n");
   const auto sweep = read_csv(run.dir / "omega_sweep.csv");
   std::filesystem::remove_all(run.dir);
-  EXPECT_EQ(sweep.header,
-            "omega,replicate,trials,trials_fell,crossings,largest_eigenvalue,"
-            "true_state_largest_eigenvalue");
-  ASSERT_EQ(sweep.rows.size(), 6u);  // 2 sets × 3 frequencies
-  for (std::size_t set = 0; set < 2; ++set) {
-    const auto& first = sweep.rows[3 * set];
-    const auto& again = sweep.rows[3 * set + 2];
-    EXPECT_EQ(first[1], static_cast<double>(set));
-    EXPECT_EQ(first[2], 5);
-    for (std::size_t c = 0; c < first.size(); ++c) {
-      EXPECT_EQ(again[c], first[c]) << "set " << set << ", column " << c;
-    }
-  }
+  ASSERT_EQ(sweep.rows.size(), 6u);
   EXPECT_NE(sweep.rows[3][6], sweep.rows[0][6]);  // the second set has trials of its own
   // The best: the smallest mean over the sets, among frequencies with no fall in any.
-  std::vector<double> mean(3, 0.0);
-  std::vector<bool> steady(3, true);
-  for (const auto& r : sweep.rows) {
-    ASSERT_TRUE(std::isfinite(r[6])) << "frequency " << r[0] << ": too few crossings to fit";
-    const auto i = static_cast<std::size_t>(&r - sweep.rows.data()) % 3;
-    mean[i] += r[6] / 2;
-    steady[i] = steady[i] && r[3] == 0;
-  }
+  const auto [mean, steady] = check_sweep(sweep, "omega", 6);
   int best = -1;
   for (int i = 0; i < 3; ++i) {
     if (steady[i] && (best < 0 || mean[i] < mean[best])) best = i;
@@ -423,26 +439,9 @@ TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
                                  "replicates = 2\n");
   const auto sweep = read_csv(run.dir / "alpha_sweep.csv");
   std::filesystem::remove_all(run.dir);
-  EXPECT_EQ(sweep.header,
-            "alpha,replicate,trials,trials_fell,crossings,largest_eigenvalue,"
-            "true_state_largest_eigenvalue");
-  ASSERT_EQ(sweep.rows.size(), 6u);  // 2 sets × 3 gains
-  for (std::size_t set = 0; set < 2; ++set) {
-    const auto& first = sweep.rows[3 * set];
-    const auto& again = sweep.rows[3 * set + 2];
-    for (std::size_t c = 0; c < first.size(); ++c) {
-      EXPECT_EQ(again[c], first[c]) << "set " << set << ", column " << c;
-    }
-  }
+  ASSERT_EQ(sweep.rows.size(), 6u);
   EXPECT_NE(sweep.rows[1][4], sweep.rows[0][4]);  // α changes the gait's crossings
-  std::vector<double> mean(3, 0.0);
-  std::vector<bool> steady(3, true);
-  for (const auto& r : sweep.rows) {
-    ASSERT_TRUE(std::isfinite(r[5])) << "gain " << r[0] << ": too few crossings to fit";
-    const auto i = static_cast<std::size_t>(&r - sweep.rows.data()) % 3;
-    mean[i] += r[5] / 2;
-    steady[i] = steady[i] && r[3] == 0;
-  }
+  const auto [mean, steady] = check_sweep(sweep, "alpha", 5);
   int closest = -1;
   for (int i = 0; i < 3; ++i) {
     if (steady[i] && (closest < 0 || std::abs(mean[i] - 0.8) < std::abs(mean[closest] - 0.8))) {
