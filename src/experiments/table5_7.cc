@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,18 +44,19 @@ w3::ControllerFactory make(const P& p) {
   return [p] { return std::unique_ptr<w3::Controller>(new C(p)); };
 }
 
-/// A sweep of one of the feed-forward oscillator's parameters ([omega_sweep], [alpha_sweep]):
-/// the oscillator at each of `values` (none: no sweep), in `replicates` independent sets of
-/// `trials` trials of [trials]' kind; within a set every value runs on the same starts and
-/// disturbances (common random numbers).
-struct OscillatorSweep {
+/// A sweep of one of a hand-designed controller's parameters ([omega_sweep] and [alpha_sweep]
+/// of the feed-forward oscillator, [feedback_sweep] of the state machine): the controller at
+/// each of `values` (none: no sweep), in `replicates` independent sets of `trials` trials of
+/// [trials]' kind; within a set every value runs on the same starts and disturbances (common
+/// random numbers).
+struct ControllerSweep {
   std::vector<double> values;  // each in the key's range, at most 20
   int trials = 60;             // per value and set, in [2, 1000]
   int replicates = 3;          // sets, in [1, 10]
 };
 
-OscillatorSweep read_sweep(io::Config& t, const char* key, io::Range range) {
-  OscillatorSweep s;
+ControllerSweep read_sweep(io::Config& t, const char* key, io::Range range) {
+  ControllerSweep s;
   s.values = t.numbers(key, {}, range, 0, 20);
   s.trials = static_cast<int>(t.integer("trials", s.trials, 2, 1000));
   s.replicates = static_cast<int>(t.integer("replicates", s.replicates, 1, 10));
@@ -74,44 +76,45 @@ int smallest_allowed(const std::vector<double>& value, const std::vector<bool>& 
 
 /// What a sweep measured at each value: the largest eigenvalue through the thesis's pipeline
 /// and of the true state (fixed effects), each the mean over the sets (NaN if a set could not
-/// be fitted), whether no trial of any set fell, and each set's own value of the smallest
-/// true-state eigenvalue among its values without falls (-1: none).
+/// be fitted), the trials that fell over all sets, whether none did, and each set's own value
+/// of the smallest true-state eigenvalue among its values without falls (-1: none).
 struct SweepResult {
   std::vector<double> sensed, truth;
+  std::vector<int> fell;
   std::vector<bool> no_falls;
   std::vector<int> set_best;
 };
 
-/// Runs `sweep`, the oscillator's `key` ("omega" [Hz] or "alpha" [rad]) set to each value over
-/// `ff`, on trial streams from `stream`; writes <key>_sweep.csv (per set and value: the trials,
-/// those that fell, the crossings and both eigenvalues).
-SweepResult run_sweep(RunContext& ctx, const OscillatorSweep& sweep, const std::string& key,
-                      std::uint64_t stream, const w3::Params& flat,
-                      const w3::EnvironmentOptions& env, w3::TrialSpec spec,
-                      const control::FeedForwardController::Params& ff) {
+/// Runs `sweep` under `name` (its CSV and progress label) with the controller
+/// `controller_at(value)` for each value of the parameter `key` [`unit`], on trial streams from
+/// `stream`; writes <name>.csv (per set and value: the trials, those that fell, the crossings
+/// and both eigenvalues).
+SweepResult run_sweep(RunContext& ctx, const ControllerSweep& sweep, const std::string& name,
+                      const std::string& key, const std::string& unit, std::uint64_t stream,
+                      const std::function<w3::ControllerFactory(double)>& controller_at,
+                      const w3::Params& flat, const w3::EnvironmentOptions& env,
+                      w3::TrialSpec spec) {
   spec.trials = sweep.trials;
   io::CsvTable csv{{key, "replicate", "trials", "trials_fell", "crossings", "largest_eigenvalue",
                     "true_state_largest_eigenvalue"},
                    {}};
   const std::size_t n = sweep.values.size();
-  SweepResult out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0),
+  SweepResult out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<int>(n, 0),
                   std::vector<bool>(n, true), std::vector<int>()};
-  const std::string unit = key == "omega" ? " Hz" : " rad";
   for (int r = 0; r < sweep.replicates; ++r) {
     std::vector<double> truth(n);
     std::vector<bool> steady(n);
     for (std::size_t i = 0; i < n; ++i) {
-      control::FeedForwardController::Params at = ff;
-      (key == "omega" ? at.omega : at.alpha) = sweep.values[i];
       const auto results =
-          w3::run_trials(flat, env, spec, make<control::FeedForwardController>(at), ctx.seed,
+          w3::run_trials(flat, env, spec, controller_at(sweep.values[i]), ctx.seed,
                          stream + 100000 * static_cast<std::uint64_t>(r), ctx.threads,
-                         "table5-7 " + key + " sweep " + short_number(sweep.values[i]) + unit +
-                             ", set " + std::to_string(r + 1),
+                         "table5-7 " + name + " " + key + " " + short_number(sweep.values[i]) +
+                             " " + unit + ", set " + std::to_string(r + 1),
                          parallel::MpiWorld{});
       const TrialsSummary trials = summarize_trials(results, spec.skip);
       truth[i] = trials.true_state_largest_eigenvalue;
       steady[i] = trials.fell == 0;
+      out.fell[i] += trials.fell;
       out.no_falls[i] = out.no_falls[i] && trials.fell == 0;
       out.truth[i] += truth[i] / sweep.replicates;
       out.sensed[i] += trials.largest_eigenvalue / sweep.replicates;
@@ -121,7 +124,7 @@ SweepResult run_sweep(RunContext& ctx, const OscillatorSweep& sweep, const std::
     }
     out.set_best.push_back(smallest_allowed(truth, steady));
   }
-  ctx.writer->write_csv(key + "_sweep.csv", csv);
+  ctx.writer->write_csv(name + ".csv", csv);
   return out;
 }
 
@@ -131,11 +134,18 @@ SweepResult run_sweep(RunContext& ctx, const OscillatorSweep& sweep, const std::
 /// convergence: the frequency of the smallest true-state largest eigenvalue, averaged over the
 /// sets, among those at which no trial of any set fell; each set's own best says how well the
 /// trials determine it.
-void omega_sweep(RunContext& ctx, const OscillatorSweep& sweep, const w3::Params& flat,
+void omega_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Params& flat,
                  const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
                  const control::FeedForwardController::Params& ff) {
   if (sweep.values.empty()) return;
-  const SweepResult r = run_sweep(ctx, sweep, "omega", 6000000, flat, env, spec, ff);
+  const SweepResult r = run_sweep(
+      ctx, sweep, "omega_sweep", "omega", "Hz", 6000000,
+      [&ff](double omega) {
+        control::FeedForwardController::Params at = ff;
+        at.omega = omega;
+        return make<control::FeedForwardController>(at);
+      },
+      flat, env, spec);
   const std::size_t n = sweep.values.size();
   const int best = smallest_allowed(r.truth, r.no_falls);
   int agreeing = 0;
@@ -182,12 +192,19 @@ void omega_sweep(RunContext& ctx, const OscillatorSweep& sweep, const w3::Params
 /// alpha_sweep.csv and the alpha_sweep_* metrics, among them the α whose pipeline eigenvalue
 /// (the mean over the sets) comes closest to the thesis's 0.80 with no trial fallen, and the
 /// range of that eigenvalue over the sweep (the trade-off when no α meets it).
-void alpha_sweep(RunContext& ctx, const OscillatorSweep& sweep, const w3::Params& flat,
+void alpha_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Params& flat,
                  const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
                  const control::FeedForwardController::Params& ff) {
   if (sweep.values.empty()) return;
   constexpr double kThesis = 0.80;  // Table 5.7, the feed-forward row's largest eigenvalue
-  const SweepResult r = run_sweep(ctx, sweep, "alpha", 7000000, flat, env, spec, ff);
+  const SweepResult r = run_sweep(
+      ctx, sweep, "alpha_sweep", "alpha", "rad", 7000000,
+      [&ff](double alpha) {
+        control::FeedForwardController::Params at = ff;
+        at.alpha = alpha;
+        return make<control::FeedForwardController>(at);
+      },
+      flat, env, spec);
   const std::size_t n = sweep.values.size();
   int closest = -1, falling = 0;
   double low = std::nan(""), high = std::nan("");
@@ -225,6 +242,56 @@ void alpha_sweep(RunContext& ctx, const OscillatorSweep& sweep, const w3::Params
       of + ", those at which a trial of some set fell";
 }
 
+/// [feedback_sweep]: 5.3.2's state machine at each thrust α of the sweep, its θ1 and ω1 as
+/// [feedback]'s: feedback_sweep.csv and the feedback_sweep_* metrics. The thesis's claim is a
+/// machine that settles at every α ("a stable oscillation with an amplitude that is
+/// monotonically related to the energy injected") with a largest eigenvalue of 0.78 at α =
+/// 0.08; the sweep shows whether any α keeps every trial up, the fewest falls, and the range of
+/// the pipeline's eigenvalue over the sweep.
+void feedback_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Params& flat,
+                    const w3::EnvironmentOptions& env, const w3::TrialSpec& spec,
+                    const control::FeedbackController::Params& fb) {
+  if (sweep.values.empty()) return;
+  const SweepResult r = run_sweep(
+      ctx, sweep, "feedback_sweep", "alpha", "rad", 8000000,
+      [&fb](double alpha) {
+        control::FeedbackController::Params at = fb;
+        at.alpha = alpha;
+        return make<control::FeedbackController>(at);
+      },
+      flat, env, spec);
+  const std::size_t n = sweep.values.size();
+  int fewest = -1, steady = 0;
+  double low = std::nan(""), high = std::nan("");
+  for (std::size_t i = 0; i < n; ++i) {
+    steady += r.no_falls[i] ? 1 : 0;
+    if (fewest < 0 || r.fell[i] < r.fell[static_cast<std::size_t>(fewest)]) {
+      fewest = static_cast<int>(i);
+    }
+    if (!std::isfinite(r.sensed[i])) continue;
+    low = std::isnan(low) ? r.sensed[i] : std::min(low, r.sensed[i]);
+    high = std::isnan(high) ? r.sensed[i] : std::max(high, r.sensed[i]);
+  }
+  const auto f = static_cast<std::size_t>(fewest);
+  const double trials = static_cast<double>(sweep.trials) * sweep.replicates;
+  io::Metrics& m = *ctx.metrics;
+  const std::string of = "of " + std::to_string(n) + " thrusts";
+  m.add("feedback_sweep_gains_without_falls", static_cast<double>(steady)).note =
+      of + ", those at which no trial of " + std::to_string(sweep.replicates) + " sets of " +
+      std::to_string(sweep.trials) + " fell (thesis 5.3.2: every α settles)";
+  m.add("feedback_sweep_fewest_falls_alpha", sweep.values[f], "rad").note =
+      "the thrust at which the fewest trials fell";
+  auto& share = m.add("feedback_sweep_fewest_falls_share", r.fell[f] / trials);
+  share.note = "the share of its trials that fell (issue 13: at most 2 of 40)";
+  m.add("feedback_sweep_fewest_falls_largest_eigenvalue", r.sensed[f]).note =
+      "the thesis's pipeline there, the mean over the sets";
+  auto& lo = m.add("feedback_sweep_largest_eigenvalue_low", low);
+  lo.note =
+      "the smallest of the pipeline's largest eigenvalues over the sweep (thesis: 0.78 "
+      "at α = 0.08)";
+  m.add("feedback_sweep_largest_eigenvalue_high", high).note = "the largest of them";
+}
+
 }  // namespace
 
 void run_table5_7(io::Config& config, RunContext& ctx) {
@@ -240,6 +307,8 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const auto policy = read_learned_policy(config.table("learned"), learned);
   const auto omegas = read_sweep(config.table("omega_sweep"), "omega", io::Range::open(0, 3));
   const auto alphas = read_sweep(config.table("alpha_sweep"), "alpha", io::Range::closed(0, 0.5));
+  const auto thrusts =
+      read_sweep(config.table("feedback_sweep"), "alpha", io::Range::closed(0, 0.5));
   ctx.parameters_read();
 
   const auto passive = w3::run_trials(ramp, env, spec, w3::servos_at_zero, ctx.seed, 1000000,
@@ -259,6 +328,7 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
                      ctx.threads, "table5-7 feedback", parallel::MpiWorld{});
   report_eigenvalues(ctx, "feedback", "Toddler, feedback state machine, flat ground", feedback,
                      spec, {0.78, 0.69, 0.69, 0.36, 0.25, 0.20, 0.20, 0.01}, 23);
+  feedback_sweep(ctx, thrusts, flat, env, spec, fb);
   // One passive trajectory down the ramp for animation.json.
   const w3::Recording rec = w3::record(ramp, env, nullptr, 0.15, 0, 10, ctx.seed, 5000000);
   write_recording(ctx, ramp, rec, "Toddler, servos at zero, down the ramp (Table 5.7)", "");

@@ -340,11 +340,12 @@ TEST(Fig53, FeedbackTrajectoryAndThrustSweepAreWritten) {
 }
 
 TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
-  const auto m = run_experiment_quick(&run_table5_7, "table5-7",
-                                      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n"
-                                      "[learned]\npolicy = \"\"\n[alpha_sweep]\nalpha = []\n",
-                                      {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv",
-                                       "eigenvalues_feedback.csv", "animation.json"});
+  const auto m = run_experiment_quick(
+      &run_table5_7, "table5-7",
+      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n"
+      "[learned]\npolicy = \"\"\n[alpha_sweep]\nalpha = []\n[feedback_sweep]\nalpha = []\n",
+      {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv", "eigenvalues_feedback.csv",
+       "animation.json"});
   for (const char* key : {"passive_trials", "feed_forward_trials", "feedback_trials"}) {
     ASSERT_NE(m.find(key), nullptr) << key;
     EXPECT_EQ(m.find(key)->value, 3) << key;
@@ -355,7 +356,7 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   const auto one = run_experiment_quick(
       &run_table5_7, "table5-7",
       "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n[learned]\npolicy = \"\"\n"
-      "[alpha_sweep]\nalpha = []\n",
+      "[alpha_sweep]\nalpha = []\n[feedback_sweep]\nalpha = []\n",
       {},
       /*threads=*/1);
   for (const char* key : {"passive_crossings", "feed_forward_crossings", "feedback_crossings",
@@ -402,11 +403,12 @@ SweepMeans check_sweep(const testing_support::Csv& sweep, const std::string& key
 // frequency given twice gives the same rows), the sets on their own; the best is the frequency
 // of the smallest mean true-state eigenvalue without falls, and the sets' own bests are counted.
 TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFastest) {
-  auto run = run_experiment_kept(&run_table5_7, "table5-7",
-                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
-                                 "[learned]\npolicy = \"\"\n"
-                                 "[omega_sweep]\nomega = [0.55, 0.7, 0.55]\ntrials = 5\n"
-                                 "replicates = 2\n[alpha_sweep]\nalpha = []\n");
+  auto run = run_experiment_kept(
+      &run_table5_7, "table5-7",
+      "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
+      "[learned]\npolicy = \"\"\n"
+      "[omega_sweep]\nomega = [0.55, 0.7, 0.55]\ntrials = 5\n"
+      "replicates = 2\n[alpha_sweep]\nalpha = []\n[feedback_sweep]\nalpha = []\n");
   const auto sweep = read_csv(run.dir / "omega_sweep.csv");
   std::filesystem::remove_all(run.dir);
   ASSERT_EQ(sweep.rows.size(), 6u);
@@ -457,6 +459,35 @@ TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
   EXPECT_DOUBLE_EQ(metric_value(m, "alpha_sweep_largest_eigenvalue_high"),
                    std::max(mean[0], mean[1]));
   EXPECT_EQ(m.find("omega_sweep_best_omega"), nullptr);  // an empty sweep runs nothing
+}
+
+// The feedback machine's thrust sweep: the same sharing of trials; the fewest falls over the
+// sets are found, their share reported, and the thrusts at which nothing fell counted.
+TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
+  auto run = run_experiment_kept(&run_table5_7, "table5-7",
+                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
+                                 "[learned]\npolicy = \"\"\n"
+                                 "[omega_sweep]\nomega = []\n[alpha_sweep]\nalpha = []\n"
+                                 "[feedback_sweep]\nalpha = [0.08, 0.04, 0.08]\ntrials = 5\n"
+                                 "replicates = 2\n");
+  const auto sweep = read_csv(run.dir / "feedback_sweep.csv");
+  std::filesystem::remove_all(run.dir);
+  ASSERT_EQ(sweep.rows.size(), 6u);
+  const auto [mean, steady] = check_sweep(sweep, "alpha", 5);
+  std::vector<double> fell(3, 0.0);
+  for (std::size_t k = 0; k < sweep.rows.size(); ++k) fell[k % 3] += sweep.rows[k][3];
+  std::size_t fewest = 0;
+  for (std::size_t i = 1; i < 3; ++i) {
+    if (fell[i] < fell[fewest]) fewest = i;
+  }
+  const io::Metrics& m = run.metrics;
+  EXPECT_EQ(metric_value(m, "feedback_sweep_fewest_falls_alpha"), sweep.rows[fewest][0]);
+  EXPECT_DOUBLE_EQ(metric_value(m, "feedback_sweep_fewest_falls_share"), fell[fewest] / 10);
+  EXPECT_DOUBLE_EQ(metric_value(m, "feedback_sweep_fewest_falls_largest_eigenvalue"), mean[fewest]);
+  EXPECT_EQ(metric_value(m, "feedback_sweep_gains_without_falls"),
+            static_cast<double>(steady[0] + steady[1] + steady[2]));
+  EXPECT_DOUBLE_EQ(metric_value(m, "feedback_sweep_largest_eigenvalue_low"),
+                   std::min(mean[0], mean[1]));
 }
 
 }  // namespace
