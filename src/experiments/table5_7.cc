@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gaitlab/experiments/walker_reports.h"
@@ -44,6 +45,16 @@ w3::ControllerFactory make(const P& p) {
   return [p] { return std::unique_ptr<w3::Controller>(new C(p)); };
 }
 
+// For a sweep: the factory of controllers C with parameters p but `field` set to the value.
+template <class C, class P>
+std::function<w3::ControllerFactory(double)> varying(const P& p, double P::*field) {
+  return [p, field](double value) {
+    P at = p;
+    at.*field = value;
+    return make<C>(at);
+  };
+}
+
 /// A sweep of one of a hand-designed controller's parameters ([omega_sweep] and [alpha_sweep]
 /// of the feed-forward oscillator, [feedback_sweep] of the state machine): the controller at
 /// each of `values` (none: no sweep), in `replicates` independent sets of `trials` trials of
@@ -76,14 +87,30 @@ int smallest_allowed(const std::vector<double>& value, const std::vector<bool>& 
 
 /// What a sweep measured at each value: the largest eigenvalue through the thesis's pipeline
 /// and of the true state (fixed effects), each the mean over the sets (NaN if a set could not
-/// be fitted), the trials that fell over all sets, whether none did, and each set's own value
-/// of the smallest true-state eigenvalue among its values without falls (-1: none).
+/// be fitted), the trials that fell over all sets, and each set's own value of the smallest
+/// true-state eigenvalue among its values without falls (-1: none).
 struct SweepResult {
   std::vector<double> sensed, truth;
   std::vector<int> fell;
-  std::vector<bool> no_falls;
   std::vector<int> set_best;
+  /// Per value, whether no trial of any set fell.
+  std::vector<bool> without_falls() const {
+    std::vector<bool> out;
+    for (const int f : fell) out.push_back(f == 0);
+    return out;
+  }
 };
+
+/// The smallest and largest finite value of `v` (NaN, NaN if none is finite).
+std::pair<double, double> finite_range(const std::vector<double>& v) {
+  double low = std::nan(""), high = std::nan("");
+  for (const double x : v) {
+    if (!std::isfinite(x)) continue;
+    low = std::isnan(low) ? x : std::min(low, x);
+    high = std::isnan(high) ? x : std::max(high, x);
+  }
+  return {low, high};
+}
 
 /// Runs `sweep` under `name` (its CSV and progress label) with the controller
 /// `controller_at(value)` for each value of the parameter `key` [`unit`], on trial streams from
@@ -100,7 +127,7 @@ SweepResult run_sweep(RunContext& ctx, const ControllerSweep& sweep, const std::
                    {}};
   const std::size_t n = sweep.values.size();
   SweepResult out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<int>(n, 0),
-                  std::vector<bool>(n, true), std::vector<int>()};
+                  std::vector<int>()};
   for (int r = 0; r < sweep.replicates; ++r) {
     std::vector<double> truth(n);
     std::vector<bool> steady(n);
@@ -115,7 +142,6 @@ SweepResult run_sweep(RunContext& ctx, const ControllerSweep& sweep, const std::
       truth[i] = trials.true_state_largest_eigenvalue;
       steady[i] = trials.fell == 0;
       out.fell[i] += trials.fell;
-      out.no_falls[i] = out.no_falls[i] && trials.fell == 0;
       out.truth[i] += truth[i] / sweep.replicates;
       out.sensed[i] += trials.largest_eigenvalue / sweep.replicates;
       csv.add_row({sweep.values[i], static_cast<double>(r), static_cast<double>(results.size()),
@@ -140,14 +166,11 @@ void omega_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Params
   if (sweep.values.empty()) return;
   const SweepResult r = run_sweep(
       ctx, sweep, "omega_sweep", "omega", "Hz", 6000000,
-      [&ff](double omega) {
-        control::FeedForwardController::Params at = ff;
-        at.omega = omega;
-        return make<control::FeedForwardController>(at);
-      },
+      varying<control::FeedForwardController>(ff, &control::FeedForwardController::Params::omega),
       flat, env, spec);
   const std::size_t n = sweep.values.size();
-  const int best = smallest_allowed(r.truth, r.no_falls);
+  const std::vector<bool> no_falls = r.without_falls();
+  const int best = smallest_allowed(r.truth, no_falls);
   int agreeing = 0;
   double lowest = -1, highest = -1;  // the sets' own bests [Hz]
   for (const int b : r.set_best) {
@@ -182,7 +205,7 @@ void omega_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Params
   m.add("omega_sweep_best_true_state_largest_eigenvalue", best < 0 ? std::nan("") : r.truth[best])
       .note = "the true state's fit at omega_sweep_best_omega, the mean over the sets";
   int falling = 0;
-  for (const bool steady : r.no_falls) falling += steady ? 0 : 1;
+  for (const bool steady : no_falls) falling += steady ? 0 : 1;
   m.add("omega_sweep_frequencies_with_falls", static_cast<double>(falling)).note =
       of + ", those at which a trial of some set fell";
 }
@@ -199,21 +222,15 @@ void alpha_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Params
   constexpr double kThesis = 0.80;  // Table 5.7, the feed-forward row's largest eigenvalue
   const SweepResult r = run_sweep(
       ctx, sweep, "alpha_sweep", "alpha", "rad", 7000000,
-      [&ff](double alpha) {
-        control::FeedForwardController::Params at = ff;
-        at.alpha = alpha;
-        return make<control::FeedForwardController>(at);
-      },
+      varying<control::FeedForwardController>(ff, &control::FeedForwardController::Params::alpha),
       flat, env, spec);
   const std::size_t n = sweep.values.size();
   int closest = -1, falling = 0;
-  double low = std::nan(""), high = std::nan("");
+  const auto [low, high] = finite_range(r.sensed);
   for (std::size_t i = 0; i < n; ++i) {
-    falling += r.no_falls[i] ? 0 : 1;
+    falling += r.fell[i] == 0 ? 0 : 1;
     if (!std::isfinite(r.sensed[i])) continue;
-    low = std::isnan(low) ? r.sensed[i] : std::min(low, r.sensed[i]);
-    high = std::isnan(high) ? r.sensed[i] : std::max(high, r.sensed[i]);
-    if (r.no_falls[i] &&
+    if (r.fell[i] == 0 &&
         (closest < 0 || std::abs(r.sensed[i] - kThesis) < std::abs(r.sensed[closest] - kThesis))) {
       closest = static_cast<int>(i);
     }
@@ -254,23 +271,16 @@ void feedback_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Par
   if (sweep.values.empty()) return;
   const SweepResult r = run_sweep(
       ctx, sweep, "feedback_sweep", "alpha", "rad", 8000000,
-      [&fb](double alpha) {
-        control::FeedbackController::Params at = fb;
-        at.alpha = alpha;
-        return make<control::FeedbackController>(at);
-      },
-      flat, env, spec);
+      varying<control::FeedbackController>(fb, &control::FeedbackController::Params::alpha), flat,
+      env, spec);
   const std::size_t n = sweep.values.size();
   int fewest = -1, steady = 0;
-  double low = std::nan(""), high = std::nan("");
+  const auto [low, high] = finite_range(r.sensed);
   for (std::size_t i = 0; i < n; ++i) {
-    steady += r.no_falls[i] ? 1 : 0;
+    steady += r.fell[i] == 0 ? 1 : 0;
     if (fewest < 0 || r.fell[i] < r.fell[static_cast<std::size_t>(fewest)]) {
       fewest = static_cast<int>(i);
     }
-    if (!std::isfinite(r.sensed[i])) continue;
-    low = std::isnan(low) ? r.sensed[i] : std::min(low, r.sensed[i]);
-    high = std::isnan(high) ? r.sensed[i] : std::max(high, r.sensed[i]);
   }
   const auto f = static_cast<std::size_t>(fewest);
   const double trials = static_cast<double>(sweep.trials) * sweep.replicates;
