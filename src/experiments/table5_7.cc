@@ -9,10 +9,12 @@
 #include <utility>
 #include <vector>
 
+#include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/experiments/walker_reports.h"
 #include "gaitlab/models/toddler/config.h"
 #include "gaitlab/models/toddler/policy.h"
 #include "gaitlab/parallel/mpi.h"
+#include "gaitlab/util/random.h"
 #include "gaitlab/util/short_number.h"
 
 namespace gaitlab::experiments {
@@ -302,6 +304,109 @@ void feedback_sweep(RunContext& ctx, const ControllerSweep& sweep, const w3::Par
   m.add("feedback_sweep_largest_eigenvalue_high", high).note = "the largest of them";
 }
 
+/// [pivot_sweep]: the computer's pivot damping (Params::computer_pivot_damping [N m s/rad];
+/// the calibrated robot's is 0, not a parameter of the fit) at each of `damping`, on the
+/// passive, feedback and learned rows' own trials (the same streams: every value has their
+/// starts and disturbances).
+struct PivotSweep {
+  std::vector<double> damping;  // each in [0, 1], at most 20 (none: no sweep)
+};
+
+/// One row of the table at one damping: the pipeline's largest eigenvalue with its bootstrap
+/// interval, and the share of the computer's pitch in that mode.
+struct PivotRow {
+  double largest = std::nan(""), low = std::nan(""), high = std::nan("");
+  double body_pitch_share = std::nan("");
+  int fell = 0;
+};
+
+PivotRow pivot_row(RunContext& ctx, const std::vector<w3::TrialResult>& results,
+                   const w3::TrialSpec& spec, std::uint64_t stream) {
+  PivotRow row;
+  for (const auto& r : results) row.fell += r.fell ? 1 : 0;
+  const auto trials = w3::fittable_trials(results, spec.skip, &w3::TrialResult::sensed);
+  try {
+    const auto boot = analysis::bootstrap_eigenvalues(
+        trials, w3::thesis_fit_options(spec.skip), spec.resamples, 0.95,
+        splitmix64(ctx.seed ^ stream), ctx.threads, parallel::MpiWorld{});
+    row.largest = std::abs(boot.intervals.front().estimate);
+    row.low = boot.intervals.front().modulus_low;
+    row.high = boot.intervals.front().modulus_high;
+    const Eigen::VectorXd scale = analysis::component_spread(trials);
+    if (scale.size() == 9) {  // Toddler's section, with the computer's pitch (7, 8)
+      row.body_pitch_share = analysis::mode_shares(boot.fit.a, scale, {7, 8}).front().share;
+    }
+  } catch (const std::invalid_argument&) {
+  }
+  return row;
+}
+
+/// Runs [pivot_sweep]: pivot_sweep.csv (per damping and row: the trials, those that fell, the
+/// pipeline's largest eigenvalue with its 95% interval and its mode's body-pitch share) and the
+/// pivot_sweep_* metrics: the least damping at which the learned row is below the feedback row
+/// (Table 5.7's order), the most at which the passive row agrees with the thesis's 0.88, and
+/// the dampings at which both hold.
+void pivot_sweep(RunContext& ctx, const PivotSweep& sweep, const w3::Params& ramp,
+                 const w3::Params& flat, const w3::EnvironmentOptions& env,
+                 const w3::TrialSpec& spec, const control::FeedbackController::Params& fb,
+                 const std::optional<w3::ToddlerPolicyFile>& policy) {
+  if (sweep.damping.empty()) return;
+  constexpr double kPassive = 0.88, kTolerance = 0.05;  // Table 5.7; issue 13's agreement
+  io::CsvTable csv{{"computer_pivot_damping", "row", "trials", "trials_fell", "largest_eigenvalue",
+                    "largest_eigenvalue_low", "largest_eigenvalue_high", "body_pitch_share"},
+                   {}};
+  double least_below = -1, most_agreeing = -1;
+  int both = 0, separated = 0;
+  for (const double d : sweep.damping) {
+    w3::Params on_ramp = ramp, on_flat = flat;
+    on_ramp.computer_pivot_damping = on_flat.computer_pivot_damping = d;
+    const std::string at = " at pivot damping " + short_number(d);
+    const auto run = [&](const w3::Params& p, const w3::ControllerFactory& make,
+                         std::uint64_t stream, const char* row, double code) {
+      const auto results =
+          w3::run_trials(p, env, spec, make, ctx.seed, stream, ctx.threads,
+                         std::string("table5-7 ") + row + at, parallel::MpiWorld{});
+      const PivotRow r = pivot_row(ctx, results, spec, stream);
+      csv.add_row({d, code, static_cast<double>(results.size()), static_cast<double>(r.fell),
+                   r.largest, r.low, r.high, r.body_pitch_share});
+      return r;
+    };
+    // The rows' own streams (run_table5_7), so that every damping has their trials.
+    const PivotRow passive = run(on_ramp, w3::servos_at_zero, 1000000, "passive", 0);
+    const PivotRow feedback =
+        run(on_flat, make<control::FeedbackController>(fb), 3000000, "feedback", 2);
+    const bool agrees = std::abs(passive.largest - kPassive) <= kTolerance;
+    if (agrees) most_agreeing = std::max(most_agreeing, d);
+    if (!policy) continue;
+    const PivotRow learned =
+        run(on_flat, make<w3::ToddlerPolicyController>(*policy), 4000000, "learned", 3);
+    if (learned.largest < feedback.largest) {
+      least_below = least_below < 0 ? d : std::min(least_below, d);
+      both += agrees ? 1 : 0;
+    }
+    separated += learned.high < feedback.low ? 1 : 0;
+  }
+  ctx.writer->write_csv("pivot_sweep.csv", csv);
+  io::Metrics& m = *ctx.metrics;
+  const std::string of = "of " + std::to_string(sweep.damping.size()) + " pivot dampings";
+  m.add("pivot_sweep_passive_agrees_most_damping", most_agreeing, "N m s/rad").note =
+      "the most damping at the computer's pivot with the passive row's pipeline eigenvalue "
+      "within 0.05 of the thesis's 0.88 (-1: none; pivot_sweep.csv's row 0 passive, 2 "
+      "feedback, 3 learned)";
+  if (!policy) return;
+  m.add("pivot_sweep_learned_below_feedback_least_damping", least_below, "N m s/rad").note =
+      "the least damping at which the learned row's pipeline eigenvalue is below the feedback "
+      "row's, Table 5.7's order (-1: none)";
+  m.add("pivot_sweep_dampings_meeting_both", static_cast<double>(both)).note =
+      of +
+      ", those with the learned row below the feedback row and the passive row within 0.05 "
+      "of 0.88";
+  m.add("pivot_sweep_dampings_learned_below_feedback_interval", static_cast<double>(separated))
+      .note = of +
+              ", those at which the learned row's 95% interval lies wholly below the feedback "
+              "row's";
+}
+
 }  // namespace
 
 void run_table5_7(io::Config& config, RunContext& ctx) {
@@ -319,18 +424,22 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   const auto alphas = read_sweep(config.table("alpha_sweep"), "alpha", io::Range::closed(0, 0.5));
   const auto thrusts =
       read_sweep(config.table("feedback_sweep"), "alpha", io::Range::closed(0, 0.5));
+  const PivotSweep pivots{
+      config.table("pivot_sweep").numbers("damping", {}, io::Range::closed(0, 1), 0, 20)};
   ctx.parameters_read();
 
   const auto passive = w3::run_trials(ramp, env, spec, w3::servos_at_zero, ctx.seed, 1000000,
                                       ctx.threads, "table5-7 passive", parallel::MpiWorld{});
   report_eigenvalues(ctx, "passive", "Toddler, servos at zero, down the ramp", passive, spec,
                      {0.88, 0.88, 0.75, 0.66, 0.66, 0.54, 0.36, 0.32, 0.32}, 21);
+  report_modes(ctx, "passive", passive, spec, std::atan2(0.01, 0.88));  // 0.88 ± 0.01i
   const auto feed_forward =
       w3::run_trials(flat, env, spec, make<control::FeedForwardController>(ff), ctx.seed, 2000000,
                      ctx.threads, "table5-7 feed-forward", parallel::MpiWorld{});
   report_eigenvalues(ctx, "feed_forward", "Toddler, feed-forward oscillator, flat ground",
                      feed_forward, spec, {0.80, 0.60, 0.49, 0.49, 0.36, 0.25, 0.20, 0.20, 0.01},
                      22);
+  report_modes(ctx, "feed_forward", feed_forward, spec, 0.0);  // 0.80, real
   omega_sweep(ctx, omegas, flat, env, spec, ff);
   alpha_sweep(ctx, alphas, flat, env, spec, ff);
   const auto feedback =
@@ -338,10 +447,12 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
                      ctx.threads, "table5-7 feedback", parallel::MpiWorld{});
   report_eigenvalues(ctx, "feedback", "Toddler, feedback state machine, flat ground", feedback,
                      spec, {0.78, 0.69, 0.69, 0.36, 0.25, 0.20, 0.20, 0.01}, 23);
+  report_modes(ctx, "feedback", feedback, spec, 0.0);  // 0.78, real
   feedback_sweep(ctx, thrusts, flat, env, spec, fb);
   // One passive trajectory down the ramp for animation.json.
   const w3::Recording rec = w3::record(ramp, env, nullptr, 0.15, 0, 10, ctx.seed, 5000000);
   write_recording(ctx, ramp, rec, "Toddler, servos at zero, down the ramp (Table 5.7)", "");
+  pivot_sweep(ctx, pivots, ramp, flat, env, spec, fb, policy);
   io::Metrics& m = *ctx.metrics;
   if (!policy) {
     m.add("learned_row", 0).note = "omitted: no learned.policy file configured";
@@ -353,6 +464,7 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
   m.add("learned_row", 1).note = "learned policy from " + learned;
   report_eigenvalues(ctx, "learned", "Toddler, learned policy, flat ground", results, spec,
                      {0.74, 0.74, 0.53, 0.53, 0.43, 0.30, 0.30, 0.15, 0.07}, 24);
+  report_modes(ctx, "learned", results, spec, std::atan2(0.05, 0.74));  // 0.74 ± 0.05i
 }
 
 }  // namespace gaitlab::experiments

@@ -98,6 +98,15 @@ std::optional<analysis::ReturnMapFit> fit_and_report(RunContext& ctx, const std:
   return fit;
 }
 
+// The mode of `modes` with the largest share (its index; 0 if `modes` is empty).
+std::size_t largest_share(const std::vector<analysis::ModeShare>& modes) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < modes.size(); ++k) {
+    if (modes[k].share > modes[best].share) best = k;
+  }
+  return best;
+}
+
 }  // namespace
 
 SectionSpread section_spread(const std::vector<analysis::Trial>& sensed,
@@ -191,10 +200,7 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
   if (fit) {
     const auto modes =
         analysis::mode_shares(fit->a, analysis::component_spread(sensed_trials), {0, 3});
-    std::size_t yaw = 0;
-    for (std::size_t k = 1; k < modes.size(); ++k) {
-      if (modes[k].share > modes[yaw].share) yaw = k;
-    }
+    const std::size_t yaw = largest_share(modes);
     auto& ym = m.add(key + "_yaw_mode_eigenvalue", std::abs(modes[yaw].eigenvalue));
     ym.note = "the yaw mode: rank " + std::to_string(yaw + 1) + " of " +
               std::to_string(modes.size()) + " by modulus; yaw and yaw rate hold " +
@@ -203,6 +209,51 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
     m.add(key + "_yaw_mode_share", modes[yaw].share);
     m.add(key + "_yaw_mode_rank", static_cast<double>(yaw + 1));
   }
+}
+
+void report_modes(RunContext& ctx, const std::string& key, const std::vector<TrialResult>& results,
+                  const TrialSpec& s, double thesis_angle) {
+  const auto trials = models::walker3d::fittable_trials(results, s.skip, &TrialResult::sensed);
+  analysis::ReturnMapFit fit;
+  try {
+    fit = analysis::fit_linear_return_map(trials, models::walker3d::thesis_fit_options(s.skip));
+  } catch (const std::invalid_argument&) {
+    return;
+  }
+  const Eigen::VectorXd scale = analysis::component_spread(trials);
+  const bool toddler = scale.size() == 9;  // the 9-D section has the computer's pitch (7, 8)
+  struct Group {
+    const char* name;
+    std::vector<int> components;  // Environment::section_state's order
+  };
+  std::vector<Group> groups = {{"yaw", {0, 3}}, {"leg_pitch", {1, 2, 4, 5}}, {"roll_rate", {6}}};
+  if (toddler) groups.push_back({"body_pitch", {7, 8}});
+  io::Metrics& m = *ctx.metrics;
+  for (const auto& g : groups) {
+    const auto modes = analysis::mode_shares(fit.a, scale, g.components);
+    m.add(key + "_largest_mode_" + g.name + "_share", modes.front().share).note =
+        std::string("the share of ") + g.name +
+        " in the largest mode's eigenvector (the thesis's pipeline; each component in units of "
+        "its spread)";
+  }
+  if (!toddler) m.add(key + "_largest_mode_body_pitch_share", 0.0).note = "no body pitch (7-D)";
+  const std::complex<double> top = fit.eigenvalues[0];
+  auto& angle = m.add(key + "_largest_mode_angle", std::abs(std::arg(top)), "rad");
+  angle.note =
+      "|arg| of the largest eigenvalue: 0 for a real mode, the rotation per step of an "
+      "oscillating one";
+  if (std::isfinite(thesis_angle)) angle.thesis = thesis_angle;
+  const auto mode_of = [&](const std::string& name, const std::vector<int>& components,
+                           const std::string& what) {
+    const auto modes = analysis::mode_shares(fit.a, scale, components);
+    const std::size_t k = largest_share(modes);
+    m.add(key + "_" + name + "_mode_eigenvalue", std::abs(modes[k].eigenvalue)).note =
+        "modulus of the mode with the largest share of " + what + " (" +
+        std::to_string(static_cast<int>(std::lround(100 * modes[k].share))) + "%), rank " +
+        std::to_string(k + 1) + " of " + std::to_string(modes.size());
+  };
+  mode_of("roll_rate", {6}, "the roll rate, the gait's energy");
+  if (toddler) mode_of("body_pitch", {7, 8}, "the computer's pitch and its rate");
 }
 
 void write_recording(RunContext& ctx, const Params& p, const Recording& rec,

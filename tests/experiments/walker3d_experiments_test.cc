@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -340,12 +341,13 @@ TEST(Fig53, FeedbackTrajectoryAndThrustSweepAreWritten) {
 }
 
 TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
-  const auto m = run_experiment_quick(
-      &run_table5_7, "table5-7",
-      "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n"
-      "[learned]\npolicy = \"\"\n[alpha_sweep]\nalpha = []\n[feedback_sweep]\nalpha = []\n",
-      {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv", "eigenvalues_feedback.csv",
-       "animation.json"});
+  const auto m =
+      run_experiment_quick(&run_table5_7, "table5-7",
+                           "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n"
+                           "[learned]\npolicy = \"\"\n[alpha_sweep]\nalpha = "
+                           "[]\n[feedback_sweep]\nalpha = []\n[pivot_sweep]\ndamping = []\n",
+                           {"eigenvalues_passive.csv", "eigenvalues_feed_forward.csv",
+                            "eigenvalues_feedback.csv", "animation.json"});
   for (const char* key : {"passive_trials", "feed_forward_trials", "feedback_trials"}) {
     ASSERT_NE(m.find(key), nullptr) << key;
     EXPECT_EQ(m.find(key)->value, 3) << key;
@@ -356,7 +358,7 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   const auto one = run_experiment_quick(
       &run_table5_7, "table5-7",
       "[trials]\ntrials = 3\nduration = 6.0\nresamples = 10\n[learned]\npolicy = \"\"\n"
-      "[alpha_sweep]\nalpha = []\n[feedback_sweep]\nalpha = []\n",
+      "[alpha_sweep]\nalpha = []\n[feedback_sweep]\nalpha = []\n[pivot_sweep]\ndamping = []\n",
       {},
       /*threads=*/1);
   for (const char* key : {"passive_crossings", "feed_forward_crossings", "feedback_crossings",
@@ -403,12 +405,12 @@ SweepMeans check_sweep(const testing_support::Csv& sweep, const std::string& key
 // frequency given twice gives the same rows), the sets on their own; the best is the frequency
 // of the smallest mean true-state eigenvalue without falls, and the sets' own bests are counted.
 TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFastest) {
-  auto run = run_experiment_kept(
-      &run_table5_7, "table5-7",
-      "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
-      "[learned]\npolicy = \"\"\n"
-      "[omega_sweep]\nomega = [0.55, 0.7, 0.55]\ntrials = 5\n"
-      "replicates = 2\n[alpha_sweep]\nalpha = []\n[feedback_sweep]\nalpha = []\n");
+  auto run = run_experiment_kept(&run_table5_7, "table5-7",
+                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
+                                 "[learned]\npolicy = \"\"\n"
+                                 "[omega_sweep]\nomega = [0.55, 0.7, 0.55]\ntrials = 5\n"
+                                 "replicates = 2\n[alpha_sweep]\nalpha = "
+                                 "[]\n[feedback_sweep]\nalpha = []\n[pivot_sweep]\ndamping = []\n");
   const auto sweep = read_csv(run.dir / "omega_sweep.csv");
   std::filesystem::remove_all(run.dir);
   ASSERT_EQ(sweep.rows.size(), 6u);
@@ -438,7 +440,7 @@ TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
                                  "[learned]\npolicy = \"\"\n"
                                  "[omega_sweep]\nomega = []\n"
                                  "[alpha_sweep]\nalpha = [0.08, 0.04, 0.08]\ntrials = 5\n"
-                                 "replicates = 2\n");
+                                 "replicates = 2\n[pivot_sweep]\ndamping = []\n");
   const auto sweep = read_csv(run.dir / "alpha_sweep.csv");
   std::filesystem::remove_all(run.dir);
   ASSERT_EQ(sweep.rows.size(), 6u);
@@ -469,7 +471,7 @@ TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
                                  "[learned]\npolicy = \"\"\n"
                                  "[omega_sweep]\nomega = []\n[alpha_sweep]\nalpha = []\n"
                                  "[feedback_sweep]\nalpha = [0.08, 0.04, 0.08]\ntrials = 5\n"
-                                 "replicates = 2\n");
+                                 "replicates = 2\n[pivot_sweep]\ndamping = []\n");
   const auto sweep = read_csv(run.dir / "feedback_sweep.csv");
   std::filesystem::remove_all(run.dir);
   ASSERT_EQ(sweep.rows.size(), 6u);
@@ -488,6 +490,65 @@ TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
             static_cast<double>(steady[0] + steady[1] + steady[2]));
   EXPECT_DOUBLE_EQ(metric_value(m, "feedback_sweep_largest_eigenvalue_low"),
                    std::min(mean[0], mean[1]));
+}
+
+// The computer's pivot damping against three rows: each damping runs the rows' own trials (at
+// the calibrated robot's damping, 0, the sweep's rows are the table's), the damping acts, and
+// the metrics are what the CSV says. Each row's modes are named: the shares of the largest
+// mode's eigenvector add up to 1.
+TEST(Table57, ThePivotSweepRunsTheRowsOwnTrialsAtEachDamping) {
+  auto run = run_experiment_kept(&run_table5_7, "table5-7",
+                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
+                                 "[omega_sweep]\nomega = []\n[alpha_sweep]\nalpha = []\n"
+                                 "[feedback_sweep]\nalpha = []\n"
+                                 "[pivot_sweep]\ndamping = [0.0, 0.002]\n");
+  const auto sweep = read_csv(run.dir / "pivot_sweep.csv");
+  std::filesystem::remove_all(run.dir);
+  EXPECT_EQ(sweep.header,
+            "computer_pivot_damping,row,trials,trials_fell,largest_eigenvalue,"
+            "largest_eigenvalue_low,largest_eigenvalue_high,body_pitch_share");
+  ASSERT_EQ(sweep.rows.size(), 6u);  // 2 dampings × the passive, feedback and learned rows
+  const io::Metrics& m = run.metrics;
+  const char* rows[] = {"passive", "feedback", "learned"};
+  const double codes[] = {0, 2, 3};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& at0 = sweep.rows[k];
+    const auto& damped = sweep.rows[3 + k];
+    const std::string row = rows[k];
+    EXPECT_EQ(at0[0], 0);
+    EXPECT_EQ(damped[0], 0.002);
+    EXPECT_EQ(at0[1], codes[k]);
+    EXPECT_EQ(damped[1], codes[k]);
+    EXPECT_EQ(at0[2], 3);
+    EXPECT_EQ(at0[3], metric_value(m, row + "_trials_fell")) << row;
+    EXPECT_DOUBLE_EQ(at0[4], metric_value(m, row + "_largest_eigenvalue")) << row;
+    EXPECT_NE(damped[4], at0[4]) << row << ": the pivot's damping changed nothing";
+    EXPECT_LE(at0[5], at0[6]);  // a percentile interval (it need not hold the estimate)
+    EXPECT_GE(at0[7], 0);
+    EXPECT_LE(at0[7], 1);
+    EXPECT_DOUBLE_EQ(at0[7], metric_value(m, row + "_largest_mode_body_pitch_share")) << row;
+    double shares = 0;
+    for (const char* g : {"yaw", "leg_pitch", "roll_rate", "body_pitch"}) {
+      shares += metric_value(m, row + "_largest_mode_" + g + "_share");
+    }
+    EXPECT_NEAR(shares, 1.0, 1e-9) << row;
+    const double angle = metric_value(m, row + "_largest_mode_angle");
+    EXPECT_GE(angle, 0);
+    EXPECT_LE(angle, std::numbers::pi);
+    for (const char* mode : {"_roll_rate_mode_eigenvalue", "_body_pitch_mode_eigenvalue"}) {
+      EXPECT_LE(metric_value(m, row + mode), at0[4] + 1e-12) << row << mode;
+    }
+  }
+  double least_below = -1, most_agreeing = -1;
+  for (std::size_t d = 0; d < 2; ++d) {
+    const auto& passive = sweep.rows[3 * d];
+    const auto& feedback = sweep.rows[3 * d + 1];
+    const auto& learned = sweep.rows[3 * d + 2];
+    if (std::abs(passive[4] - 0.88) <= 0.05) most_agreeing = passive[0];
+    if (learned[4] < feedback[4] && least_below < 0) least_below = learned[0];
+  }
+  EXPECT_EQ(metric_value(m, "pivot_sweep_passive_agrees_most_damping"), most_agreeing);
+  EXPECT_EQ(metric_value(m, "pivot_sweep_learned_below_feedback_least_damping"), least_below);
 }
 
 }  // namespace

@@ -59,6 +59,21 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
                         const models::walker3d::TrialSpec& s, const std::vector<double>& thesis,
                         std::uint64_t stream);
 
+/// What moves in the modes of the thesis's pipeline fit of `results` (thesis 5.7 found the
+/// eigenvectors "difficult to interpret since they are sensitive to the units and scale of our
+/// data": each component is taken in units of its spread, analysis::mode_shares). Metrics:
+/// <key>_largest_mode_{yaw,leg_pitch,roll_rate,body_pitch}_share, the share of each group of
+/// section components in the largest mode's eigenvector (the four sum to 1; body pitch is 0 on
+/// the 7-D passive walker's section); <key>_largest_mode_angle, |arg λ| of the largest
+/// eigenvalue [rad] (0: a real, non-oscillating mode; `thesis_angle`, NaN for none, is the
+/// thesis's); and <key>_roll_rate_mode_eigenvalue and, on the 9-D section,
+/// <key>_body_pitch_mode_eigenvalue: the modulus of the mode with the largest share of the
+/// roll rate (the gait's energy, which the ankle-roll controllers act on) and of the computer's
+/// pitch (which it swings in freely from the hip, 5.1). Nothing when too few trials to fit.
+void report_modes(RunContext& ctx, const std::string& key,
+                  const std::vector<models::walker3d::TrialResult>& results,
+                  const models::walker3d::TrialSpec& s, double thesis_angle);
+
 /// Writes <prefix>trajectory.csv, <prefix>roll_filtered.csv (4th-order Butterworth, 8 Hz, zero
 /// phase, as in 4.5) and <prefix>animation.json of the recording.
 void write_recording(RunContext& ctx, const models::walker3d::Params& p,
