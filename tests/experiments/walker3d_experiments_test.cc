@@ -368,6 +368,22 @@ TEST(Table57, RowsWithoutALearnedPolicyOmitTheLearnedRow) {
   }
 }
 
+// table5-7 at 3 trials of 14 s with every sweep off but `table` ("[table]\n" + `body`), and the
+// learned row omitted unless `learned`.
+std::string one_sweep(const std::string& table, const std::string& body, bool learned = false) {
+  std::string toml = "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n";
+  if (!learned) toml += "[learned]\npolicy = \"\"\n";
+  const std::pair<std::string, std::string> sweeps[] = {{"omega_sweep", "omega"},
+                                                        {"alpha_sweep", "alpha"},
+                                                        {"feedback_sweep", "alpha"},
+                                                        {"pivot_sweep", "damping"}};
+  for (const auto& [name, key] : sweeps) {
+    toml.append("[").append(name).append("]\n");
+    toml.append(name == table ? body : key + " = []\n");
+  }
+  return toml;
+}
+
 // A sweep's CSV (omega_sweep.csv, alpha_sweep.csv) of 2 sets × 3 values, the third value the
 // first again: checks its columns and that within a set a value given twice gives the same rows
 // (every value runs on the same trials); returns per value the mean over the sets of column
@@ -405,12 +421,9 @@ SweepMeans check_sweep(const testing_support::Csv& sweep, const std::string& key
 // frequency given twice gives the same rows), the sets on their own; the best is the frequency
 // of the smallest mean true-state eigenvalue without falls, and the sets' own bests are counted.
 TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFastest) {
-  auto run = run_experiment_kept(&run_table5_7, "table5-7",
-                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
-                                 "[learned]\npolicy = \"\"\n"
-                                 "[omega_sweep]\nomega = [0.55, 0.7, 0.55]\ntrials = 5\n"
-                                 "replicates = 2\n[alpha_sweep]\nalpha = "
-                                 "[]\n[feedback_sweep]\nalpha = []\n[pivot_sweep]\ndamping = []\n");
+  auto run = run_experiment_kept(
+      &run_table5_7, "table5-7",
+      one_sweep("omega_sweep", "omega = [0.55, 0.7, 0.55]\ntrials = 5\nreplicates = 2\n"));
   const auto sweep = read_csv(run.dir / "omega_sweep.csv");
   std::filesystem::remove_all(run.dir);
   ASSERT_EQ(sweep.rows.size(), 6u);
@@ -435,12 +448,9 @@ TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFaste
 // frequency sweep; the closest gain is the one whose mean pipeline eigenvalue is nearest the
 // thesis's 0.80 without falls, and the sweep's range of that eigenvalue is reported.
 TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
-  auto run = run_experiment_kept(&run_table5_7, "table5-7",
-                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
-                                 "[learned]\npolicy = \"\"\n"
-                                 "[omega_sweep]\nomega = []\n"
-                                 "[alpha_sweep]\nalpha = [0.08, 0.04, 0.08]\ntrials = 5\n"
-                                 "replicates = 2\n[pivot_sweep]\ndamping = []\n");
+  auto run = run_experiment_kept(
+      &run_table5_7, "table5-7",
+      one_sweep("alpha_sweep", "alpha = [0.08, 0.04, 0.08]\ntrials = 5\nreplicates = 2\n"));
   const auto sweep = read_csv(run.dir / "alpha_sweep.csv");
   std::filesystem::remove_all(run.dir);
   ASSERT_EQ(sweep.rows.size(), 6u);
@@ -466,12 +476,9 @@ TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
 // The feedback machine's thrust sweep: the same sharing of trials; the fewest falls over the
 // sets are found, their share reported, and the thrusts at which nothing fell counted.
 TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
-  auto run = run_experiment_kept(&run_table5_7, "table5-7",
-                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
-                                 "[learned]\npolicy = \"\"\n"
-                                 "[omega_sweep]\nomega = []\n[alpha_sweep]\nalpha = []\n"
-                                 "[feedback_sweep]\nalpha = [0.08, 0.04, 0.08]\ntrials = 5\n"
-                                 "replicates = 2\n[pivot_sweep]\ndamping = []\n");
+  auto run = run_experiment_kept(
+      &run_table5_7, "table5-7",
+      one_sweep("feedback_sweep", "alpha = [0.08, 0.04, 0.08]\ntrials = 5\nreplicates = 2\n"));
   const auto sweep = read_csv(run.dir / "feedback_sweep.csv");
   std::filesystem::remove_all(run.dir);
   ASSERT_EQ(sweep.rows.size(), 6u);
@@ -497,11 +504,9 @@ TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
 // the metrics are what the CSV says. Each row's modes are named: the shares of the largest
 // mode's eigenvector add up to 1.
 TEST(Table57, ThePivotSweepRunsTheRowsOwnTrialsAtEachDamping) {
-  auto run = run_experiment_kept(&run_table5_7, "table5-7",
-                                 "[trials]\ntrials = 3\nduration = 14.0\nresamples = 10\n"
-                                 "[omega_sweep]\nomega = []\n[alpha_sweep]\nalpha = []\n"
-                                 "[feedback_sweep]\nalpha = []\n"
-                                 "[pivot_sweep]\ndamping = [0.0, 0.002]\n");
+  auto run =
+      run_experiment_kept(&run_table5_7, "table5-7",
+                          one_sweep("pivot_sweep", "damping = [0.0, 0.002]\n", /*learned=*/true));
   const auto sweep = read_csv(run.dir / "pivot_sweep.csv");
   std::filesystem::remove_all(run.dir);
   EXPECT_EQ(sweep.header,

@@ -1,5 +1,6 @@
 """Table 5.7: return-map eigenvalue moduli with 95% bootstrap intervals, per controller; beside
-it, table5-7-omega.png: the feed-forward oscillator against its frequency ([omega_sweep])."""
+it, table5-7-omega.png: the feed-forward oscillator against its frequency ([omega_sweep]), and
+table5-7-pivot.png: three rows against the computer's pivot damping ([pivot_sweep])."""
 
 from ._source import plt
 from ._walker3d import eigenvalue_bars, true_state_markers
@@ -29,6 +30,8 @@ def draw(src):
     src.save(fig, "table5-7.png")
     if src.has("omega_sweep.csv"):
         draw_omega_sweep(src)
+    if src.has("pivot_sweep.csv"):
+        draw_pivot_sweep(src)
 
 
 def draw_omega_sweep(src):
@@ -55,3 +58,31 @@ def draw_omega_sweep(src):
     ax.legend(fontsize=8)
     src.save(fig, "table5-7-omega.png")
 
+
+
+def draw_pivot_sweep(src):
+    """The passive, feedback and learned rows' largest eigenvalue (the thesis's pipeline, with
+    its 95% interval) against the damping at the computer's pivot (pivot_sweep.csv), each beside
+    the thesis's value; the damping axis is linear up to 1e-4 N m s/rad and logarithmic above."""
+    t = src.csv("pivot_sweep.csv")
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    rows = ((0, "passive (ramp)", "tab:blue", 0.88), (2, "feedback", "tab:green", 0.78),
+            (3, "learned", "tab:red", 0.74))
+    for code, label, color, thesis in rows:
+        pts = sorted((d, e, lo, hi) for d, r, e, lo, hi in zip(
+            t["computer_pivot_damping"], t["row"], t["largest_eigenvalue"],
+            t["largest_eigenvalue_low"], t["largest_eigenvalue_high"]) if r == code)
+        if not pts:
+            continue
+        x = [p[0] for p in pts]
+        y = [p[1] for p in pts]
+        err = [[p[1] - p[2] for p in pts], [p[3] - p[1] for p in pts]]
+        ax.errorbar(x, y, yerr=err, fmt="o-", color=color, capsize=3, label=label)
+        ax.axhline(thesis, color=color, ls=":", lw=0.8)
+    ax.set_xscale("symlog", linthresh=1e-4)
+    ax.set_xlabel("damping at the computer's pivot [N m s/rad] (calibrated robot: 0)")
+    ax.set_ylabel("largest |eigenvalue|, thesis's pipeline")
+    ax.set_title("Table 5.7's rows against the computer's pivot damping\n"
+                 "(dotted: the thesis's 0.88, 0.78, 0.74)")
+    ax.legend(fontsize=8)
+    src.save(fig, "table5-7-pivot.png")
