@@ -80,6 +80,7 @@ def draw_pivot_sweep(src):
         ax.errorbar(x, y, yerr=err, fmt="o-", color=color, capsize=3, label=label)
         ax.axhline(thesis, color=color, ls=":", lw=0.8)
     ax.set_xscale("symlog", linthresh=1e-4)
+    ax.set_xlim(left=0)
     ax.set_xlabel("damping at the computer's pivot [N m s/rad] (calibrated robot: 0)")
     ax.set_ylabel("largest |eigenvalue|, thesis's pipeline")
     ax.set_title("Table 5.7's rows against the computer's pivot damping\n"
