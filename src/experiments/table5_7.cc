@@ -430,24 +430,26 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
 
   const auto passive = w3::run_trials(ramp, env, spec, w3::servos_at_zero, ctx.seed, 1000000,
                                       ctx.threads, "table5-7 passive", parallel::MpiWorld{});
-  report_eigenvalues(ctx, "passive", "Toddler, servos at zero, down the ramp", passive, spec,
-                     {0.88, 0.88, 0.75, 0.66, 0.66, 0.54, 0.36, 0.32, 0.32}, 21);
-  report_modes(ctx, "passive", passive, spec, std::atan2(0.01, 0.88));  // 0.88 ± 0.01i
+  const auto passive_fit =
+      report_eigenvalues(ctx, "passive", "Toddler, servos at zero, down the ramp", passive, spec,
+                         {0.88, 0.88, 0.75, 0.66, 0.66, 0.54, 0.36, 0.32, 0.32}, 21);
+  report_modes(ctx, "passive", passive_fit, std::atan2(0.01, 0.88));  // 0.88 ± 0.01i
   const auto feed_forward =
       w3::run_trials(flat, env, spec, make<control::FeedForwardController>(ff), ctx.seed, 2000000,
                      ctx.threads, "table5-7 feed-forward", parallel::MpiWorld{});
-  report_eigenvalues(ctx, "feed_forward", "Toddler, feed-forward oscillator, flat ground",
-                     feed_forward, spec, {0.80, 0.60, 0.49, 0.49, 0.36, 0.25, 0.20, 0.20, 0.01},
-                     22);
-  report_modes(ctx, "feed_forward", feed_forward, spec, 0.0);  // 0.80, real
+  const auto feed_forward_fit = report_eigenvalues(
+      ctx, "feed_forward", "Toddler, feed-forward oscillator, flat ground", feed_forward, spec,
+      {0.80, 0.60, 0.49, 0.49, 0.36, 0.25, 0.20, 0.20, 0.01}, 22);
+  report_modes(ctx, "feed_forward", feed_forward_fit, 0.0);  // 0.80, real
   omega_sweep(ctx, omegas, flat, env, spec, ff);
   alpha_sweep(ctx, alphas, flat, env, spec, ff);
   const auto feedback =
       w3::run_trials(flat, env, spec, make<control::FeedbackController>(fb), ctx.seed, 3000000,
                      ctx.threads, "table5-7 feedback", parallel::MpiWorld{});
-  report_eigenvalues(ctx, "feedback", "Toddler, feedback state machine, flat ground", feedback,
-                     spec, {0.78, 0.69, 0.69, 0.36, 0.25, 0.20, 0.20, 0.01}, 23);
-  report_modes(ctx, "feedback", feedback, spec, 0.0);  // 0.78, real
+  const auto feedback_fit =
+      report_eigenvalues(ctx, "feedback", "Toddler, feedback state machine, flat ground", feedback,
+                         spec, {0.78, 0.69, 0.69, 0.36, 0.25, 0.20, 0.20, 0.01}, 23);
+  report_modes(ctx, "feedback", feedback_fit, 0.0);  // 0.78, real
   feedback_sweep(ctx, thrusts, flat, env, spec, fb);
   // One passive trajectory down the ramp for animation.json.
   const w3::Recording rec = w3::record(ramp, env, nullptr, 0.15, 0, 10, ctx.seed, 5000000);
@@ -462,9 +464,10 @@ void run_table5_7(io::Config& config, RunContext& ctx) {
       w3::run_trials(flat, env, spec, make<w3::ToddlerPolicyController>(*policy), ctx.seed, 4000000,
                      ctx.threads, "table5-7 learned", parallel::MpiWorld{});
   m.add("learned_row", 1).note = "learned policy from " + learned;
-  report_eigenvalues(ctx, "learned", "Toddler, learned policy, flat ground", results, spec,
-                     {0.74, 0.74, 0.53, 0.53, 0.43, 0.30, 0.30, 0.15, 0.07}, 24);
-  report_modes(ctx, "learned", results, spec, std::atan2(0.05, 0.74));  // 0.74 ± 0.05i
+  const auto learned_fit =
+      report_eigenvalues(ctx, "learned", "Toddler, learned policy, flat ground", results, spec,
+                         {0.74, 0.74, 0.53, 0.53, 0.43, 0.30, 0.30, 0.15, 0.07}, 24);
+  report_modes(ctx, "learned", learned_fit, std::atan2(0.05, 0.74));  // 0.74 ± 0.05i
 }
 
 }  // namespace gaitlab::experiments

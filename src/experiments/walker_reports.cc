@@ -151,9 +151,11 @@ TrialsSummary summarize_trials(const std::vector<TrialResult>& results, int skip
   return out;
 }
 
-void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,
-                        const std::vector<TrialResult>& results, const TrialSpec& s,
-                        const std::vector<double>& thesis, std::uint64_t stream) {
+std::optional<PipelineFit> report_eigenvalues(RunContext& ctx, const std::string& key,
+                                              const std::string& what,
+                                              const std::vector<TrialResult>& results,
+                                              const TrialSpec& s, const std::vector<double>& thesis,
+                                              std::uint64_t stream) {
   int fell = 0, crossings = 0, sensed = 0;
   for (const auto& r : results) {
     fell += r.fell ? 1 : 0;
@@ -197,30 +199,25 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
   // component's spread) has the largest share in yaw and yaw rate.
   fit_and_report(ctx, key + "_no_yaw", without_yaw(sensed_trials), thesis_way, s, seed,
                  "the thesis's pipeline without yaw and yaw rate", std::nan(""));
-  if (fit) {
-    const auto modes =
-        analysis::mode_shares(fit->a, analysis::component_spread(sensed_trials), {0, 3});
-    const std::size_t yaw = largest_share(modes);
-    auto& ym = m.add(key + "_yaw_mode_eigenvalue", std::abs(modes[yaw].eigenvalue));
-    ym.note = "the yaw mode: rank " + std::to_string(yaw + 1) + " of " +
-              std::to_string(modes.size()) + " by modulus; yaw and yaw rate hold " +
-              std::to_string(static_cast<int>(std::lround(100 * modes[yaw].share))) +
-              "% of its eigenvector (each component in units of its spread)";
-    m.add(key + "_yaw_mode_share", modes[yaw].share);
-    m.add(key + "_yaw_mode_rank", static_cast<double>(yaw + 1));
-  }
+  if (!fit) return std::nullopt;
+  PipelineFit pipeline{*fit, analysis::component_spread(sensed_trials)};
+  const auto modes = analysis::mode_shares(pipeline.fit.a, pipeline.scale, {0, 3});
+  const std::size_t yaw = largest_share(modes);
+  auto& ym = m.add(key + "_yaw_mode_eigenvalue", std::abs(modes[yaw].eigenvalue));
+  ym.note = "the yaw mode: rank " + std::to_string(yaw + 1) + " of " +
+            std::to_string(modes.size()) + " by modulus; yaw and yaw rate hold " +
+            std::to_string(static_cast<int>(std::lround(100 * modes[yaw].share))) +
+            "% of its eigenvector (each component in units of its spread)";
+  m.add(key + "_yaw_mode_share", modes[yaw].share);
+  m.add(key + "_yaw_mode_rank", static_cast<double>(yaw + 1));
+  return pipeline;
 }
 
-void report_modes(RunContext& ctx, const std::string& key, const std::vector<TrialResult>& results,
-                  const TrialSpec& s, double thesis_angle) {
-  const auto trials = models::walker3d::fittable_trials(results, s.skip, &TrialResult::sensed);
-  analysis::ReturnMapFit fit;
-  try {
-    fit = analysis::fit_linear_return_map(trials, models::walker3d::thesis_fit_options(s.skip));
-  } catch (const std::invalid_argument&) {
-    return;
-  }
-  const Eigen::VectorXd scale = analysis::component_spread(trials);
+void report_modes(RunContext& ctx, const std::string& key,
+                  const std::optional<PipelineFit>& pipeline, double thesis_angle) {
+  if (!pipeline) return;
+  const analysis::ReturnMapFit& fit = pipeline->fit;
+  const Eigen::VectorXd& scale = pipeline->scale;
   const bool toddler = scale.size() == 9;  // the 9-D section has the computer's pitch (7, 8)
   struct Group {
     const char* name;

@@ -384,6 +384,19 @@ std::string one_sweep(const std::string& table, const std::string& body, bool le
   return toml;
 }
 
+// table5-7 run with one_sweep(table, body, learned): the sweep's <table>.csv and the metrics
+// (the run's folder removed).
+struct SweepRun {
+  testing_support::Csv sweep;
+  io::Metrics metrics;
+};
+SweepRun run_one_sweep(const std::string& table, const std::string& body, bool learned = false) {
+  auto run = run_experiment_kept(&run_table5_7, "table5-7", one_sweep(table, body, learned));
+  SweepRun out{read_csv(run.dir / (table + ".csv")), std::move(run.metrics)};
+  std::filesystem::remove_all(run.dir);
+  return out;
+}
+
 // A sweep's CSV (omega_sweep.csv, alpha_sweep.csv) of 2 sets × 3 values, the third value the
 // first again: checks its columns and that within a set a value given twice gives the same rows
 // (every value runs on the same trials); returns per value the mean over the sets of column
@@ -421,11 +434,8 @@ SweepMeans check_sweep(const testing_support::Csv& sweep, const std::string& key
 // frequency given twice gives the same rows), the sets on their own; the best is the frequency
 // of the smallest mean true-state eigenvalue without falls, and the sets' own bests are counted.
 TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFastest) {
-  auto run = run_experiment_kept(
-      &run_table5_7, "table5-7",
-      one_sweep("omega_sweep", "omega = [0.55, 0.7, 0.55]\ntrials = 5\nreplicates = 2\n"));
-  const auto sweep = read_csv(run.dir / "omega_sweep.csv");
-  std::filesystem::remove_all(run.dir);
+  const auto [sweep, m] =
+      run_one_sweep("omega_sweep", "omega = [0.55, 0.7, 0.55]\ntrials = 5\nreplicates = 2\n");
   ASSERT_EQ(sweep.rows.size(), 6u);
   EXPECT_NE(sweep.rows[3][6], sweep.rows[0][6]);  // the second set has trials of its own
   // The best: the smallest mean over the sets, among frequencies with no fall in any.
@@ -434,7 +444,6 @@ TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFaste
   for (int i = 0; i < 3; ++i) {
     if (steady[i] && (best < 0 || mean[i] < mean[best])) best = i;
   }
-  const io::Metrics& m = run.metrics;
   ASSERT_GE(best, 0);
   EXPECT_EQ(metric_value(m, "omega_sweep_best_omega"), sweep.rows[best][0]);
   EXPECT_DOUBLE_EQ(metric_value(m, "omega_sweep_best_true_state_largest_eigenvalue"), mean[best]);
@@ -448,11 +457,8 @@ TEST(Table57, TheOscillatorSweepRunsEachFrequencyOnTheSameTrialsAndPicksTheFaste
 // frequency sweep; the closest gain is the one whose mean pipeline eigenvalue is nearest the
 // thesis's 0.80 without falls, and the sweep's range of that eigenvalue is reported.
 TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
-  auto run = run_experiment_kept(
-      &run_table5_7, "table5-7",
-      one_sweep("alpha_sweep", "alpha = [0.08, 0.04, 0.08]\ntrials = 5\nreplicates = 2\n"));
-  const auto sweep = read_csv(run.dir / "alpha_sweep.csv");
-  std::filesystem::remove_all(run.dir);
+  const auto [sweep, m] =
+      run_one_sweep("alpha_sweep", "alpha = [0.08, 0.04, 0.08]\ntrials = 5\nreplicates = 2\n");
   ASSERT_EQ(sweep.rows.size(), 6u);
   EXPECT_NE(sweep.rows[1][4], sweep.rows[0][4]);  // α changes the gait's crossings
   const auto [mean, steady] = check_sweep(sweep, "alpha", 5);
@@ -462,7 +468,6 @@ TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
       closest = i;
     }
   }
-  const io::Metrics& m = run.metrics;
   ASSERT_GE(closest, 0);
   EXPECT_EQ(metric_value(m, "alpha_sweep_closest_alpha"), sweep.rows[closest][0]);
   EXPECT_DOUBLE_EQ(metric_value(m, "alpha_sweep_closest_largest_eigenvalue"), mean[closest]);
@@ -476,11 +481,8 @@ TEST(Table57, TheGainSweepPicksTheGainClosestToTheThesissEigenvalue) {
 // The feedback machine's thrust sweep: the same sharing of trials; the fewest falls over the
 // sets are found, their share reported, and the thrusts at which nothing fell counted.
 TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
-  auto run = run_experiment_kept(
-      &run_table5_7, "table5-7",
-      one_sweep("feedback_sweep", "alpha = [0.08, 0.04, 0.08]\ntrials = 5\nreplicates = 2\n"));
-  const auto sweep = read_csv(run.dir / "feedback_sweep.csv");
-  std::filesystem::remove_all(run.dir);
+  const auto [sweep, m] =
+      run_one_sweep("feedback_sweep", "alpha = [0.08, 0.04, 0.08]\ntrials = 5\nreplicates = 2\n");
   ASSERT_EQ(sweep.rows.size(), 6u);
   const auto [mean, steady] = check_sweep(sweep, "alpha", 5);
   std::vector<double> fell(3, 0.0);
@@ -489,7 +491,6 @@ TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
   for (std::size_t i = 1; i < 3; ++i) {
     if (fell[i] < fell[fewest]) fewest = i;
   }
-  const io::Metrics& m = run.metrics;
   EXPECT_EQ(metric_value(m, "feedback_sweep_fewest_falls_alpha"), sweep.rows[fewest][0]);
   EXPECT_DOUBLE_EQ(metric_value(m, "feedback_sweep_fewest_falls_share"), fell[fewest] / 10);
   EXPECT_DOUBLE_EQ(metric_value(m, "feedback_sweep_fewest_falls_largest_eigenvalue"), mean[fewest]);
@@ -504,16 +505,12 @@ TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
 // the metrics are what the CSV says. Each row's modes are named: the shares of the largest
 // mode's eigenvector add up to 1.
 TEST(Table57, ThePivotSweepRunsTheRowsOwnTrialsAtEachDamping) {
-  auto run =
-      run_experiment_kept(&run_table5_7, "table5-7",
-                          one_sweep("pivot_sweep", "damping = [0.0, 0.002]\n", /*learned=*/true));
-  const auto sweep = read_csv(run.dir / "pivot_sweep.csv");
-  std::filesystem::remove_all(run.dir);
+  const auto [sweep, m] =
+      run_one_sweep("pivot_sweep", "damping = [0.0, 0.002]\n", /*learned=*/true);
   EXPECT_EQ(sweep.header,
             "computer_pivot_damping,row,trials,trials_fell,largest_eigenvalue,"
             "largest_eigenvalue_low,largest_eigenvalue_high,body_pitch_share");
   ASSERT_EQ(sweep.rows.size(), 6u);  // 2 dampings × the passive, feedback and learned rows
-  const io::Metrics& m = run.metrics;
   const char* rows[] = {"passive", "feedback", "learned"};
   const double codes[] = {0, 2, 3};
   for (std::size_t k = 0; k < 3; ++k) {

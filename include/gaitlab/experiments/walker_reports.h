@@ -5,11 +5,13 @@
 /// Each writes CSV/JSON through ctx.writer and its numbers into ctx.metrics.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "gaitlab/analysis/fit_return_map.h"
 #include "gaitlab/experiments/experiment.h"
 #include "gaitlab/models/toddler/recording.h"
 #include "gaitlab/models/toddler/stability_trials.h"
@@ -51,15 +53,23 @@ struct TrialsSummary {
 /// The TrialsSummary of `results`, the first `skip` crossings of each left out of the fits.
 TrialsSummary summarize_trials(const std::vector<models::walker3d::TrialResult>& results, int skip);
 
+/// The thesis's pipeline fit of a set of trials (thesis_fit_options, on all trials) and each
+/// section component's spread over them, the units its modes are read in.
+struct PipelineFit {
+  analysis::ReturnMapFit fit;
+  Eigen::VectorXd scale;  // analysis::component_spread of the fitted trials
+};
+
 /// Fits the return map of `results` with bootstrap intervals (thesis 4.5); writes
 /// eigenvalues_<key>.csv and the metrics <key>_*. `thesis` are the thesis's eigenvalue moduli
-/// (largest first); `stream` seeds the bootstrap.
-void report_eigenvalues(RunContext& ctx, const std::string& key, const std::string& what,
-                        const std::vector<models::walker3d::TrialResult>& results,
-                        const models::walker3d::TrialSpec& s, const std::vector<double>& thesis,
-                        std::uint64_t stream);
+/// (largest first); `stream` seeds the bootstrap. Returns the pipeline's fit, or nothing when
+/// there are too few crossings to fit.
+std::optional<PipelineFit> report_eigenvalues(
+    RunContext& ctx, const std::string& key, const std::string& what,
+    const std::vector<models::walker3d::TrialResult>& results, const models::walker3d::TrialSpec& s,
+    const std::vector<double>& thesis, std::uint64_t stream);
 
-/// What moves in the modes of the thesis's pipeline fit of `results` (thesis 5.7 found the
+/// What moves in the modes of `pipeline`, report_eigenvalues's fit (thesis 5.7 found the
 /// eigenvectors "difficult to interpret since they are sensitive to the units and scale of our
 /// data": each component is taken in units of its spread, analysis::mode_shares). Metrics:
 /// <key>_largest_mode_{yaw,leg_pitch,roll_rate,body_pitch}_share, the share of each group of
@@ -69,10 +79,9 @@ void report_eigenvalues(RunContext& ctx, const std::string& key, const std::stri
 /// thesis's); and <key>_roll_rate_mode_eigenvalue and, on the 9-D section,
 /// <key>_body_pitch_mode_eigenvalue: the modulus of the mode with the largest share of the
 /// roll rate (the gait's energy, which the ankle-roll controllers act on) and of the computer's
-/// pitch (which it swings in freely from the hip, 5.1). Nothing when too few trials to fit.
+/// pitch (which it swings in freely from the hip, 5.1). Nothing when there is no fit.
 void report_modes(RunContext& ctx, const std::string& key,
-                  const std::vector<models::walker3d::TrialResult>& results,
-                  const models::walker3d::TrialSpec& s, double thesis_angle);
+                  const std::optional<PipelineFit>& pipeline, double thesis_angle);
 
 /// Writes <prefix>trajectory.csv, <prefix>roll_filtered.csv (4th-order Butterworth, 8 Hz, zero
 /// phase, as in 4.5) and <prefix>animation.json of the recording.
