@@ -175,6 +175,8 @@ Target read_target(io::Config& t, const std::string& key, Target d) {
 struct LossTargets {
   Target passive_eigenvalue{0.88, 0.05};  // largest, passive down passive_slope (4.5, 5.7)
   double feedback_falls = 0.05;           // the thesis's gains stable: >= 38 of 40 walk on (5.3.2)
+  double feedback_falls_scale = 0.05;     // the failed share's excess is scaled by this in the
+                                          // cost (the committed fit: the allowance itself)
   double stand_roll = 0.03;               // released at rest below 1.25φ it comes to a stand (4.5)
   double walk_roll = 0.06;                // from 2φ it walks (4.5)
 };
@@ -267,14 +269,17 @@ LossMeasures measure_losses(const w3::Params& robot, const w3::EnvironmentOption
 }
 
 // Stage 2's cost: the eigenvalue's and the gait's scaled squared residuals, the feedback
-// controller's failed trials beyond those allowed (in units of the allowance), 4 for each wrong
-// outcome from rest, 100 for an eigenvalue that cannot be fitted or a gait that does not walk.
+// controller's failed trials beyond those allowed (in units of feedback_falls_scale), 4 for each
+// wrong outcome from rest, 100 for an eigenvalue that cannot be fitted or a gait that does not
+// walk.
 double loss_cost(const LossMeasures& m, const Targets& g, const LossTargets& t) {
   double c = std::isfinite(m.passive_eigenvalue)
                  ? squared(m.passive_eigenvalue, t.passive_eigenvalue)
                  : 100;
   const double fell = m.feedback_trials ? double(m.feedback_failed) / m.feedback_trials : 1;
-  if (fell > t.feedback_falls) c += std::pow((fell - t.feedback_falls) / t.feedback_falls, 2);
+  if (fell > t.feedback_falls) {
+    c += std::pow((fell - t.feedback_falls) / t.feedback_falls_scale, 2);
+  }
   c += (m.stands ? 0 : 4) + (m.walks ? 0 : 4);
   return c + gait_cost(m.gait, g);
 }
@@ -392,6 +397,8 @@ void run_toddler_calibrate(io::Config& config, RunContext& ctx) {
       read_target(target_table, "passive_eigenvalue", loss_targets.passive_eigenvalue);
   loss_targets.feedback_falls =
       target_table.number("feedback_falls", loss_targets.feedback_falls, io::Range::open(0, 1));
+  loss_targets.feedback_falls_scale = target_table.number(
+      "feedback_falls_scale", loss_targets.feedback_falls, io::Range::open(0, 1));
   loss_targets.stand_roll =
       target_table.number("stand_roll", loss_targets.stand_roll, io::Range::open(0, 0.5));
   loss_targets.walk_roll = target_table.number("walk_roll", loss_targets.walk_roll,
