@@ -1,6 +1,7 @@
 // toddler-calibrate end to end through the `gaitlab` program: a small fit lowers each stage's
 // cost, writes a [walker] table that the walker reader accepts, and resumes from a stopped run to
 // the uninterrupted result at another thread count.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -94,7 +95,17 @@ TEST(ToddlerCalibrate, EachStageLowersItsCostAndAStoppedFitResumesToTheWholeRun)
   EXPECT_NEAR(p.total_mass(), gaitlab::models::walker3d::toddler().total_mass(), 1e-5);
   EXPECT_NEAR(p.leg_mass, metric(out, "fitted_leg_mass"), 1e-5);
   EXPECT_NEAR(p.tipping_roll(), metric(out, "psi"), 1e-5);
-  EXPECT_NEAR(p.servo_kd, metric(out, "fitted_servo_kd"), 1e-5);
+  // Every loss stage 2 fits is in the table (written to 6 significant figures).
+  using Params = gaitlab::models::walker3d::Params;
+  const std::pair<const char*, double Params::*> losses[] = {
+      {"servo_kd", &Params::servo_kd},
+      {"rolling_friction", &Params::rolling_friction},
+      {"hip_damping", &Params::hip_damping},
+      {"sole_time_constant", &Params::sole_time_constant}};
+  for (const auto& [name, field] : losses) {
+    const double fitted = metric(out, std::string("fitted_") + name);
+    EXPECT_NEAR(p.*field, fitted, 5e-6 * std::abs(fitted) + 1e-12) << name;
+  }
   EXPECT_EQ(p.contact_condim, 6);  // stage 2 fits rolling friction, which acts with condim 6
   // The configured ranges hold the fit.
   EXPECT_GE(p.frontal_radius, 0.33);
@@ -155,6 +166,42 @@ TEST(ToddlerCalibrate, AFitStoppedBetweenItsSearchesStopsThere) {
   EXPECT_TRUE(fs::exists(out.string() + ".checkpoint/stage1.json"));
   EXPECT_FALSE(fs::exists(out.string() + ".checkpoint/stage1-restart1.json"));
   EXPECT_FALSE(fs::exists(out / "metrics.json"));
+}
+
+// targets.feedback_falls_scale scales the feedback controller's failed share in stage 2's cost:
+// one fit of one evaluation a stage, at two scales, measures the same robot, and the two costs
+// differ by that term alone, ((failed share − allowance) / scale)².
+TEST(ToddlerCalibrate, TheFeedbackFallsScaleScalesTheirTermOfTheCost) {
+  const auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  std::string text = replaced(kConfig, "evaluations = 14", "evaluations = 1");
+  text = replaced(text, "restarts = 1", "restarts = 0");
+  text = replaced(text, "evaluations = 9", "evaluations = 1");
+  text = replaced(text, "profile_points = 2", "profile_points = 0");
+  // The gait and the trials shortened (the cost's other terms only need to be the same twice).
+  text = replaced(text, "duration = 6.0\nwindow = 3.0\ninitial_rolls = [0.1, 0.14]",
+                  "duration = 5.0\nwindow = 2.5\ninitial_rolls = [0.12]");
+  text =
+      replaced(text, "duration = 5.0\nrest_duration = 6.0", "duration = 3.0\nrest_duration = 5.5");
+  const double scales[] = {0.05, 0.5};
+  double cost[2], share[2];
+  for (int k = 0; k < 2; ++k) {
+    TempDir dir;
+    const fs::path out = dir.path() / "run";
+    const std::string config =
+        text + "[targets]\nfeedback_falls_scale = " + std::to_string(scales[k]) + "\n";
+    const auto r = run(write(dir, "c.toml", config), out, "--threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    cost[k] = metric(out, "stage2_final_cost");
+    share[k] = metric(out, "feedback_trials_failed") / 3;  // of stage2.trials
+  }
+  EXPECT_EQ(share[0], share[1]);
+  const double allowed = 0.05;  // targets.feedback_falls
+  ASSERT_GT(share[0], allowed) << "no failed trial beyond the allowance: the scale has no term";
+  const auto term = [&](double scale) { return std::pow((share[0] - allowed) / scale, 2); };
+  EXPECT_NEAR(cost[0] - cost[1], term(scales[0]) - term(scales[1]), 1e-9 * cost[0]);
 }
 
 // A range must hold the start robot's value and be valid robots at its ends: the run refuses

@@ -2,8 +2,10 @@
 // animation.json holds the robot, and the numbers are in the expected places.
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -505,8 +507,11 @@ TEST(Table57, TheFeedbackSweepFindsTheThrustWithTheFewestFalls) {
 // the metrics are what the CSV says. Each row's modes are named: the shares of the largest
 // mode's eigenvector add up to 1.
 TEST(Table57, ThePivotSweepRunsTheRowsOwnTrialsAtEachDamping) {
-  const auto [sweep, m] =
-      run_one_sweep("pivot_sweep", "damping = [0.0, 0.002]\n", /*learned=*/true);
+  // The calibrated robot's damping, the table's own rows, and a larger one.
+  const double calibrated = models::walker3d::toddler().computer_pivot_damping;  // [N m s/rad]
+  std::ostringstream body;
+  body << std::setprecision(17) << "damping = [" << calibrated << ", 0.002]\n";
+  const auto [sweep, m] = run_one_sweep("pivot_sweep", body.str(), /*learned=*/true);
   EXPECT_EQ(sweep.header,
             "computer_pivot_damping,row,trials,trials_fell,largest_eigenvalue,"
             "largest_eigenvalue_low,largest_eigenvalue_high,body_pitch_share");
@@ -514,21 +519,21 @@ TEST(Table57, ThePivotSweepRunsTheRowsOwnTrialsAtEachDamping) {
   const char* rows[] = {"passive", "feedback", "learned"};
   const double codes[] = {0, 2, 3};
   for (std::size_t k = 0; k < 3; ++k) {
-    const auto& at0 = sweep.rows[k];
+    const auto& own = sweep.rows[k];
     const auto& damped = sweep.rows[3 + k];
     const std::string row = rows[k];
-    EXPECT_EQ(at0[0], 0);
+    EXPECT_NEAR(own[0], calibrated, 1e-12);
     EXPECT_EQ(damped[0], 0.002);
-    EXPECT_EQ(at0[1], codes[k]);
+    EXPECT_EQ(own[1], codes[k]);
     EXPECT_EQ(damped[1], codes[k]);
-    EXPECT_EQ(at0[2], 3);
-    EXPECT_EQ(at0[3], metric_value(m, row + "_trials_fell")) << row;
-    EXPECT_DOUBLE_EQ(at0[4], metric_value(m, row + "_largest_eigenvalue")) << row;
-    EXPECT_NE(damped[4], at0[4]) << row << ": the pivot's damping changed nothing";
-    EXPECT_LE(at0[5], at0[6]);  // a percentile interval (it need not hold the estimate)
-    EXPECT_GE(at0[7], 0);
-    EXPECT_LE(at0[7], 1);
-    EXPECT_DOUBLE_EQ(at0[7], metric_value(m, row + "_largest_mode_body_pitch_share")) << row;
+    EXPECT_EQ(own[2], 3);
+    EXPECT_EQ(own[3], metric_value(m, row + "_trials_fell")) << row;
+    EXPECT_DOUBLE_EQ(own[4], metric_value(m, row + "_largest_eigenvalue")) << row;
+    EXPECT_NE(damped[4], own[4]) << row << ": the pivot's damping changed nothing";
+    EXPECT_LE(own[5], own[6]);  // a percentile interval (it need not hold the estimate)
+    EXPECT_GE(own[7], 0);
+    EXPECT_LE(own[7], 1);
+    EXPECT_DOUBLE_EQ(own[7], metric_value(m, row + "_largest_mode_body_pitch_share")) << row;
     double shares = 0;
     for (const char* g : {"yaw", "leg_pitch", "roll_rate", "body_pitch"}) {
       shares += metric_value(m, row + "_largest_mode_" + g + "_share");
@@ -538,7 +543,7 @@ TEST(Table57, ThePivotSweepRunsTheRowsOwnTrialsAtEachDamping) {
     EXPECT_GE(angle, 0);
     EXPECT_LE(angle, std::numbers::pi);
     for (const char* mode : {"_roll_rate_mode_eigenvalue", "_body_pitch_mode_eigenvalue"}) {
-      EXPECT_LE(metric_value(m, row + mode), at0[4] + 1e-12) << row << mode;
+      EXPECT_LE(metric_value(m, row + mode), own[4] + 1e-12) << row << mode;
     }
   }
   double least_below = -1, most_agreeing = -1;
