@@ -25,7 +25,7 @@ enum class ServoModel {
 /// Every physical and numerical parameter of a 3D walker (SI units). validate() checks them.
 ///
 /// The values marked "fit" are Toddler as calibrated to the thesis's measurements (issue 13):
-/// `gaitlab run experiments/toddler-calibrate.toml` at commit f743171d6fc5, seed 1, from the
+/// `gaitlab run experiments/toddler-calibrate.toml` at commit 906a14b4e25c, seed 1, from the
 /// design values in that file; final costs 3.77 (geometry and masses) and 50.3 (losses); each
 /// target's residual is in docs/results.md#toddler-calibrate. The test
 /// `ToddlerDefaults.AreTheStoredCalibration` keeps them equal to the stored run.
