@@ -176,7 +176,7 @@ struct LossTargets {
   Target passive_eigenvalue{0.88, 0.05};  // largest, passive down passive_slope (4.5, 5.7)
   double feedback_falls = 0.05;           // the thesis's gains stable: >= 38 of 40 walk on (5.3.2)
   double feedback_falls_scale = 0.05;     // the failed share's excess is scaled by this in the
-                                          // cost (the committed fit: the allowance itself)
+                                          // cost; read with feedback_falls as its fallback
   double stand_roll = 0.03;               // released at rest below 1.25φ it comes to a stand (4.5)
   double walk_roll = 0.06;                // from 2φ it walks (4.5)
 };

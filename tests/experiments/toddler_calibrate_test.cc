@@ -63,12 +63,17 @@ double metric(const fs::path& run, const std::string& key) {
   return nlohmann::json::parse(read_file(run / "metrics.json"))["metrics"][key]["value"];
 }
 
+// `text` with the first `from` in it replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
 // kConfig stopped as if killed after `evaluations` (stage1.stop_after_evaluations).
 std::string stopping_after(int evaluations, std::string text = kConfig) {
-  text.replace(
-      text.find("checkpoint_every = 4\n"), 21,
+  return replaced(
+      text, "checkpoint_every = 4\n",
       "checkpoint_every = 4\nstop_after_evaluations = " + std::to_string(evaluations) + "\n");
-  return text;
 }
 
 // One fit, checked as it runs whole, then stopped inside stage 2 (after 14 + 14 + 3
@@ -172,10 +177,6 @@ TEST(ToddlerCalibrate, AFitStoppedBetweenItsSearchesStopsThere) {
 // one fit of one evaluation a stage, at two scales, measures the same robot, and the two costs
 // differ by that term alone, ((failed share − allowance) / scale)².
 TEST(ToddlerCalibrate, TheFeedbackFallsScaleScalesTheirTermOfTheCost) {
-  const auto replaced = [](std::string text, const std::string& from, const std::string& to) {
-    text.replace(text.find(from), from.size(), to);
-    return text;
-  };
   std::string text = replaced(kConfig, "evaluations = 14", "evaluations = 1");
   text = replaced(text, "restarts = 1", "restarts = 0");
   text = replaced(text, "evaluations = 9", "evaluations = 1");
@@ -220,8 +221,7 @@ TEST(ToddlerCalibrate, ARangeThatCannotHoldTheRobotIsRefusedByName) {
        "leg_mass[1]' = 1.5, 'walker.leg_mass'", "need a valid robot"}};
   for (const auto& [range, key, need] : cases) {
     TempDir dir;
-    std::string text = kConfig;
-    text.replace(text.find("frontal_radius = [0.33, 0.36]"), 29, range);
+    const std::string text = replaced(kConfig, "frontal_radius = [0.33, 0.36]", range);
     const fs::path out = dir.path() / "run";
     const auto r = run(write(dir, "c.toml", text), out, "--threads 1");
     EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -234,8 +234,7 @@ TEST(ToddlerCalibrate, ARangeThatCannotHoldTheRobotIsRefusedByName) {
 // One profile point cannot span a range: the run refuses it, naming the key, and writes nothing.
 TEST(ToddlerCalibrate, OneProfilePointIsRefusedByName) {
   TempDir dir;
-  std::string text = kConfig;
-  text.replace(text.find("profile_points = 2"), 18, "profile_points = 1");
+  const std::string text = replaced(kConfig, "profile_points = 2", "profile_points = 1");
   const fs::path out = dir.path() / "run";
   const auto r = run(write(dir, "c.toml", text), out, "--threads 1");
   EXPECT_EQ(r.exit_code, 2) << r.output;
